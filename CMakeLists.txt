@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.13)
+
+# Release by default: the verification suite runs millions of steps.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
+endif()
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+project(demfe CXX)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(nlohmann_json 3 REQUIRED)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# One library per module; the include direction is core <- dem (<- coupling -> fem).
+function(demfe_add_library name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/${name}/*.cc)
+  add_library(demfe_${name} STATIC ${sources})
+  target_include_directories(demfe_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  deal_ii_setup_target(demfe_${name})
+endfunction()
+
+demfe_add_library(core)
+target_link_libraries(demfe_core nlohmann_json::nlohmann_json)
+demfe_add_library(dem)
+target_link_libraries(demfe_dem demfe_core)
+
+add_subdirectory(applications)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,4 @@
+# Thin applications: parse the prm, build the problem, run.
+add_executable(demfe-dem dem/main.cc)
+deal_ii_setup_target(demfe-dem)
+target_link_libraries(demfe-dem demfe_dem)

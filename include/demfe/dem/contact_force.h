@@ -1,0 +1,56 @@
+#ifndef demfe_dem_contact_force_h
+#define demfe_dem_contact_force_h
+
+#include <deal.II/base/tensor.h>
+
+namespace demfe::dem
+{
+  /// Result of the normal elastic (or elastoplastic) slot.
+  struct NormalElasticResult
+  {
+    /// F_n^e, negative in compression (chapter sign convention, eq. 38).
+    double force;
+    /// Tangent stiffness -dF_n^e/dh, used by damping, friction and the
+    /// critical time step.
+    double stiffness;
+  };
+
+  /// Result of the tangential slot: the force on particle i.
+  template <int dim>
+  struct TangentialResult
+  {
+    dealii::Tensor<1, dim> force;
+    bool                   slipping;
+    /// Work dissipated by slip in this step (>= 0).
+    double dissipation;
+  };
+
+  /**
+   * @brief Contact force on particle i from its partner j (eq. 17): the
+   * normal part F_n n_ij with F_n = F_n^e + F_n^d (eq. 37, negative in
+   * compression), plus the tangential part.
+   */
+  template <int dim>
+  struct ContactForce
+  {
+    double                 normal_elastic;
+    double                 normal_damping;
+    dealii::Tensor<1, dim> tangential;
+    bool                   slipping;
+    double                 slip_dissipation;
+
+    double
+    normal() const
+    {
+      return normal_elastic + normal_damping;
+    }
+
+    dealii::Tensor<1, dim>
+    on_i(const dealii::Tensor<1, dim> &n_ij) const
+    {
+      return normal() * n_ij + tangential;
+    }
+  };
+} // namespace demfe::dem
+
+#endif

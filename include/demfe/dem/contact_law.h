@@ -1,0 +1,95 @@
+#ifndef demfe_dem_contact_law_h
+#define demfe_dem_contact_law_h
+
+#include <demfe/dem/contact_force.h>
+#include <demfe/dem/contact_kinematics.h>
+#include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/material.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace demfe::dem
+{
+  /// Translational and rotational inertia of one side of a contact, as the
+  /// critical time step needs them; a wall has zero inverse mass.
+  struct ContactSide
+  {
+    double radius;
+    double inverse_mass;
+    /// R^2 / J: how a force at the surface accelerates the surface by rotation.
+    double inverse_rotational_mass;
+  };
+
+  /**
+   * @brief A contact law composed of a normal elastic slot, a normal damping
+   * slot and a tangential slot (DESIGN.md section 4). The contact loop is a
+   * template over this type: no virtual call and no branch on the law per
+   * contact, and a slot that keeps no history stores nothing.
+   */
+  template <int dim, typename Normal, typename Damping, typename Tangential>
+  struct ContactLaw
+  {
+    using NormalSlot     = Normal;
+    using DampingSlot    = Damping;
+    using TangentialSlot = Tangential;
+
+    /// Per material pair, computed once at set-up.
+    struct Parameters
+    {
+      typename Normal::Parameters     normal;
+      typename Damping::Parameters    damping;
+      typename Tangential::Parameters tangential;
+    };
+
+    /// Per contact, carried from step to step while the contact lasts.
+    struct History
+    {
+      typename Normal::template History<dim>     normal;
+      typename Tangential::template History<dim> tangential;
+    };
+
+    static Parameters
+    make_parameters(const Material &a, const Material &b, const ContactLawInput &input)
+    {
+      return {Normal::make(a, b, input), Damping::make(a, b, input), Tangential::make(a, b, input)};
+    }
+
+    /// Force on i for an overlapping contact (k.gap < 0); updates @p history.
+    static ContactForce<dim>
+    evaluate(const ContactKinematics<dim> &k, const Parameters &p, History &history, const double dt)
+    {
+      const NormalElasticResult elastic = Normal::evaluate(k, p.normal, history.normal);
+      const double              damping = Damping::evaluate(k, p.damping, elastic);
+      const TangentialResult<dim> t =
+        Tangential::evaluate(k, p.tangential, elastic, elastic.force + damping, history.tangential, dt);
+      return {elastic.force, damping, t.force, t.slipping, t.dissipation};
+    }
+
+    /**
+     * Critical time step of one contact (eqs. 14-15) with the stiffest
+     * tangent of the law: 2/omega for the normal oscillator, reduced by
+     * damping to (2/omega)(sqrt(1 + zeta^2) - zeta), and 2/omega_t for the
+     * tangential spring acting on translation and rotation of both sides.
+     */
+    static double
+    critical_time_step(const ContactSide &i, const ContactSide &j, const Parameters &p)
+    {
+      const double m_star  = 1. / (i.inverse_mass + j.inverse_mass);
+      const double k_n     = Normal::max_stiffness(i.radius, j.radius, p.normal);
+      const double zeta    = Damping::damping_ratio(p.damping);
+      const double omega_n = std::sqrt(k_n / m_star);
+      double       dt      = 2. / omega_n * (std::sqrt(1. + zeta * zeta) - zeta);
+      const double k_t     = Tangential::max_stiffness(k_n, p.tangential);
+      if (k_t > 0.)
+        {
+          const double inverse_mass_t = i.inverse_mass + j.inverse_mass +
+                                        i.inverse_rotational_mass + j.inverse_rotational_mass;
+          dt = std::min(dt, 2. / std::sqrt(k_t * inverse_mass_t));
+        }
+      return dt;
+    }
+  };
+} // namespace demfe::dem
+
+#endif

@@ -1,0 +1,155 @@
+#ifndef demfe_dem_contact_law_registry_h
+#define demfe_dem_contact_law_registry_h
+
+#include <deal.II/base/exceptions.h>
+
+#include <demfe/dem/contact_law.h>
+#include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/laws/linear_dashpot.h>
+#include <demfe/dem/laws/linear_spring.h>
+#include <demfe/dem/laws/regularized_coulomb.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace demfe::dem
+{
+  /**
+   * The registry of contact-law choices: the one place that maps prm strings
+   * to enums and enums to slot types. Adding a law means adding its enum value
+   * (contact_law_input.h), its string here and its case in the matching
+   * with_*() below; every combination is then instantiated by
+   * visit_contact_law() without further edits.
+   */
+  template <typename Enum>
+  const std::vector<std::pair<std::string, Enum>> &
+  choices();
+
+  template <>
+  inline const std::vector<std::pair<std::string, NormalForceModel>> &
+  choices<NormalForceModel>()
+  {
+    static const std::vector<std::pair<std::string, NormalForceModel>> c = {
+      {"linear", NormalForceModel::linear}};
+    return c;
+  }
+
+  template <>
+  inline const std::vector<std::pair<std::string, NormalDampingModel>> &
+  choices<NormalDampingModel>()
+  {
+    static const std::vector<std::pair<std::string, NormalDampingModel>> c = {
+      {"none", NormalDampingModel::none}, {"linear", NormalDampingModel::linear}};
+    return c;
+  }
+
+  template <>
+  inline const std::vector<std::pair<std::string, TangentialForceModel>> &
+  choices<TangentialForceModel>()
+  {
+    static const std::vector<std::pair<std::string, TangentialForceModel>> c = {
+      {"none", TangentialForceModel::none}, {"coulomb", TangentialForceModel::coulomb}};
+    return c;
+  }
+
+  template <>
+  inline const std::vector<std::pair<std::string, DampingInput>> &
+  choices<DampingInput>()
+  {
+    static const std::vector<std::pair<std::string, DampingInput>> c = {
+      {"restitution", DampingInput::restitution}, {"ratio", DampingInput::ratio}};
+    return c;
+  }
+
+  /// "a|b|c", for dealii::Patterns::Selection.
+  template <typename Enum>
+  std::string
+  selection_pattern()
+  {
+    std::string s;
+    for (const auto &[name, value] : choices<Enum>())
+      s += (s.empty() ? "" : "|") + name;
+    return s;
+  }
+
+  template <typename Enum>
+  Enum
+  parse_choice(const std::string &key, const std::string &text)
+  {
+    for (const auto &[name, value] : choices<Enum>())
+      if (name == text)
+        return value;
+    AssertThrow(false,
+                dealii::ExcMessage("parameter '" + key + "' = '" + text +
+                                   "' is not one of " + selection_pattern<Enum>()));
+    return choices<Enum>().front().second;
+  }
+
+  template <typename Enum>
+  std::string
+  name_of(const Enum value)
+  {
+    for (const auto &[name, v] : choices<Enum>())
+      if (v == value)
+        return name;
+    return "unknown";
+  }
+
+  template <typename F>
+  decltype(auto)
+  with_normal(const NormalForceModel m, F &&f)
+  {
+    switch (m)
+      {
+        case NormalForceModel::linear:
+          break;
+      }
+    return f(laws::LinearSpring{});
+  }
+
+  template <typename F>
+  decltype(auto)
+  with_damping(const NormalDampingModel m, F &&f)
+  {
+    switch (m)
+      {
+        case NormalDampingModel::none:
+          return f(laws::NoDamping{});
+        case NormalDampingModel::linear:
+          break;
+      }
+    return f(laws::LinearDashpot{});
+  }
+
+  template <typename F>
+  decltype(auto)
+  with_tangential(const TangentialForceModel m, F &&f)
+  {
+    switch (m)
+      {
+        case TangentialForceModel::none:
+          return f(laws::Frictionless{});
+        case TangentialForceModel::coulomb:
+          break;
+      }
+    return f(laws::RegularizedCoulomb{});
+  }
+
+  /// Call @p visitor with a default-constructed ContactLaw<dim, ...> of the
+  /// composition @p choice.
+  template <int dim, typename Visitor>
+  decltype(auto)
+  visit_contact_law(const ContactLawChoice &choice, Visitor &&visitor)
+  {
+    return with_normal(choice.normal, [&](auto normal) {
+      return with_damping(choice.damping, [&](auto damping) {
+        return with_tangential(choice.tangential, [&](auto tangential) {
+          return visitor(ContactLaw<dim, decltype(normal), decltype(damping), decltype(tangential)>{});
+        });
+      });
+    });
+  }
+} // namespace demfe::dem
+
+#endif

@@ -1,0 +1,104 @@
+#ifndef demfe_dem_external_loads_h
+#define demfe_dem_external_loads_h
+
+#include <demfe/core/time_function.h>
+#include <demfe/dem/particles.h>
+#include <demfe/dem/scene_parameters.h>
+
+#include <memory>
+#include <vector>
+
+namespace demfe::dem
+{
+  /**
+   * @brief The non-contact terms of eqs. 6-7: external point forces and
+   * moments (functions of t), gravity, and background damping. Only the
+   * particles with a non-zero load carry a function.
+   */
+  template <int dim>
+  class ExternalLoads
+  {
+  public:
+    explicit ExternalLoads(const SceneParameters<dim> &scene);
+
+    /// Add F_i^ext (with gravity) and T_i^ext at time @p time.
+    void
+    apply(const double time, Particles<dim> &p) const;
+
+    /// F_i^ext (with gravity) of particle @p i, for output.
+    dealii::Tensor<1, dim>
+    force(const unsigned int i, const double time, const Particles<dim> &p) const;
+
+    /// Add F_i^damp and T_i^damp, from the current velocities and the
+    /// resultants accumulated so far (call last).
+    void
+    apply_background_damping(Particles<dim> &p) const;
+
+  private:
+    struct Load
+    {
+      unsigned int                       particle;
+      std::unique_ptr<core::TimeFunction> force;
+      std::unique_ptr<core::TimeFunction> moment;
+    };
+
+    std::vector<Load>      loads;
+    std::vector<int>       load_of_particle;
+    dealii::Tensor<1, dim> gravity;
+    BackgroundDamping      damping;
+    double                 damping_coefficient;
+  };
+
+  /**
+   * @brief Particles whose centre follows a prescribed velocity or
+   * displacement (a function of t) instead of eq. 9; they still feel and
+   * report contact forces, and rotate freely.
+   */
+  template <int dim>
+  class PrescribedMotions
+  {
+  public:
+    explicit PrescribedMotions(const SceneParameters<dim> &scene);
+
+    /// Place the driven particles at t = 0 (reference position + u(0)).
+    void
+    initialize(Particles<dim> &p) const;
+
+    /// Overwrite the half-step velocity u'^{n+1/2} of the driven particles:
+    /// v(t + dt/2), or (u(t + dt) - u(t)) / dt for a prescribed displacement.
+    void
+    set_velocities(const double time, const double dt, Particles<dim> &p) const;
+
+    bool
+    is_driven(const unsigned int i) const;
+
+  private:
+    struct Motion
+    {
+      unsigned int                        particle;
+      bool                                displacement;
+      dealii::Point<dim>                  reference;
+      std::unique_ptr<core::TimeFunction> function;
+    };
+
+    std::vector<Motion> motions;
+    std::vector<bool>   driven;
+  };
+
+  /**
+   * One step of the central-difference scheme (eqs. 8-13) for free particles:
+   * u'^{n+1/2} = u'^{n-1/2} + dt F^n / m, omega likewise with T^n / J, then
+   * u^{n+1} = u^n + dt u'^{n+1/2}. On the first step the given initial
+   * velocities are u'^0 and only half a step of acceleration is added, which
+   * starts the staggered scheme at second order.
+   */
+  template <int dim>
+  void
+  central_difference_step(Particles<dim>               &p,
+                          const PrescribedMotions<dim> &prescribed,
+                          const double                  time,
+                          const double                  dt,
+                          const bool                    first_step);
+} // namespace demfe::dem
+
+#endif

@@ -1,0 +1,57 @@
+#ifndef demfe_dem_particles_h
+#define demfe_dem_particles_h
+
+#include <deal.II/base/point.h>
+
+#include <demfe/dem/vector_ops.h>
+
+#include <vector>
+
+namespace demfe::dem
+{
+  /**
+   * @brief Particle state as a structure of arrays. Velocities are the
+   * half-step values of the central-difference scheme (eqs. 9, 12): between
+   * steps they hold u'^{n+1/2} and omega^{n+1/2}. Force and torque hold the
+   * resultants F_i^n and T_i^n of eqs. 6-7.
+   */
+  template <int dim>
+  struct Particles
+  {
+    std::vector<dealii::Point<dim>>     position;
+    std::vector<dealii::Tensor<1, dim>> velocity;
+    std::vector<AngularVector<dim>>     angular_velocity;
+    std::vector<dealii::Tensor<1, dim>> force;
+    std::vector<AngularVector<dim>>     torque;
+    std::vector<double>                 radius;
+    std::vector<double>                 mass;
+    std::vector<double>                 inverse_mass;
+    /// 1 / J with J of eq. 4 (cylinder) or eq. 5 (sphere).
+    std::vector<double>       inverse_inertia;
+    std::vector<unsigned int> material;
+
+    std::size_t
+    size() const
+    {
+      return position.size();
+    }
+
+    /// Append a particle of density @p density; a cylinder of length
+    /// @p thickness in 2D, a sphere in 3D.
+    void
+    add(const dealii::Point<dim>     &x,
+        const double                  r,
+        const double                  density,
+        const double                  thickness,
+        const unsigned int            material_id,
+        const dealii::Tensor<1, dim> &v,
+        const AngularVector<dim>     &omega);
+  };
+
+  /// Moment of inertia factor J / (m R^2): 1/2 for a cylinder (eq. 4), 2/5
+  /// for a sphere (eq. 5).
+  template <int dim>
+  constexpr double inertia_factor = (dim == 2 ? 0.5 : 0.4);
+} // namespace demfe::dem
+
+#endif

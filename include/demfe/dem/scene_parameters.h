@@ -1,0 +1,131 @@
+#ifndef demfe_dem_scene_parameters_h
+#define demfe_dem_scene_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+
+#include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/material.h>
+#include <demfe/dem/vector_ops.h>
+#include <demfe/dem/walls.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace demfe::dem
+{
+  /**
+   * @brief The sizes that shape the prm file: dimension and the numbers of
+   * materials, particles and walls. Read in a first, tolerant pass so that
+   * the second, strict pass can declare one subsection per item.
+   */
+  struct SceneCounts
+  {
+    unsigned int dimension   = 3;
+    unsigned int n_materials = 1;
+    unsigned int n_particles = 0;
+    unsigned int n_walls     = 0;
+
+    static SceneCounts
+    read(const std::string &prm_file);
+  };
+
+  enum class PrescribedMotion
+  {
+    free,
+    velocity,
+    displacement
+  };
+
+  enum class BackgroundDamping
+  {
+    none,
+    viscous,
+    local
+  };
+
+  template <int dim>
+  struct ParticleInput
+  {
+    dealii::Point<dim>     position;
+    double                 radius;
+    dealii::Tensor<1, dim> velocity;
+    AngularVector<dim>     angular_velocity;
+    unsigned int           material;
+    /// Muparser expressions of t, components separated by ';'.
+    std::string      force;
+    std::string      moment;
+    PrescribedMotion motion;
+    std::string      prescribed;
+  };
+
+  /// A contact to probe: particle @p first with particle @p second, or with
+  /// wall @p second when @p with_wall.
+  struct ContactProbeInput
+  {
+    unsigned int first;
+    unsigned int second;
+    bool         with_wall;
+
+    /// "c0_1" or "c0_w2", used in history.csv and summary.json.
+    std::string
+    label() const;
+  };
+
+  template <int dim>
+  struct SceneParameters
+  {
+    std::string prm_file;
+
+    double end_time;
+    /// 0: automatic, safety_factor times the critical step.
+    double time_step;
+    double safety_factor;
+    bool   allow_step_above_critical;
+
+    std::string                    output_directory;
+    unsigned int                   history_interval;
+    unsigned int                   snapshot_interval;
+    double                         progress_interval;
+    std::vector<unsigned int>      probe_particles;
+    std::vector<ContactProbeInput> probe_contacts;
+
+    dealii::Tensor<1, dim> gravity;
+    BackgroundDamping      background_damping;
+    double                 background_damping_coefficient;
+    /// Length of the cylinders in 2D (mass = rho pi R^2 L).
+    double cylinder_length;
+
+    ContactLawInput                 contact_law;
+    std::vector<Material>           materials;
+    std::vector<ParticleInput<dim>> particles;
+    std::vector<PlaneWall<dim>>     walls;
+  };
+
+  /// Declare every key of the DEM application for the given counts.
+  void
+  declare_scene_parameters(dealii::ParameterHandler &prm, const SceneCounts &counts);
+
+  /**
+   * Read and check every value: any physically invalid value stops here with
+   * a message naming the key, its value and the allowed range.
+   */
+  template <int dim>
+  SceneParameters<dim>
+  parse_scene_parameters(dealii::ParameterHandler &prm,
+                         const SceneCounts        &counts,
+                         const std::string        &prm_file);
+
+  /**
+   * Read @p prm_file (two passes, see SceneCounts), then apply @p overrides,
+   * pairs of "Section/Subsection/Key" and value, as a caller that sweeps a
+   * parameter needs them.
+   */
+  template <int dim>
+  SceneParameters<dim>
+  read_scene_parameters(const std::string                                        &prm_file,
+                        const std::vector<std::pair<std::string, std::string>> &overrides = {});
+} // namespace demfe::dem
+
+#endif

@@ -1,0 +1,59 @@
+#ifndef demfe_dem_simulation_h
+#define demfe_dem_simulation_h
+
+#include <demfe/dem/external_loads.h>
+#include <demfe/dem/particles.h>
+#include <demfe/dem/scene_parameters.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace demfe::dem
+{
+  /**
+   * @brief A DEM scene set up from its parameters and run with the composed
+   * contact law the prm selects. Construction checks everything that can be
+   * checked before the run (including the time step against the critical
+   * one) and writes nothing; run() creates the output directory, steps to the
+   * end time and writes history.csv, summary.json and the VTU/PVD snapshots.
+   */
+  template <int dim>
+  class Simulation
+  {
+  public:
+    explicit Simulation(const SceneParameters<dim> &parameters);
+
+    /// Run; returns the content of summary.json.
+    nlohmann::json
+    run();
+
+    double
+    critical_time_step() const;
+
+    double
+    time_step() const;
+
+    unsigned long
+    n_steps() const;
+
+    /// A one-line description of the scene and its time step.
+    std::string
+    description() const;
+
+  private:
+    template <typename Law>
+    nlohmann::json
+    run_with();
+
+    SceneParameters<dim>   parameters;
+    Particles<dim>         particles;
+    ExternalLoads<dim>     loads;
+    PrescribedMotions<dim> prescribed;
+    double                 dt_critical;
+    double                 dt;
+    unsigned long          steps;
+  };
+} // namespace demfe::dem
+
+#endif

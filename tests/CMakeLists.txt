@@ -1,0 +1,56 @@
+# ctest suite. Labels: unit, verification, stability (DESIGN.md section 8).
+set(PRM_DIR ${CMAKE_SOURCE_DIR}/parameter_files)
+set(TEST_OUTPUT ${CMAKE_BINARY_DIR}/tests/output)
+
+# A test program linked against the DEM module.
+function(demfe_add_test_program name source)
+  add_executable(test_${name} ${source})
+  deal_ii_setup_target(test_${name})
+  target_link_libraries(test_${name} demfe_dem)
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+demfe_add_test_program(linear_law unit/linear_law.cc)
+add_test(NAME unit.linear_law COMMAND test_linear_law)
+set_tests_properties(unit.linear_law PROPERTIES LABELS unit)
+
+demfe_add_test_program(central_difference unit/central_difference.cc)
+add_test(NAME unit.central_difference
+  COMMAND test_central_difference ${CMAKE_CURRENT_SOURCE_DIR}/unit/free_flight.prm
+          ${TEST_OUTPUT}/free_flight)
+set_tests_properties(unit.central_difference PROPERTIES LABELS unit)
+
+add_test(NAME unit.print_parameters
+  COMMAND sh -c "$<TARGET_FILE:demfe-dem> --print-parameters 2 | grep -q 'set Coefficient of restitution' && $<TARGET_FILE:demfe-dem> --print-parameters | grep -q 'Stiffness area fraction'")
+set_tests_properties(unit.print_parameters PROPERTIES LABELS unit)
+
+# Bad input: exit code 1, a message naming key, value and range, no output.
+function(demfe_bad_prm name)
+  add_test(NAME unit.bad_prm.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
+            ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/${name}.prm ${ARGN})
+  set_tests_properties(unit.bad_prm.${name} PROPERTIES LABELS unit)
+endfunction()
+demfe_bad_prm(unknown_key "Colour" "bad_prm/unknown_key.prm")
+demfe_bad_prm(malformed_value "Radius" "ten")
+demfe_bad_prm(negative_radius "Particles/Particle 1/Radius' = -0.01" "\\(0, inf\\)")
+demfe_bad_prm(negative_density "Materials/Material 0/Density' = -8000" "\\(0, inf\\)")
+demfe_bad_prm(poisson_ratio "Poisson ratio' = 0.5" "\\(-1, 0.5\\)")
+demfe_bad_prm(restitution_zero "Coefficient of restitution' = 0 " "\\(0, 1\\]")
+demfe_bad_prm(restitution_above_one "Coefficient of restitution' = 1.5" "\\(0, 1\\]")
+demfe_bad_prm(negative_friction "Friction coefficient' = -0.1" "\\[0, inf\\)")
+demfe_bad_prm(time_step_above_critical "Time step' = 0.0001" "critical" "\\(0, 1.86")
+demfe_bad_prm(bad_function "Particle 0/Force' = 'sin\\(t; 0; 0'" "function of t")
+demfe_bad_prm(wrong_components "Particle 0/Position' = '0, 0'" "exactly 3")
+demfe_bad_prm(material_index "Particle 0/Material' = 3" "\\[0, 0\\]")
+add_test(NAME unit.bad_prm.missing_file
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
+          /nonexistent/scene.prm "/nonexistent/scene.prm' does not exist")
+set_tests_properties(unit.bad_prm.missing_file PROPERTIES LABELS unit)
+
+# Verification against the chapter's and analytic values (section 4.1).
+foreach(name linear_collision linear_static_loads sliding_friction linear_time_step_sweep)
+  demfe_add_test_program(${name} verification/${name}.cc)
+  add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
+  set_tests_properties(verification.${name} PROPERTIES LABELS verification)
+endforeach()

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# A bad parameter file must stop the application before it runs: exit code 1
+# (not a crash), a message on stderr matching every given pattern (the key,
+# its value, the allowed range), and no output directory.
+#   check_bad_prm.sh <application> <prm file> <pattern>...
+set -u
+exe=$1 prm=$2
+shift 2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+"$exe" "$prm" >stdout 2>stderr
+rc=$?
+echo "exit code $rc; stderr:"
+cat stderr
+fail=0
+[[ $rc -eq 1 ]] || { echo "FAIL: exit code $rc, expected 1"; fail=1; }
+for pattern in "$@"; do
+  grep -Eq -- "$pattern" stderr || { echo "FAIL: stderr does not match /$pattern/"; fail=1; }
+done
+[[ ! -e output ]] || { echo "FAIL: an output directory was written"; fail=1; }
+[[ $fail -eq 0 ]] && echo "PASS"
+exit $fail
