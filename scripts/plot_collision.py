@@ -76,9 +76,9 @@ def style_axes(axes):
         ax.axhline(0.0, color="0.5", lw=0.6)
 
 
-def legend(ax):
+def legend(ax, split=True):
     handles, _ = ax.get_legend_handles_labels()
-    handles += [
+    handles += [] if not split else [
         Line2D([], [], color="k", ls="-", label="loading (overlap increasing)"),
         Line2D([], [], color="k", ls="--", label="unloading (after max. overlap)"),
     ]
@@ -93,12 +93,18 @@ def main():
     parser.add_argument("--particle", type=int, default=0, help="particle for the velocity plot")
     parser.add_argument("--labels", nargs="+", help="legend labels (default: run dir names)")
     parser.add_argument("--title-prefix", default="", help="text put before the figure titles")
+    parser.add_argument("--end-time", type=float, help="plot only up to this time [s]")
+    parser.add_argument("--sustained", action="store_true",
+                        help="sustained load: no loading/unloading split of the curves")
     args = parser.parse_args()
 
     labels = args.labels or [Path(r).resolve().name for r in args.runs]
     if len(labels) != len(args.runs):
         parser.error("--labels needs one label per run directory")
     runs = [load_run(r, args.contact, args.particle) for r in args.runs]
+    if args.end_time is not None:
+        runs = [({k: v[cols["time"] <= args.end_time] for k, v in cols.items()}, info)
+                for cols, info in runs]
 
     t_end = max(cols["time"][-1] for cols, _ in runs)
     t_scale, t_label = (1e6, r"time [$\mu$s]") if t_end < 1e-3 else (1.0, "time [s]")
@@ -114,6 +120,8 @@ def main():
         gap = cols[f"{c}_gap"] * 1e6
         mask = contact_mask(cols["time"], gap, info)
         peak = int(np.argmin(np.where(mask, gap, np.inf))) if mask.any() else None
+        if args.sustained:
+            peak = None
 
         plot_split(ax_gv[0], t, gap, peak, color, label)
         plot_split(ax_gv[1], t, cols[f"p{args.particle}_vx"], peak, color, label)
@@ -133,8 +141,8 @@ def main():
                 ylabel="force [kN]")
     style_axes(ax_gv)
     style_axes(ax_f)
-    legend(ax_gv[0])
-    legend(ax_f[0])
+    legend(ax_gv[0], not args.sustained)
+    legend(ax_f[0], not args.sustained)
 
     prefix = f"{args.title_prefix}: " if args.title_prefix else ""
     fig_gv.suptitle(f"{prefix}contact {c} -- gap and velocity")

@@ -2,7 +2,7 @@
 """Plot the accuracy and cost of a demfe time-step sweep.
 
 INPUT.csv has the columns
-``case,dt_over_critical,time_step,cor_error,duration_error,wall_time``
+``cor,dt_over_critical,time_step,cor_error,duration_error,wall_time``
 (relative errors of the coefficient of restitution and of the contact
 duration, wall time in seconds).  The figure has two panels:
 
@@ -34,7 +34,7 @@ def read_cases(path):
     rows = {}
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
-            rows.setdefault(row["case"], []).append([float(row[k]) for k in FIELDS])
+            rows.setdefault(f"COR = {float(row['cor']):g}", []).append([float(row[k]) for k in FIELDS])
     cases = {}
     for case, values in rows.items():
         values = np.array(sorted(values))

@@ -54,3 +54,8 @@ foreach(name linear_collision linear_static_loads sliding_friction linear_time_s
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)
 endforeach()
+
+add_test(NAME unit.snapshots
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_snapshots.py $<TARGET_FILE:demfe-dem>
+          ${PRM_DIR}/collision_linear.prm ${TEST_OUTPUT}/snapshots)
+set_tests_properties(unit.snapshots PROPERTIES LABELS unit)

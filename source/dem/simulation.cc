@@ -174,6 +174,7 @@ namespace demfe::dem
     if (s.snapshot_interval > 0)
       snapshots = std::make_unique<core::PointCloudOutput<dim>>(s.output_directory, "particles");
     core::ProgressReporter progress(steps * dt, s.progress_interval);
+    unsigned int           n_snapshots = 0;
 
     bool first_step = true;
     // u'^n from the staggered u'^{n-1/2} and F^n (u'^0 before the first step).
@@ -303,7 +304,7 @@ namespace demfe::dem
           snapshots->add_vector("velocity", dim, velocity);
           snapshots->add_vector("angular_velocity", rotation_dim<dim>, omega);
           snapshots->add_vector("force", dim, force);
-          snapshots->write(t, step / s.snapshot_interval);
+          snapshots->write(t, n_snapshots++);
         }
       progress.update(t, step);
     };
