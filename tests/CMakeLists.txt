@@ -17,7 +17,7 @@ set_tests_properties(unit.linear_law PROPERTIES LABELS unit)
 demfe_add_test_program(central_difference unit/central_difference.cc)
 add_test(NAME unit.central_difference
   COMMAND test_central_difference ${CMAKE_CURRENT_SOURCE_DIR}/unit/free_flight.prm
-          ${TEST_OUTPUT}/free_flight)
+          ${CMAKE_CURRENT_SOURCE_DIR}/unit/drivers.prm ${TEST_OUTPUT}/central_difference)
 set_tests_properties(unit.central_difference PROPERTIES LABELS unit)
 
 add_test(NAME unit.print_parameters
@@ -59,3 +59,9 @@ add_test(NAME unit.snapshots
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_snapshots.py $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/collision_linear.prm ${TEST_OUTPUT}/snapshots)
 set_tests_properties(unit.snapshots PROPERTIES LABELS unit)
+
+# Stability: an unstable run stops by itself with a clear message.
+add_test(NAME stability.step_above_critical
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm)
+set_tests_properties(stability.step_above_critical PROPERTIES LABELS stability)

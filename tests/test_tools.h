@@ -24,56 +24,81 @@ namespace demfe::testing
   public:
     /// |computed - reference| <= tolerance |reference|
     void
-    relative(const std::string &what, const double computed, const double reference, const double tolerance)
+      relative (const std::string &what,
+                const double       computed,
+                const double       reference,
+                const double       tolerance)
     {
-      const double error = std::abs(computed - reference) / std::abs(reference);
-      report(what, error <= tolerance, computed, reference, "rel. error", error, tolerance);
+      const double error =
+        std::abs (computed - reference) / std::abs (reference);
+      report (what,
+              error <= tolerance,
+              computed,
+              reference,
+              "rel. error",
+              error,
+              tolerance);
     }
 
     void
-    absolute(const std::string &what, const double computed, const double reference, const double tolerance)
+      absolute (const std::string &what,
+                const double       computed,
+                const double       reference,
+                const double       tolerance)
     {
-      const double error = std::abs(computed - reference);
-      report(what, error <= tolerance, computed, reference, "abs. error", error, tolerance);
+      const double error = std::abs (computed - reference);
+      report (what,
+              error <= tolerance,
+              computed,
+              reference,
+              "abs. error",
+              error,
+              tolerance);
     }
 
     /// computed <= bound
     void
-    at_most(const std::string &what, const double computed, const double bound)
+      at_most (const std::string &what,
+               const double       computed,
+               const double       bound)
     {
-      std::cout << (computed <= bound ? "PASS " : "FAIL ") << what << ": " << std::setprecision(8)
-                << computed << " <= " << bound << std::endl;
+      std::cout << (computed <= bound ? "PASS " : "FAIL ") << what << ": "
+                << std::setprecision (8) << computed << " <= " << bound
+                << std::endl;
       failures += computed <= bound ? 0 : 1;
     }
 
     void
-    is_true(const std::string &what, const bool condition)
+      is_true (const std::string &what, const bool condition)
     {
       std::cout << (condition ? "PASS " : "FAIL ") << what << std::endl;
       failures += condition ? 0 : 1;
     }
 
     int
-    exit_code() const
+      exit_code () const
     {
-      std::cout << (failures == 0 ? "all checks passed" : std::to_string(failures) + " check(s) failed")
+      std::cout << (failures == 0
+                      ? "all checks passed"
+                      : std::to_string (failures) + " check(s) failed")
                 << std::endl;
       return failures == 0 ? 0 : 1;
     }
 
   private:
     void
-    report(const std::string &what,
-           const bool         pass,
-           const double       computed,
-           const double       reference,
-           const char        *kind,
-           const double       error,
-           const double       tolerance)
+      report (const std::string &what,
+              const bool         pass,
+              const double       computed,
+              const double       reference,
+              const char        *kind,
+              const double       error,
+              const double       tolerance)
     {
-      std::cout << (pass ? "PASS " : "FAIL ") << what << ": computed " << std::setprecision(10)
-                << computed << ", reference " << reference << ", " << kind << " "
-                << std::setprecision(3) << error << " (tolerance " << tolerance << ")" << std::endl;
+      std::cout << (pass ? "PASS " : "FAIL ") << what << ": computed "
+                << std::setprecision (10) << computed << ", reference "
+                << reference << ", " << kind << " " << std::setprecision (3)
+                << error << " (tolerance " << tolerance << ")" << std::endl;
       failures += pass ? 0 : 1;
     }
 
@@ -85,25 +110,29 @@ namespace demfe::testing
   /// Run a prm scene through the normal engine, output into @p output_dir.
   template <int dim>
   nlohmann::json
-  run_scene(const std::string &prm_file, const std::string &output_dir, Overrides overrides = {})
+    run_scene (const std::string &prm_file,
+               const std::string &output_dir,
+               Overrides          overrides = {})
   {
-    overrides.emplace_back("Output/Directory", output_dir);
-    overrides.emplace_back("Output/Progress interval", "0");
-    dem::Simulation<dim> simulation(dem::read_scene_parameters<dim>(prm_file, overrides));
-    nlohmann::json       summary = simulation.run();
-    std::cout << "  run " << prm_file << " -> " << output_dir << ": dt = " << summary["time_step"]
-              << " s (" << summary["time_step_to_critical"] << " x critical), "
-              << summary["steps"] << " steps, wall time " << summary["wall_time"] << " s"
-              << std::endl;
+    overrides.emplace_back ("Output/Directory", output_dir);
+    overrides.emplace_back ("Output/Progress interval", "0");
+    dem::Simulation<dim> simulation (
+      dem::read_scene_parameters<dim> (prm_file, overrides));
+    nlohmann::json summary = simulation.run ();
+    std::cout << "  run " << prm_file << " -> " << output_dir
+              << ": dt = " << summary["time_step"] << " s ("
+              << summary["time_step_to_critical"] << " x critical), "
+              << summary["steps"] << " steps, wall time "
+              << summary["wall_time"] << " s" << std::endl;
     return summary;
   }
 
   /// main() of a test program: exceptions count as failure.
   inline int
-  guarded_main(const std::function<int()> &body)
+    guarded_main (const std::function<int ()> &body)
   {
     int result = 1;
-    if (core::run_guarded("test", [&]() { result = body(); }) != 0)
+    if (core::run_guarded ("test", [&] () { result = body (); }) != 0)
       return 1;
     return result;
   }

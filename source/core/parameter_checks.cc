@@ -9,7 +9,7 @@
 namespace demfe::core
 {
   bool
-  Range::contains(const double value) const
+    Range::contains (const double value) const
   {
     const bool above = lower_closed ? value >= lower : value > lower;
     const bool below = upper_closed ? value <= upper : value < upper;
@@ -17,67 +17,67 @@ namespace demfe::core
   }
 
   std::string
-  Range::to_string() const
+    Range::to_string () const
   {
-    const auto bound = [](const double v) {
-      if (std::isinf(v))
-        return std::string(v > 0 ? "inf" : "-inf");
-      return format_number(v);
+    const auto bound = [] (const double v)
+    {
+      if (std::isinf (v))
+        return std::string (v > 0 ? "inf" : "-inf");
+      return format_number (v);
     };
-    return (lower_closed ? "[" : "(") + bound(lower) + ", " + bound(upper) +
+    return (lower_closed ? "[" : "(") + bound (lower) + ", " + bound (upper) +
            (upper_closed ? "]" : ")");
   }
 
   Range
-  Range::open(const double lower, const double upper)
+    Range::open (const double lower, const double upper)
   {
     return {lower, upper, false, false};
   }
 
   Range
-  Range::closed(const double lower, const double upper)
+    Range::closed (const double lower, const double upper)
   {
     return {lower, upper, true, true};
   }
 
   Range
-  Range::left_open(const double lower, const double upper)
+    Range::left_open (const double lower, const double upper)
   {
     return {lower, upper, false, true};
   }
 
   Range
-  Range::positive()
+    Range::positive ()
   {
-    return open(0., std::numeric_limits<double>::infinity());
+    return open (0., std::numeric_limits<double>::infinity ());
   }
 
   Range
-  Range::non_negative()
+    Range::non_negative ()
   {
-    return {0., std::numeric_limits<double>::infinity(), true, false};
+    return {0., std::numeric_limits<double>::infinity (), true, false};
   }
 
   void
-  check_parameter(const std::string &key,
-                  const double       value,
-                  const Range       &range,
-                  const std::string &reason)
+    check_parameter (const std::string &key,
+                     const double       value,
+                     const Range       &range,
+                     const std::string &reason)
   {
-    AssertThrow(std::isfinite(value) && range.contains(value),
-                dealii::ExcMessage("parameter '" + key + "' = " +
-                                   format_number(value) +
-                                   " is out of range; allowed range: " +
-                                   range.to_string() +
-                                   (reason.empty() ? "" : " (" + reason + ")")));
+    AssertThrow (std::isfinite (value) && range.contains (value),
+                 dealii::ExcMessage (
+                   "parameter '" + key + "' = " + format_number (value) +
+                   " is out of range; allowed range: " + range.to_string () +
+                   (reason.empty () ? "" : " (" + reason + ")")));
   }
 
   std::string
-  format_number(const double value)
+    format_number (const double value)
   {
     std::ostringstream s;
-    s.precision(std::numeric_limits<double>::max_digits10 - 2);
+    s.precision (std::numeric_limits<double>::max_digits10 - 2);
     s << value;
-    return s.str();
+    return s.str ();
   }
 } // namespace demfe::core

@@ -8,57 +8,59 @@
 
 namespace demfe::core
 {
-  TimeFunction::TimeFunction(const std::string &key,
-                             const std::string &expression,
-                             const unsigned int n_components)
-    : key(key)
+  TimeFunction::TimeFunction (const std::string &key,
+                              const std::string &expression,
+                              const unsigned int n_components)
+      : key (key)
   {
     const std::vector<std::string> components =
-      dealii::Utilities::split_string_list(expression, ';');
-    AssertThrow(components.size() == n_components,
-                dealii::ExcMessage("parameter '" + key + "' = '" + expression +
-                                   "' must have " + std::to_string(n_components) +
-                                   " components separated by ';' (it has " +
-                                   std::to_string(components.size()) + ")"));
+      dealii::Utilities::split_string_list (expression, ';');
+    AssertThrow (
+      components.size () == n_components,
+      dealii::ExcMessage ("parameter '" + key + "' = '" + expression +
+                          "' must have " + std::to_string (n_components) +
+                          " components separated by ';' (it has " +
+                          std::to_string (components.size ()) + ")"));
     zero = true;
     for (const std::string &c : components)
       zero = zero && (c == "0" || c == "0.0" || c == "0.");
-    parser = std::make_unique<dealii::FunctionParser<1>>(n_components);
+    parser = std::make_unique<dealii::FunctionParser<1>> (n_components);
     try
-      {
-        // FunctionParser<1> names its space variable; only t is meant to be used.
-        parser->initialize("unused_x,t", components, {}, true);
-        for (unsigned int c = 0; c < n_components; ++c)
-          value(0., c);
-      }
+    {
+      // FunctionParser<1> names its space variable; only t is meant to be used.
+      parser->initialize ("unused_x,t", components, {}, true);
+      for (unsigned int c = 0; c < n_components; ++c)
+        value (0., c);
+    }
     catch (const std::exception &exc)
-      {
-        AssertThrow(false,
-                    dealii::ExcMessage("parameter '" + key + "' = '" + expression +
-                                       "' is not a valid function of t: " +
-                                       message_of(exc)));
-      }
+    {
+      AssertThrow (false,
+                   dealii::ExcMessage (
+                     "parameter '" + key + "' = '" + expression +
+                     "' is not a valid function of t: " + message_of (exc)));
+    }
   }
 
   double
-  TimeFunction::value(const double time, const unsigned int component) const
+    TimeFunction::value (const double time, const unsigned int component) const
   {
-    parser->set_time(time);
-    const double v = parser->value(dealii::Point<1>(), component);
-    AssertThrow(std::isfinite(v),
-                dealii::ExcMessage("parameter '" + key + "' evaluates to " +
-                                   std::to_string(v) + " at t = " + std::to_string(time)));
+    parser->set_time (time);
+    const double v = parser->value (dealii::Point<1> (), component);
+    AssertThrow (std::isfinite (v),
+                 dealii::ExcMessage ("parameter '" + key + "' evaluates to " +
+                                     std::to_string (v) +
+                                     " at t = " + std::to_string (time)));
     return v;
   }
 
   unsigned int
-  TimeFunction::n_components() const
+    TimeFunction::n_components () const
   {
     return parser->n_components;
   }
 
   bool
-  TimeFunction::is_zero() const
+    TimeFunction::is_zero () const
   {
     return zero;
   }

@@ -7,161 +7,174 @@ namespace demfe::dem
   namespace
   {
     std::string
-    particle_key(const unsigned int i, const std::string &key)
+      particle_key (const unsigned int i, const std::string &key)
     {
-      return "Particles/Particle " + std::to_string(i) + "/" + key;
+      return "Particles/Particle " + std::to_string (i) + "/" + key;
     }
 
     /// sign(v) with sign(0) = 0: a particle at rest feels no local damping.
     double
-    sign(const double v)
+      sign (const double v)
     {
       return (v > 0.) - (v < 0.);
     }
   } // namespace
 
   template <int dim>
-  ExternalLoads<dim>::ExternalLoads(const SceneParameters<dim> &scene)
-    : load_of_particle(scene.particles.size(), -1)
-    , gravity(scene.gravity)
-    , damping(scene.background_damping)
-    , damping_coefficient(scene.background_damping_coefficient)
+  ExternalLoads<dim>::ExternalLoads (const SceneParameters<dim> &scene)
+      : load_of_particle (scene.particles.size (), -1)
+      , gravity (scene.gravity)
+      , damping (scene.background_damping)
+      , damping_coefficient (scene.background_damping_coefficient)
   {
-    for (unsigned int i = 0; i < scene.particles.size(); ++i)
-      {
-        auto force  = std::make_unique<core::TimeFunction>(particle_key(i, "Force"),
-                                                          scene.particles[i].force, dim);
-        auto moment = std::make_unique<core::TimeFunction>(particle_key(i, "Moment"),
-                                                           scene.particles[i].moment,
-                                                           rotation_dim<dim>);
-        if (force->is_zero() && moment->is_zero())
-          continue;
-        load_of_particle[i] = loads.size();
-        loads.push_back({i, force->is_zero() ? nullptr : std::move(force),
-                         moment->is_zero() ? nullptr : std::move(moment)});
-      }
+    for (unsigned int i = 0; i < scene.particles.size (); ++i)
+    {
+      auto force = std::make_unique<core::TimeFunction> (
+        particle_key (i, "Force"), scene.particles[i].force, dim);
+      auto moment =
+        std::make_unique<core::TimeFunction> (particle_key (i, "Moment"),
+                                              scene.particles[i].moment,
+                                              rotation_dim<dim>);
+      if (force->is_zero () && moment->is_zero ())
+        continue;
+      load_of_particle[i] = loads.size ();
+      loads.push_back ({i,
+                        force->is_zero () ? nullptr : std::move (force),
+                        moment->is_zero () ? nullptr : std::move (moment)});
+    }
   }
 
   template <int dim>
   void
-  ExternalLoads<dim>::apply(const double time, Particles<dim> &p) const
+    ExternalLoads<dim>::apply (const double time, Particles<dim> &p) const
   {
-    if (gravity.norm_square() > 0.)
-      for (unsigned int i = 0; i < p.size(); ++i)
+    if (gravity.norm_square () > 0.)
+      for (unsigned int i = 0; i < p.size (); ++i)
         p.force[i] += p.mass[i] * gravity;
     for (const Load &l : loads)
-      {
-        if (l.force)
-          for (unsigned int d = 0; d < dim; ++d)
-            p.force[l.particle][d] += l.force->value(time, d);
-        if (l.moment)
-          for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
-            p.torque[l.particle][d] += l.moment->value(time, d);
-      }
+    {
+      if (l.force)
+        for (unsigned int d = 0; d < dim; ++d)
+          p.force[l.particle][d] += l.force->value (time, d);
+      if (l.moment)
+        for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+          p.torque[l.particle][d] += l.moment->value (time, d);
+    }
   }
 
   template <int dim>
   dealii::Tensor<1, dim>
-  ExternalLoads<dim>::force(const unsigned int i, const double time, const Particles<dim> &p) const
+    ExternalLoads<dim>::force (const unsigned int    i,
+                               const double          time,
+                               const Particles<dim> &p) const
   {
     dealii::Tensor<1, dim> f = p.mass[i] * gravity;
     if (load_of_particle[i] >= 0 && loads[load_of_particle[i]].force)
       for (unsigned int d = 0; d < dim; ++d)
-        f[d] += loads[load_of_particle[i]].force->value(time, d);
+        f[d] += loads[load_of_particle[i]].force->value (time, d);
     return f;
   }
 
   template <int dim>
   void
-  ExternalLoads<dim>::apply_background_damping(Particles<dim> &p) const
+    ExternalLoads<dim>::apply_background_damping (Particles<dim> &p) const
   {
     if (damping == BackgroundDamping::none || damping_coefficient == 0.)
       return;
     const double c = damping_coefficient;
-    for (unsigned int i = 0; i < p.size(); ++i)
+    for (unsigned int i = 0; i < p.size (); ++i)
       if (damping == BackgroundDamping::viscous)
-        {
-          p.force[i] -= c * p.mass[i] * p.velocity[i];
-          p.torque[i] -= c / p.inverse_inertia[i] * p.angular_velocity[i];
-        }
-      else
-        {
-          // Local non-viscous damping: each component of the resultant is
-          // reduced by the fraction c against the motion.
-          for (unsigned int d = 0; d < dim; ++d)
-            p.force[i][d] -= c * std::abs(p.force[i][d]) * sign(p.velocity[i][d]);
-          for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
-            p.torque[i][d] -=
-              c * std::abs(p.torque[i][d]) * sign(p.angular_velocity[i][d]);
-        }
-  }
-
-  template <int dim>
-  PrescribedMotions<dim>::PrescribedMotions(const SceneParameters<dim> &scene)
-    : driven(scene.particles.size(), false)
-  {
-    for (unsigned int i = 0; i < scene.particles.size(); ++i)
       {
-        const ParticleInput<dim> &in = scene.particles[i];
-        if (in.motion == PrescribedMotion::free)
-          continue;
-        driven[i] = true;
-        motions.push_back({i, in.motion == PrescribedMotion::displacement, in.position,
-                           std::make_unique<core::TimeFunction>(particle_key(i, "Prescribed motion"),
-                                                                in.prescribed, dim)});
+        p.force[i] -= c * p.mass[i] * p.velocity[i];
+        p.torque[i] -= c / p.inverse_inertia[i] * p.angular_velocity[i];
+      }
+      else
+      {
+        // Local non-viscous damping: each component of the resultant is
+        // reduced by the fraction c against the motion.
+        for (unsigned int d = 0; d < dim; ++d)
+          p.force[i][d] -=
+            c * std::abs (p.force[i][d]) * sign (p.velocity[i][d]);
+        for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+          p.torque[i][d] -=
+            c * std::abs (p.torque[i][d]) * sign (p.angular_velocity[i][d]);
       }
   }
 
   template <int dim>
+  PrescribedMotions<dim>::PrescribedMotions (const SceneParameters<dim> &scene)
+      : driven (scene.particles.size (), false)
+  {
+    for (unsigned int i = 0; i < scene.particles.size (); ++i)
+    {
+      const ParticleInput<dim> &in = scene.particles[i];
+      if (in.motion == PrescribedMotion::free)
+        continue;
+      driven[i] = true;
+      motions.push_back (
+        {i,
+         in.motion == PrescribedMotion::displacement,
+         in.position,
+         std::make_unique<core::TimeFunction> (
+           particle_key (i, "Prescribed motion"), in.prescribed, dim)});
+    }
+  }
+
+  template <int dim>
   void
-  PrescribedMotions<dim>::initialize(Particles<dim> &p) const
+    PrescribedMotions<dim>::initialize (Particles<dim> &p) const
   {
     for (const Motion &m : motions)
-      {
-        dealii::Tensor<1, dim> v;
-        for (unsigned int d = 0; d < dim; ++d)
-          v[d] = m.function->value(0., d);
-        if (m.displacement)
-          p.position[m.particle] = m.reference + v;
-        else
-          p.velocity[m.particle] = v;
-      }
+    {
+      dealii::Tensor<1, dim> v;
+      for (unsigned int d = 0; d < dim; ++d)
+        v[d] = m.function->value (0., d);
+      if (m.displacement)
+        p.position[m.particle] = m.reference + v;
+      else
+        p.velocity[m.particle] = v;
+    }
   }
 
   template <int dim>
   void
-  PrescribedMotions<dim>::set_velocities(const double time, const double dt, Particles<dim> &p) const
+    PrescribedMotions<dim>::set_velocities (const double    time,
+                                            const double    dt,
+                                            Particles<dim> &p) const
   {
     for (const Motion &m : motions)
       for (unsigned int d = 0; d < dim; ++d)
         p.velocity[m.particle][d] =
-          m.displacement ? (m.function->value(time + dt, d) - m.function->value(time, d)) / dt :
-                           m.function->value(time + 0.5 * dt, d);
+          m.displacement
+            ? (m.function->value (time + dt, d) - m.function->value (time, d)) /
+                dt
+            : m.function->value (time + 0.5 * dt, d);
   }
 
   template <int dim>
   bool
-  PrescribedMotions<dim>::is_driven(const unsigned int i) const
+    PrescribedMotions<dim>::is_driven (const unsigned int i) const
   {
     return driven[i];
   }
 
   template <int dim>
   void
-  central_difference_step(Particles<dim>               &p,
-                          const PrescribedMotions<dim> &prescribed,
-                          const double                  time,
-                          const double                  dt,
-                          const bool                    first_step)
+    central_difference_step (Particles<dim>               &p,
+                             const PrescribedMotions<dim> &prescribed,
+                             const double                  time,
+                             const double                  dt,
+                             const bool                    first_step)
   {
     const double kick = first_step ? 0.5 * dt : dt;
-    for (unsigned int i = 0; i < p.size(); ++i)
-      {
-        p.velocity[i] += kick * p.inverse_mass[i] * p.force[i];                 // eqs. 8-9
-        p.angular_velocity[i] += kick * p.inverse_inertia[i] * p.torque[i];     // eqs. 11-12
-      }
-    prescribed.set_velocities(time, dt, p);
-    for (unsigned int i = 0; i < p.size(); ++i)
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      p.velocity[i] += kick * p.inverse_mass[i] * p.force[i]; // eqs. 8-9
+      p.angular_velocity[i] +=
+        kick * p.inverse_inertia[i] * p.torque[i]; // eqs. 11-12
+    }
+    prescribed.set_velocities (time, dt, p);
+    for (unsigned int i = 0; i < p.size (); ++i)
       p.position[i] += dt * p.velocity[i]; // eq. 10
   }
 
@@ -170,7 +183,9 @@ namespace demfe::dem
   template class PrescribedMotions<2>;
   template class PrescribedMotions<3>;
   template void
-  central_difference_step<2>(Particles<2> &, const PrescribedMotions<2> &, double, double, bool);
+    central_difference_step<2> (
+      Particles<2> &, const PrescribedMotions<2> &, double, double, bool);
   template void
-  central_difference_step<3>(Particles<3> &, const PrescribedMotions<3> &, double, double, bool);
+    central_difference_step<3> (
+      Particles<3> &, const PrescribedMotions<3> &, double, double, bool);
 } // namespace demfe::dem

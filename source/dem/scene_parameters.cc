@@ -26,375 +26,521 @@ namespace demfe::dem
     const std::string dimension_key = "Dimension";
 
     std::string
-    numbered(const std::string &name, const unsigned int i)
+      numbered (const std::string &name, const unsigned int i)
     {
-      return name + " " + std::to_string(i);
+      return name + " " + std::to_string (i);
     }
 
     /// Parse "0, 1, 3" into particle indices below @p n.
     std::vector<unsigned int>
-    parse_indices(const PrmScope &s, const std::string &key, const unsigned int n)
+      parse_indices (const PrmScope    &s,
+                     const std::string &key,
+                     const unsigned int n)
     {
       std::vector<unsigned int> result;
-      for (const std::string &item : dealii::Utilities::split_string_list(s.get(key), ','))
-        {
-          const int i = dealii::Utilities::string_to_int(item);
-          AssertThrow(i >= 0 && static_cast<unsigned int>(i) < n,
-                      dealii::ExcMessage("parameter '" + s.path(key) + "' names particle " +
-                                         item + "; allowed range: [0, " +
-                                         std::to_string(n) + ")"));
-          result.push_back(i);
-        }
+      for (const std::string &item :
+           dealii::Utilities::split_string_list (s.get (key), ','))
+      {
+        const int i = dealii::Utilities::string_to_int (item);
+        AssertThrow (i >= 0 && static_cast<unsigned int> (i) < n,
+                     dealii::ExcMessage ("parameter '" + s.path (key) +
+                                         "' names particle " + item +
+                                         "; allowed range: [0, " +
+                                         std::to_string (n) + ")"));
+        result.push_back (i);
+      }
       return result;
     }
 
     /// Parse "0-1, 2-w0" (particle-particle and particle-wall contacts).
     std::vector<ContactProbeInput>
-    parse_contact_probes(const PrmScope &s, const std::string &key, const SceneCounts &c)
+      parse_contact_probes (const PrmScope    &s,
+                            const std::string &key,
+                            const SceneCounts &c)
     {
       std::vector<ContactProbeInput> result;
-      for (const std::string &item : dealii::Utilities::split_string_list(s.get(key), ','))
+      for (const std::string &item :
+           dealii::Utilities::split_string_list (s.get (key), ','))
+      {
+        const std::vector<std::string> ends =
+          dealii::Utilities::split_string_list (item, '-');
+        const std::string message =
+          "parameter '" + s.path (key) + "' entry '" + item +
+          "' must be 'i-j' (particles i < j) or 'i-wk' "
+          "(particle i, wall k) with i, j below " +
+          std::to_string (c.n_particles) + " and k below " +
+          std::to_string (c.n_walls);
+        AssertThrow (ends.size () == 2 && !ends[0].empty () &&
+                       !ends[1].empty (),
+                     dealii::ExcMessage (message));
+        ContactProbeInput p;
+        p.with_wall = ends[1][0] == 'w';
+        try
         {
-          const std::vector<std::string> ends = dealii::Utilities::split_string_list(item, '-');
-          const std::string message = "parameter '" + s.path(key) + "' entry '" + item +
-                                      "' must be 'i-j' (particles i < j) or 'i-wk' "
-                                      "(particle i, wall k) with i, j below " +
-                                      std::to_string(c.n_particles) + " and k below " +
-                                      std::to_string(c.n_walls);
-          AssertThrow(ends.size() == 2 && !ends[0].empty() && !ends[1].empty(),
-                      dealii::ExcMessage(message));
-          ContactProbeInput p;
-          p.with_wall = ends[1][0] == 'w';
-          try
-            {
-              p.first  = dealii::Utilities::string_to_int(ends[0]);
-              p.second = dealii::Utilities::string_to_int(p.with_wall ? ends[1].substr(1) : ends[1]);
-            }
-          catch (...)
-            {
-              AssertThrow(false, dealii::ExcMessage(message));
-            }
-          AssertThrow(p.first < c.n_particles &&
-                        (p.with_wall ? p.second < c.n_walls :
-                                       (p.second < c.n_particles && p.first < p.second)),
-                      dealii::ExcMessage(message));
-          result.push_back(p);
+          p.first  = dealii::Utilities::string_to_int (ends[0]);
+          p.second = dealii::Utilities::string_to_int (
+            p.with_wall ? ends[1].substr (1) : ends[1]);
         }
+        catch (...)
+        {
+          AssertThrow (false, dealii::ExcMessage (message));
+        }
+        AssertThrow (p.first < c.n_particles &&
+                       (p.with_wall
+                          ? p.second < c.n_walls
+                          : (p.second < c.n_particles && p.first < p.second)),
+                     dealii::ExcMessage (message));
+        result.push_back (p);
+      }
       return result;
     }
 
     void
-    set_override(ParameterHandler &prm, const std::string &path, const std::string &value)
+      set_override (ParameterHandler  &prm,
+                    const std::string &path,
+                    const std::string &value)
     {
-      const std::vector<std::string> parts = dealii::Utilities::split_string_list(path, '/');
-      for (unsigned int i = 0; i + 1 < parts.size(); ++i)
-        prm.enter_subsection(parts[i]);
-      prm.set(parts.back(), value);
-      for (unsigned int i = 0; i + 1 < parts.size(); ++i)
-        prm.leave_subsection();
+      const std::vector<std::string> parts =
+        dealii::Utilities::split_string_list (path, '/');
+      for (unsigned int i = 0; i + 1 < parts.size (); ++i)
+        prm.enter_subsection (parts[i]);
+      prm.set (parts.back (), value);
+      for (unsigned int i = 0; i + 1 < parts.size (); ++i)
+        prm.leave_subsection ();
     }
   } // namespace
 
   std::string
-  ContactProbeInput::label() const
+    ContactProbeInput::label () const
   {
-    return "c" + std::to_string(first) + "_" + (with_wall ? "w" : "") + std::to_string(second);
+    return "c" + std::to_string (first) + "_" + (with_wall ? "w" : "") +
+           std::to_string (second);
   }
 
   SceneCounts
-  SceneCounts::read(const std::string &prm_file)
+    SceneCounts::read (const std::string &prm_file)
   {
     ParameterHandler prm;
-    prm.declare_entry("Application", "dem", Anything());
-    prm.declare_entry(dimension_key, "3", Integer(2, 3));
-    prm.enter_subsection("Materials");
-    prm.declare_entry("Number of materials", "1", Integer(1));
-    prm.leave_subsection();
-    prm.enter_subsection("Particles");
-    prm.declare_entry("Number of particles", "0", Integer(0));
-    prm.leave_subsection();
-    prm.enter_subsection("Walls");
-    prm.declare_entry("Number of walls", "0", Integer(0));
-    prm.leave_subsection();
-    core::read_parameter_file(prm, prm_file, true);
+    prm.declare_entry ("Application", "dem", Anything ());
+    prm.declare_entry (dimension_key, "3", Integer (2, 3));
+    prm.enter_subsection ("Materials");
+    prm.declare_entry ("Number of materials", "1", Integer (1));
+    prm.leave_subsection ();
+    prm.enter_subsection ("Particles");
+    prm.declare_entry ("Number of particles", "0", Integer (0));
+    prm.leave_subsection ();
+    prm.enter_subsection ("Walls");
+    prm.declare_entry ("Number of walls", "0", Integer (0));
+    prm.leave_subsection ();
+    core::read_parameter_file (prm, prm_file, true);
 
     SceneCounts c;
-    c.dimension = prm.get_integer(dimension_key);
-    prm.enter_subsection("Materials");
-    c.n_materials = prm.get_integer("Number of materials");
-    prm.leave_subsection();
-    prm.enter_subsection("Particles");
-    c.n_particles = prm.get_integer("Number of particles");
-    prm.leave_subsection();
-    prm.enter_subsection("Walls");
-    c.n_walls = prm.get_integer("Number of walls");
-    prm.leave_subsection();
+    c.dimension = prm.get_integer (dimension_key);
+    prm.enter_subsection ("Materials");
+    c.n_materials = prm.get_integer ("Number of materials");
+    prm.leave_subsection ();
+    prm.enter_subsection ("Particles");
+    c.n_particles = prm.get_integer ("Number of particles");
+    prm.leave_subsection ();
+    prm.enter_subsection ("Walls");
+    c.n_walls = prm.get_integer ("Number of walls");
+    prm.leave_subsection ();
     return c;
   }
 
   void
-  declare_scene_parameters(ParameterHandler &prm, const SceneCounts &counts)
+    declare_scene_parameters (ParameterHandler &prm, const SceneCounts &counts)
   {
-    prm.declare_entry("Application", "dem", Selection("dem"),
-                      "The application that runs this file (./demfe run reads it).");
-    prm.declare_entry(dimension_key, "3", Integer(2, 3),
-                      "2: cylinders (discs) in the plane, 3: spheres.");
+    prm.declare_entry (
+      "Application",
+      "dem",
+      Selection ("dem"),
+      "The application that runs this file (./demfe run reads it).");
+    prm.declare_entry (dimension_key,
+                       "3",
+                       Integer (2, 3),
+                       "2: cylinders (discs) in the plane, 3: spheres.");
 
-    prm.enter_subsection("Time");
-    prm.declare_entry("End time", "1e-4", Double(), "Simulated time [s], > 0.");
-    prm.declare_entry("Time step", "0", Double(),
-                      "Time step [s]; 0 chooses Safety factor times the critical "
-                      "time step of eqs. 14-16.");
-    prm.declare_entry("Safety factor", "0.1", Double(),
-                      "Fraction of the critical time step used when Time step = 0, in (0, 1].");
-    prm.declare_entry("Allow time step above critical", "false", Bool(),
-                      "Run even when Time step exceeds the critical estimate.");
-    prm.leave_subsection();
+    prm.enter_subsection ("Time");
+    prm.declare_entry (
+      "End time", "1e-4", Double (), "Simulated time [s], > 0.");
+    prm.declare_entry (
+      "Time step",
+      "0",
+      Double (),
+      "Time step [s]; 0 chooses Safety factor times the critical "
+      "time step of eqs. 14-16.");
+    prm.declare_entry (
+      "Safety factor",
+      "0.1",
+      Double (),
+      "Fraction of the critical time step used when Time step = 0, in (0, 1].");
+    prm.declare_entry (
+      "Allow time step above critical",
+      "false",
+      Bool (),
+      "Run even when Time step exceeds the critical estimate.");
+    prm.leave_subsection ();
 
-    prm.enter_subsection("Output");
-    prm.declare_entry("Directory", "", Anything(),
-                      "Output directory; empty: output/<name of the prm file>.");
-    prm.declare_entry("History interval", "1", Integer(1),
-                      "Write a row of history.csv every this many steps.");
-    prm.declare_entry("Snapshot interval", "0", Integer(0),
-                      "Write a VTU particle snapshot every this many steps; 0: none.");
-    prm.declare_entry("Progress interval", "5", Double(0),
-                      "Print a progress line every this many seconds of wall time; 0: never.");
-    prm.declare_entry("Probe particles", "", Anything(),
-                      "Particles whose position, velocity, angular velocity, force and "
-                      "external force go to history.csv, e.g. '0, 1'.");
-    prm.declare_entry("Probe contacts", "", Anything(),
-                      "Contacts whose gap, normal velocity, normal forces (elastic, damping, "
-                      "total) and tangential force go to history.csv and whose collision "
-                      "results go to summary.json: 'i-j' for particles i < j, 'i-wk' for "
-                      "particle i and wall k, comma separated.");
-    prm.leave_subsection();
+    prm.enter_subsection ("Output");
+    prm.declare_entry (
+      "Directory",
+      "",
+      Anything (),
+      "Output directory; empty: output/<name of the prm file>.");
+    prm.declare_entry ("History interval",
+                       "1",
+                       Integer (1),
+                       "Write a row of history.csv every this many steps.");
+    prm.declare_entry (
+      "Snapshot interval",
+      "0",
+      Integer (0),
+      "Write a VTU particle snapshot every this many steps; 0: none.");
+    prm.declare_entry (
+      "Progress interval",
+      "5",
+      Double (0),
+      "Print a progress line every this many seconds of wall time; 0: never.");
+    prm.declare_entry (
+      "Probe particles",
+      "",
+      Anything (),
+      "Particles whose position, velocity, angular velocity, force and "
+      "external force go to history.csv, e.g. '0, 1'.");
+    prm.declare_entry (
+      "Probe contacts",
+      "",
+      Anything (),
+      "Contacts whose gap, normal velocity, normal forces (elastic, damping, "
+      "total) and tangential force go to history.csv and whose collision "
+      "results go to summary.json: 'i-j' for particles i < j, 'i-wk' for "
+      "particle i and wall k, comma separated.");
+    prm.leave_subsection ();
 
-    prm.enter_subsection("Physics");
-    prm.declare_entry("Gravity", counts.dimension == 2 ? "0, 0" : "0, 0, 0", Anything(),
-                      "Gravitational acceleration [m/s^2], one component per dimension.");
-    prm.declare_entry("Background damping", "none", Selection("none|viscous|local"),
-                      "Damping of eq. 6: viscous F = -c m v, T = -c J omega (c in 1/s); local "
-                      "(non-viscous) F_k = -c |F_k| sign(v_k), c in [0, 1).");
-    prm.declare_entry("Background damping coefficient", "0", Double(), "c of the background damping.");
-    prm.declare_entry("Cylinder length", "1", Double(),
-                      "2D only: length of the cylinders [m], mass = rho pi R^2 L.");
-    prm.leave_subsection();
+    prm.enter_subsection ("Physics");
+    prm.declare_entry (
+      "Gravity",
+      counts.dimension == 2 ? "0, 0" : "0, 0, 0",
+      Anything (),
+      "Gravitational acceleration [m/s^2], one component per dimension.");
+    prm.declare_entry (
+      "Background damping",
+      "none",
+      Selection ("none|viscous|local"),
+      "Damping of eq. 6: viscous F = -c m v, T = -c J omega (c in 1/s); local "
+      "(non-viscous) F_k = -c |F_k| sign(v_k), c in [0, 1).");
+    prm.declare_entry ("Background damping coefficient",
+                       "0",
+                       Double (),
+                       "c of the background damping.");
+    prm.declare_entry (
+      "Cylinder length",
+      "1",
+      Double (),
+      "2D only: length of the cylinders [m], mass = rho pi R^2 L.");
+    prm.leave_subsection ();
 
-    prm.enter_subsection("Contact law");
-    prm.declare_entry("Normal force", "linear", Selection(selection_pattern<NormalForceModel>()),
-                      "Normal elastic slot: linear spring, eq. 38.");
-    prm.declare_entry("Normal damping", "linear", Selection(selection_pattern<NormalDampingModel>()),
-                      "Normal damping slot: linear dashpot, eq. 39.");
-    prm.declare_entry("Tangential force", "coulomb", Selection(selection_pattern<TangentialForceModel>()),
-                      "Tangential slot: regularized Coulomb friction, eqs. 40-43.");
-    prm.declare_entry("Normal stiffness", "0", Double(),
-                      "k_n [N/m]; 0 computes it from E and alpha of the materials (eqs. 52-54).");
-    prm.declare_entry("Damping input", "restitution", Selection(selection_pattern<DampingInput>()),
-                      "Give the dashpot by its coefficient of restitution (eq. 62) or its damping ratio.");
-    prm.declare_entry("Coefficient of restitution", "1", Double(),
-                      "e of eq. 63, in (0, 1].");
-    prm.declare_entry("Damping ratio", "0", Double(), "zeta of eq. 59, >= 0.");
-    prm.declare_entry("Tangential stiffness ratio", "1", Double(), "beta = k_t / k_n (eq. 58), >= 0.");
-    prm.declare_entry("Friction coefficient", "0.5", Double(), "mu of eq. 27, >= 0.");
-    prm.leave_subsection();
+    prm.enter_subsection ("Contact law");
+    prm.declare_entry ("Normal force",
+                       "linear",
+                       Selection (selection_pattern<NormalForceModel> ()),
+                       "Normal elastic slot: linear spring, eq. 38.");
+    prm.declare_entry ("Normal damping",
+                       "linear",
+                       Selection (selection_pattern<NormalDampingModel> ()),
+                       "Normal damping slot: linear dashpot, eq. 39.");
+    prm.declare_entry (
+      "Tangential force",
+      "coulomb",
+      Selection (selection_pattern<TangentialForceModel> ()),
+      "Tangential slot: regularized Coulomb friction, eqs. 40-43.");
+    prm.declare_entry ("Normal stiffness",
+                       "0",
+                       Double (),
+                       "k_n [N/m]; 0 computes it from E and alpha of the "
+                       "materials (eqs. 52-54).");
+    prm.declare_entry ("Damping input",
+                       "restitution",
+                       Selection (selection_pattern<DampingInput> ()),
+                       "Give the dashpot by its coefficient of restitution "
+                       "(eq. 62) or its damping ratio.");
+    prm.declare_entry (
+      "Coefficient of restitution", "1", Double (), "e of eq. 63, in (0, 1].");
+    prm.declare_entry (
+      "Damping ratio", "0", Double (), "zeta of eq. 59, >= 0.");
+    prm.declare_entry ("Tangential stiffness ratio",
+                       "1",
+                       Double (),
+                       "beta = k_t / k_n (eq. 58), >= 0.");
+    prm.declare_entry (
+      "Friction coefficient", "0.5", Double (), "mu of eq. 27, >= 0.");
+    prm.leave_subsection ();
 
-    prm.enter_subsection("Materials");
-    prm.declare_entry("Number of materials", "1", Integer(1), "Number of subsections 'Material k'.");
+    prm.enter_subsection ("Materials");
+    prm.declare_entry ("Number of materials",
+                       "1",
+                       Integer (1),
+                       "Number of subsections 'Material k'.");
     for (unsigned int m = 0; m < counts.n_materials; ++m)
-      {
-        prm.enter_subsection(numbered("Material", m));
-        prm.declare_entry("Density", "8000", Double(), "rho [kg/m^3], > 0.");
-        prm.declare_entry("Young modulus", "200e9", Double(), "E [Pa], > 0.");
-        prm.declare_entry("Poisson ratio", "0.3", Double(), "nu, in (-1, 0.5).");
-        prm.declare_entry("Stiffness area fraction", "0.04", Double(),
-                          "alpha of eq. 46, in (0, 1].");
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
+    {
+      prm.enter_subsection (numbered ("Material", m));
+      prm.declare_entry ("Density", "8000", Double (), "rho [kg/m^3], > 0.");
+      prm.declare_entry ("Young modulus", "200e9", Double (), "E [Pa], > 0.");
+      prm.declare_entry (
+        "Poisson ratio", "0.3", Double (), "nu, in (-1, 0.5).");
+      prm.declare_entry ("Stiffness area fraction",
+                         "0.04",
+                         Double (),
+                         "alpha of eq. 46, in (0, 1].");
+      prm.leave_subsection ();
+    }
+    prm.leave_subsection ();
 
-    const std::string zero_vector      = counts.dimension == 2 ? "0, 0" : "0, 0, 0";
-    const std::string zero_function    = counts.dimension == 2 ? "0; 0" : "0; 0; 0";
-    const std::string zero_rotation    = counts.dimension == 2 ? "0" : "0, 0, 0";
-    const std::string zero_moment_func = counts.dimension == 2 ? "0" : "0; 0; 0";
-    prm.enter_subsection("Particles");
-    prm.declare_entry("Number of particles", "0", Integer(0), "Number of subsections 'Particle k'.");
+    const std::string zero_vector = counts.dimension == 2 ? "0, 0" : "0, 0, 0";
+    const std::string zero_function =
+      counts.dimension == 2 ? "0; 0" : "0; 0; 0";
+    const std::string zero_rotation = counts.dimension == 2 ? "0" : "0, 0, 0";
+    const std::string zero_moment_func =
+      counts.dimension == 2 ? "0" : "0; 0; 0";
+    prm.enter_subsection ("Particles");
+    prm.declare_entry ("Number of particles",
+                       "0",
+                       Integer (0),
+                       "Number of subsections 'Particle k'.");
     for (unsigned int p = 0; p < counts.n_particles; ++p)
-      {
-        prm.enter_subsection(numbered("Particle", p));
-        prm.declare_entry("Position", zero_vector, Anything(), "Centre at t = 0 [m].");
-        prm.declare_entry("Radius", "0.01", Double(), "R [m], > 0.");
-        prm.declare_entry("Velocity", zero_vector, Anything(), "Velocity at t = 0 [m/s].");
-        prm.declare_entry("Angular velocity", zero_rotation, Anything(),
-                          "Angular velocity at t = 0 [rad/s]: 1 component (about z) in 2D, 3 in 3D.");
-        prm.declare_entry("Material", "0", Integer(0), "Index of its material.");
-        prm.declare_entry("Force", zero_function, Anything(),
-                          "External point force [N] as functions of t, components separated by ';'.");
-        prm.declare_entry("Moment", zero_moment_func, Anything(),
-                          "External moment [N m] as functions of t (1 component in 2D).");
-        prm.declare_entry("Motion", "free", Selection("free|velocity|displacement"),
-                          "free, or the centre follows a prescribed velocity or displacement.");
-        prm.declare_entry("Prescribed motion", zero_function, Anything(),
-                          "Velocity [m/s] or displacement from Position [m] as functions of t.");
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
+    {
+      prm.enter_subsection (numbered ("Particle", p));
+      prm.declare_entry (
+        "Position", zero_vector, Anything (), "Centre at t = 0 [m].");
+      prm.declare_entry ("Radius", "0.01", Double (), "R [m], > 0.");
+      prm.declare_entry (
+        "Velocity", zero_vector, Anything (), "Velocity at t = 0 [m/s].");
+      prm.declare_entry ("Angular velocity",
+                         zero_rotation,
+                         Anything (),
+                         "Angular velocity at t = 0 [rad/s]: 1 component "
+                         "(about z) in 2D, 3 in 3D.");
+      prm.declare_entry (
+        "Material", "0", Integer (0), "Index of its material.");
+      prm.declare_entry ("Force",
+                         zero_function,
+                         Anything (),
+                         "External point force [N] as functions of t, "
+                         "components separated by ';'.");
+      prm.declare_entry (
+        "Moment",
+        zero_moment_func,
+        Anything (),
+        "External moment [N m] as functions of t (1 component in 2D).");
+      prm.declare_entry (
+        "Motion",
+        "free",
+        Selection ("free|velocity|displacement"),
+        "free, or the centre follows a prescribed velocity or displacement.");
+      prm.declare_entry (
+        "Prescribed motion",
+        zero_function,
+        Anything (),
+        "Velocity [m/s] or displacement from Position [m] as functions of t.");
+      prm.leave_subsection ();
+    }
+    prm.leave_subsection ();
 
-    prm.enter_subsection("Walls");
-    prm.declare_entry("Number of walls", "0", Integer(0), "Number of subsections 'Wall k'.");
+    prm.enter_subsection ("Walls");
+    prm.declare_entry (
+      "Number of walls", "0", Integer (0), "Number of subsections 'Wall k'.");
     for (unsigned int w = 0; w < counts.n_walls; ++w)
-      {
-        prm.enter_subsection(numbered("Wall", w));
-        prm.declare_entry("Point", zero_vector, Anything(), "A point of the plane [m].");
-        prm.declare_entry("Normal", counts.dimension == 2 ? "0, 1" : "0, 0, 1", Anything(),
-                          "Normal pointing to the particles' side (normalized on input).");
-        prm.declare_entry("Material", "0", Integer(0), "Index of its material.");
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
+    {
+      prm.enter_subsection (numbered ("Wall", w));
+      prm.declare_entry (
+        "Point", zero_vector, Anything (), "A point of the plane [m].");
+      prm.declare_entry (
+        "Normal",
+        counts.dimension == 2 ? "0, 1" : "0, 0, 1",
+        Anything (),
+        "Normal pointing to the particles' side (normalized on input).");
+      prm.declare_entry (
+        "Material", "0", Integer (0), "Index of its material.");
+      prm.leave_subsection ();
+    }
+    prm.leave_subsection ();
   }
 
   template <int dim>
   SceneParameters<dim>
-  parse_scene_parameters(ParameterHandler &prm, const SceneCounts &counts, const std::string &prm_file)
+    parse_scene_parameters (ParameterHandler  &prm,
+                            const SceneCounts &counts,
+                            const std::string &prm_file)
   {
-    AssertThrow(prm.get_integer(dimension_key) == dim,
-                dealii::ExcMessage("internal: dimension mismatch"));
+    AssertThrow (prm.get_integer (dimension_key) == dim,
+                 dealii::ExcMessage ("internal: dimension mismatch"));
     SceneParameters<dim> s;
     s.prm_file = prm_file;
     {
-      PrmScope t(prm, "Time");
-      s.end_time                  = t.get_double("End time", Range::positive());
-      s.time_step                 = t.get_double("Time step", Range::non_negative());
-      s.safety_factor             = t.get_double("Safety factor", Range::left_open(0., 1.));
-      s.allow_step_above_critical = t.get_bool("Allow time step above critical");
+      PrmScope t (prm, "Time");
+      s.end_time  = t.get_double ("End time", Range::positive ());
+      s.time_step = t.get_double ("Time step", Range::non_negative ());
+      s.safety_factor =
+        t.get_double ("Safety factor", Range::left_open (0., 1.));
+      s.allow_step_above_critical =
+        t.get_bool ("Allow time step above critical");
     }
     {
-      PrmScope o(prm, "Output");
-      s.output_directory = o.get("Directory");
-      if (s.output_directory.empty())
-        s.output_directory = core::default_output_directory(prm_file);
-      s.history_interval  = o.get_integer("History interval");
-      s.snapshot_interval = o.get_integer("Snapshot interval");
-      s.progress_interval = o.get_double("Progress interval");
-      s.probe_particles   = parse_indices(o, "Probe particles", counts.n_particles);
-      s.probe_contacts    = parse_contact_probes(o, "Probe contacts", counts);
+      PrmScope o (prm, "Output");
+      s.output_directory = o.get ("Directory");
+      if (s.output_directory.empty ())
+        s.output_directory = core::default_output_directory (prm_file);
+      s.history_interval  = o.get_integer ("History interval");
+      s.snapshot_interval = o.get_integer ("Snapshot interval");
+      s.progress_interval = o.get_double ("Progress interval");
+      s.probe_particles =
+        parse_indices (o, "Probe particles", counts.n_particles);
+      s.probe_contacts = parse_contact_probes (o, "Probe contacts", counts);
     }
     {
-      PrmScope p(prm, "Physics");
-      s.gravity = p.get_tensor<dim>("Gravity");
-      const std::string damping = p.get("Background damping");
-      s.background_damping      = damping == "none"    ? BackgroundDamping::none :
-                                  damping == "viscous" ? BackgroundDamping::viscous :
-                                                         BackgroundDamping::local;
+      PrmScope p (prm, "Physics");
+      s.gravity                 = p.get_tensor<dim> ("Gravity");
+      const std::string damping = p.get ("Background damping");
+      s.background_damping      = damping == "none" ? BackgroundDamping::none
+                                  : damping == "viscous" ? BackgroundDamping::viscous
+                                                         : BackgroundDamping::local;
       s.background_damping_coefficient =
-        p.get_double("Background damping coefficient",
-                     s.background_damping == BackgroundDamping::local ? Range{0., 1., true, false} :
-                                                                        Range::non_negative());
-      s.cylinder_length = p.get_double("Cylinder length", Range::positive());
+        p.get_double ("Background damping coefficient",
+                      s.background_damping == BackgroundDamping::local
+                        ? Range{0., 1., true, false}
+                        : Range::non_negative ());
+      s.cylinder_length = p.get_double ("Cylinder length", Range::positive ());
     }
     {
-      PrmScope      c(prm, "Contact law");
+      PrmScope         c (prm, "Contact law");
       ContactLawInput &law = s.contact_law;
-      law.choice.normal     = parse_choice<NormalForceModel>(c.path("Normal force"), c.get("Normal force"));
-      law.choice.damping    = parse_choice<NormalDampingModel>(c.path("Normal damping"), c.get("Normal damping"));
-      law.choice.tangential = parse_choice<TangentialForceModel>(c.path("Tangential force"),
-                                                                 c.get("Tangential force"));
-      law.normal_stiffness  = c.get_double("Normal stiffness", Range::non_negative());
-      law.damping_input     = parse_choice<DampingInput>(c.path("Damping input"), c.get("Damping input"));
-      law.restitution       = c.get_double("Coefficient of restitution", Range::left_open(0., 1.));
-      law.damping_ratio     = c.get_double("Damping ratio", Range::non_negative());
-      law.tangential_stiffness_ratio = c.get_double("Tangential stiffness ratio", Range::non_negative());
-      law.friction                   = c.get_double("Friction coefficient", Range::non_negative());
+      law.choice.normal    = parse_choice<NormalForceModel> (
+        c.path ("Normal force"), c.get ("Normal force"));
+      law.choice.damping = parse_choice<NormalDampingModel> (
+        c.path ("Normal damping"), c.get ("Normal damping"));
+      law.choice.tangential = parse_choice<TangentialForceModel> (
+        c.path ("Tangential force"), c.get ("Tangential force"));
+      law.normal_stiffness =
+        c.get_double ("Normal stiffness", Range::non_negative ());
+      law.damping_input = parse_choice<DampingInput> (c.path ("Damping input"),
+                                                      c.get ("Damping input"));
+      law.restitution =
+        c.get_double ("Coefficient of restitution", Range::left_open (0., 1.));
+      law.damping_ratio =
+        c.get_double ("Damping ratio", Range::non_negative ());
+      law.tangential_stiffness_ratio =
+        c.get_double ("Tangential stiffness ratio", Range::non_negative ());
+      law.friction =
+        c.get_double ("Friction coefficient", Range::non_negative ());
     }
     {
-      PrmScope ms(prm, "Materials");
+      PrmScope ms (prm, "Materials");
       for (unsigned int m = 0; m < counts.n_materials; ++m)
-        {
-          PrmScope ps(ms, numbered("Material", m));
-          Material mat;
-          mat.density                 = ps.get_double("Density", Range::positive());
-          mat.youngs_modulus          = ps.get_double("Young modulus", Range::positive());
-          mat.poisson_ratio           = ps.get_double("Poisson ratio", Range::open(-1., 0.5));
-          mat.stiffness_area_fraction = ps.get_double("Stiffness area fraction", Range::left_open(0., 1.));
-          s.materials.push_back(mat);
-        }
+      {
+        PrmScope ps (ms, numbered ("Material", m));
+        Material mat;
+        mat.density = ps.get_double ("Density", Range::positive ());
+        mat.youngs_modulus =
+          ps.get_double ("Young modulus", Range::positive ());
+        mat.poisson_ratio =
+          ps.get_double ("Poisson ratio", Range::open (-1., 0.5));
+        mat.stiffness_area_fraction =
+          ps.get_double ("Stiffness area fraction", Range::left_open (0., 1.));
+        s.materials.push_back (mat);
+      }
     }
-    const auto check_material = [&](const PrmScope &scope) {
-      const long int m = scope.get_integer("Material");
-      AssertThrow(m < static_cast<long int>(counts.n_materials),
-                  dealii::ExcMessage("parameter '" + scope.path("Material") + "' = " +
-                                     std::to_string(m) + " is out of range; allowed range: [0, " +
-                                     std::to_string(counts.n_materials - 1) + "]"));
-      return static_cast<unsigned int>(m);
+    const auto check_material = [&] (const PrmScope &scope)
+    {
+      const long int m = scope.get_integer ("Material");
+      AssertThrow (m < static_cast<long int> (counts.n_materials),
+                   dealii::ExcMessage ("parameter '" + scope.path ("Material") +
+                                       "' = " + std::to_string (m) +
+                                       " is out of range; allowed range: [0, " +
+                                       std::to_string (counts.n_materials - 1) +
+                                       "]"));
+      return static_cast<unsigned int> (m);
     };
     {
-      PrmScope ps(prm, "Particles");
+      PrmScope ps (prm, "Particles");
       for (unsigned int i = 0; i < counts.n_particles; ++i)
-        {
-          PrmScope          p(ps, numbered("Particle", i));
-          ParticleInput<dim> in;
-          in.position         = dealii::Point<dim>(p.get_tensor<dim>("Position"));
-          in.radius           = p.get_double("Radius", Range::positive());
-          in.velocity         = p.get_tensor<dim>("Velocity");
-          in.angular_velocity = p.get_tensor<rotation_dim<dim>>("Angular velocity");
-          in.material         = check_material(p);
-          in.force            = p.get("Force");
-          in.moment           = p.get("Moment");
-          const std::string motion = p.get("Motion");
-          in.motion     = motion == "free"     ? PrescribedMotion::free :
-                          motion == "velocity" ? PrescribedMotion::velocity :
-                                                 PrescribedMotion::displacement;
-          in.prescribed = p.get("Prescribed motion");
-          // Parse the expressions now so that errors stop the run before it starts.
-          core::TimeFunction(p.path("Force"), in.force, dim);
-          core::TimeFunction(p.path("Moment"), in.moment, rotation_dim<dim>);
-          core::TimeFunction(p.path("Prescribed motion"), in.prescribed, dim);
-          s.particles.push_back(in);
-        }
+      {
+        PrmScope           p (ps, numbered ("Particle", i));
+        ParticleInput<dim> in;
+        in.position = dealii::Point<dim> (p.get_tensor<dim> ("Position"));
+        in.radius   = p.get_double ("Radius", Range::positive ());
+        in.velocity = p.get_tensor<dim> ("Velocity");
+        in.angular_velocity =
+          p.get_tensor<rotation_dim<dim>> ("Angular velocity");
+        in.material              = check_material (p);
+        in.force                 = p.get ("Force");
+        in.moment                = p.get ("Moment");
+        const std::string motion = p.get ("Motion");
+        in.motion                = motion == "free" ? PrescribedMotion::free
+                                   : motion == "velocity" ? PrescribedMotion::velocity
+                                                          : PrescribedMotion::displacement;
+        in.prescribed            = p.get ("Prescribed motion");
+        // Parse the expressions now so that errors stop the run before it
+        // starts.
+        core::TimeFunction (p.path ("Force"), in.force, dim);
+        core::TimeFunction (p.path ("Moment"), in.moment, rotation_dim<dim>);
+        core::TimeFunction (p.path ("Prescribed motion"), in.prescribed, dim);
+        s.particles.push_back (in);
+      }
     }
     {
-      PrmScope ws(prm, "Walls");
+      PrmScope ws (prm, "Walls");
       for (unsigned int w = 0; w < counts.n_walls; ++w)
-        {
-          PrmScope      p(ws, numbered("Wall", w));
-          PlaneWall<dim> wall;
-          wall.point                        = dealii::Point<dim>(p.get_tensor<dim>("Point"));
-          const dealii::Tensor<1, dim> n    = p.get_tensor<dim>("Normal");
-          AssertThrow(n.norm() > 0.,
-                      dealii::ExcMessage("parameter '" + p.path("Normal") +
+      {
+        PrmScope       p (ws, numbered ("Wall", w));
+        PlaneWall<dim> wall;
+        wall.point = dealii::Point<dim> (p.get_tensor<dim> ("Point"));
+        const dealii::Tensor<1, dim> n = p.get_tensor<dim> ("Normal");
+        AssertThrow (n.norm () > 0.,
+                     dealii::ExcMessage ("parameter '" + p.path ("Normal") +
                                          "' must not be the zero vector"));
-          wall.normal   = n / n.norm();
-          wall.material = check_material(p);
-          s.walls.push_back(wall);
-        }
+        wall.normal   = n / n.norm ();
+        wall.material = check_material (p);
+        s.walls.push_back (wall);
+      }
     }
     return s;
   }
 
   template <int dim>
   SceneParameters<dim>
-  read_scene_parameters(const std::string                                        &prm_file,
-                        const std::vector<std::pair<std::string, std::string>> &overrides)
+    read_scene_parameters (
+      const std::string                                      &prm_file,
+      const std::vector<std::pair<std::string, std::string>> &overrides)
   {
-    const SceneCounts counts = SceneCounts::read(prm_file);
-    AssertThrow(counts.dimension == dim,
-                dealii::ExcMessage("parameter 'Dimension' = " + std::to_string(counts.dimension) +
-                                   " but a " + std::to_string(dim) + "D scene was requested"));
+    const SceneCounts counts = SceneCounts::read (prm_file);
+    AssertThrow (
+      counts.dimension == dim,
+      dealii::ExcMessage (
+        "parameter 'Dimension' = " + std::to_string (counts.dimension) +
+        " but a " + std::to_string (dim) + "D scene was requested"));
     ParameterHandler prm;
-    declare_scene_parameters(prm, counts);
-    core::read_parameter_file(prm, prm_file);
+    declare_scene_parameters (prm, counts);
+    core::read_parameter_file (prm, prm_file);
     for (const auto &[path, value] : overrides)
-      set_override(prm, path, value);
-    return parse_scene_parameters<dim>(prm, counts, prm_file);
+      set_override (prm, path, value);
+    return parse_scene_parameters<dim> (prm, counts, prm_file);
   }
 
   template SceneParameters<2>
-  parse_scene_parameters<2>(ParameterHandler &, const SceneCounts &, const std::string &);
+    parse_scene_parameters<2> (ParameterHandler &,
+                               const SceneCounts &,
+                               const std::string &);
   template SceneParameters<3>
-  parse_scene_parameters<3>(ParameterHandler &, const SceneCounts &, const std::string &);
+    parse_scene_parameters<3> (ParameterHandler &,
+                               const SceneCounts &,
+                               const std::string &);
   template SceneParameters<2>
-  read_scene_parameters<2>(const std::string &, const std::vector<std::pair<std::string, std::string>> &);
+    read_scene_parameters<2> (
+      const std::string &,
+      const std::vector<std::pair<std::string, std::string>> &);
   template SceneParameters<3>
-  read_scene_parameters<3>(const std::string &, const std::vector<std::pair<std::string, std::string>> &);
+    read_scene_parameters<3> (
+      const std::string &,
+      const std::vector<std::pair<std::string, std::string>> &);
 } // namespace demfe::dem

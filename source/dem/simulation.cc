@@ -32,378 +32,434 @@ namespace demfe::dem
 
     template <int n>
     nlohmann::json
-    to_json(const dealii::Tensor<1, n> &t)
+      to_json (const dealii::Tensor<1, n> &t)
     {
-      nlohmann::json j = nlohmann::json::array();
+      nlohmann::json j = nlohmann::json::array ();
       for (unsigned int d = 0; d < n; ++d)
-        j.push_back(t[d]);
+        j.push_back (t[d]);
       return j;
     }
 
     template <int dim>
     std::vector<std::string>
-    history_columns(const SceneParameters<dim> &s)
+      history_columns (const SceneParameters<dim> &s)
     {
       std::vector<std::string> c = {"time"};
       for (const unsigned int i : s.probe_particles)
-        {
-          const std::string p = "p" + std::to_string(i) + "_";
-          for (const std::string q : {"", "v", "f", "fext_"})
-            for (unsigned int d = 0; d < dim; ++d)
-              c.push_back(p + q + axis[d]);
-          for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
-            c.push_back(p + "w" + (dim == 2 ? "z" : axis[d]));
-        }
-      for (const ContactProbeInput &probe : s.probe_contacts)
-        {
-          const std::string p = probe.label() + "_";
-          for (const std::string q : {"gap", "vrn", "fn_elastic", "fn_damping", "fn"})
-            c.push_back(p + q);
+      {
+        const std::string p = "p" + std::to_string (i) + "_";
+        for (const std::string q : {"", "v", "f", "fext_"})
           for (unsigned int d = 0; d < dim; ++d)
-            c.push_back(p + "ft_" + axis[d]);
-          c.push_back(p + "ft");
-          c.push_back(p + "slip");
-        }
+            c.push_back (p + q + axis[d]);
+        for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+          c.push_back (p + "w" + (dim == 2 ? "z" : axis[d]));
+      }
+      for (const ContactProbeInput &probe : s.probe_contacts)
+      {
+        const std::string p = probe.label () + "_";
+        for (const std::string q :
+             {"gap", "vrn", "fn_elastic", "fn_damping", "fn"})
+          c.push_back (p + q);
+        for (unsigned int d = 0; d < dim; ++d)
+          c.push_back (p + "ft_" + axis[d]);
+        c.push_back (p + "ft");
+        c.push_back (p + "slip");
+      }
       return c;
     }
   } // namespace
 
   template <int dim>
-  Simulation<dim>::Simulation(const SceneParameters<dim> &p)
-    : parameters(p)
-    , loads(p)
-    , prescribed(p)
+  Simulation<dim>::Simulation (const SceneParameters<dim> &p)
+      : parameters (p)
+      , loads (p)
+      , prescribed (p)
   {
     for (const ParticleInput<dim> &in : p.particles)
-      particles.add(in.position, in.radius, p.materials[in.material].density, p.cylinder_length,
-                    in.material, in.velocity, in.angular_velocity);
-    prescribed.initialize(particles);
+      particles.add (in.position,
+                     in.radius,
+                     p.materials[in.material].density,
+                     p.cylinder_length,
+                     in.material,
+                     in.velocity,
+                     in.angular_velocity);
+    prescribed.initialize (particles);
 
-    dt_critical = visit_contact_law<dim>(p.contact_law.choice, [&](auto law) {
-      using Law = decltype(law);
-      const ContactLoop<dim, Law> contacts(p.materials, p.contact_law);
-      return estimate_critical_time_step<dim, Law>(particles, p.walls,
-                                                   [&](const unsigned int a, const unsigned int b) {
-                                                     return contacts.parameters(a, b);
-                                                   });
-    });
+    dt_critical = visit_contact_law<dim> (
+      p.contact_law.choice,
+      [&] (auto law)
+      {
+        using Law = decltype (law);
+        const ContactLoop<dim, Law> contacts (p.materials, p.contact_law);
+        return estimate_critical_time_step<dim, Law> (
+          particles,
+          p.walls,
+          [&] (const unsigned int a, const unsigned int b)
+          { return contacts.parameters (a, b); });
+      });
 
     if (p.time_step == 0.)
-      {
-        AssertThrow(std::isfinite(dt_critical),
-                    dealii::ExcMessage("parameter 'Time/Time step' = 0 (automatic) needs a "
-                                       "possible contact to estimate the critical time step; this "
-                                       "scene has none, so give the time step explicitly"));
-        dt = p.safety_factor * dt_critical;
-      }
+    {
+      AssertThrow (
+        std::isfinite (dt_critical),
+        dealii::ExcMessage (
+          "parameter 'Time/Time step' = 0 (automatic) needs a "
+          "possible contact to estimate the critical time step; this "
+          "scene has none, so give the time step explicitly"));
+      dt = p.safety_factor * dt_critical;
+    }
     else
-      {
-        dt = p.time_step;
-        AssertThrow(dt <= dt_critical || p.allow_step_above_critical,
-                    dealii::ExcMessage("parameter 'Time/Time step' = " + core::format_number(dt) +
-                                       " s exceeds the critical time step of eqs. 14-16; allowed "
-                                       "range: (0, " + core::format_number(dt_critical) +
-                                       "]; set 'Time/Allow time step above critical = true' to "
-                                       "run anyway"));
-      }
-    steps = static_cast<unsigned long>(std::ceil(p.end_time / dt - 1e-9));
+    {
+      dt = p.time_step;
+      AssertThrow (
+        dt <= dt_critical || p.allow_step_above_critical,
+        dealii::ExcMessage (
+          "parameter 'Time/Time step' = " + core::format_number (dt) +
+          " s exceeds the critical time step of eqs. 14-16; allowed "
+          "range: (0, " +
+          core::format_number (dt_critical) +
+          "]; set 'Time/Allow time step above critical = true' to "
+          "run anyway"));
+    }
+    steps = static_cast<unsigned long> (std::ceil (p.end_time / dt - 1e-9));
   }
 
   template <int dim>
   double
-  Simulation<dim>::critical_time_step() const
+    Simulation<dim>::critical_time_step () const
   {
     return dt_critical;
   }
 
   template <int dim>
   double
-  Simulation<dim>::time_step() const
+    Simulation<dim>::time_step () const
   {
     return dt;
   }
 
   template <int dim>
   unsigned long
-  Simulation<dim>::n_steps() const
+    Simulation<dim>::n_steps () const
   {
     return steps;
   }
 
   template <int dim>
   std::string
-  Simulation<dim>::description() const
+    Simulation<dim>::description () const
   {
     std::ostringstream s;
-    s << dim << "D, " << particles.size() << " particles, " << parameters.walls.size()
-      << " walls, contact law " << name_of(parameters.contact_law.choice.normal) << " / "
-      << name_of(parameters.contact_law.choice.damping) << " / "
-      << name_of(parameters.contact_law.choice.tangential) << "\n  critical time step "
-      << dt_critical << " s (eqs. 14-16), time step " << dt << " s = " << dt / dt_critical
+    s << dim << "D, " << particles.size () << " particles, "
+      << parameters.walls.size () << " walls, contact law "
+      << name_of (parameters.contact_law.choice.normal) << " / "
+      << name_of (parameters.contact_law.choice.damping) << " / "
+      << name_of (parameters.contact_law.choice.tangential)
+      << "\n  critical time step " << dt_critical
+      << " s (eqs. 14-16), time step " << dt << " s = " << dt / dt_critical
       << " x critical, " << steps << " steps to t = " << steps * dt << " s";
-    return s.str();
+    return s.str ();
   }
 
   template <int dim>
   nlohmann::json
-  Simulation<dim>::run()
+    Simulation<dim>::run ()
   {
-    core::create_output_directory(parameters.output_directory);
-    return visit_contact_law<dim>(parameters.contact_law.choice,
-                                  [&](auto law) { return run_with<decltype(law)>(); });
+    core::create_output_directory (parameters.output_directory);
+    return visit_contact_law<dim> (parameters.contact_law.choice,
+                                   [&] (auto law)
+                                   { return run_with<decltype (law)> (); });
   }
 
   template <int dim>
   template <typename Law>
   nlohmann::json
-  Simulation<dim>::run_with()
+    Simulation<dim>::run_with ()
   {
-    const SceneParameters<dim> &s = parameters;
-    const std::string           summary_file = s.output_directory + "/summary.json";
-    dealii::Timer               timer;
+    const SceneParameters<dim> &s  = parameters;
+    const std::string summary_file = s.output_directory + "/summary.json";
+    dealii::Timer     timer;
 
-    ContactLoop<dim, Law>     contacts(s.materials, s.contact_law);
+    ContactLoop<dim, Law>     contacts (s.materials, s.contact_law);
     std::vector<unsigned int> probe_ids;
     for (const ContactProbeInput &c : s.probe_contacts)
-      probe_ids.push_back(contacts.add_probe(c.first, c.second, c.with_wall));
-    std::vector<ContactMonitor<dim>> monitors(s.probe_contacts.size());
+      probe_ids.push_back (contacts.add_probe (c.first, c.second, c.with_wall));
+    std::vector<ContactMonitor<dim>> monitors (s.probe_contacts.size ());
 
-    core::CsvWriter                                 history(s.output_directory + "/history.csv",
-                                                            history_columns(s));
-    std::unique_ptr<core::PointCloudOutput<dim>>    snapshots;
+    core::CsvWriter history (s.output_directory + "/history.csv",
+                             history_columns (s));
+    std::unique_ptr<core::PointCloudOutput<dim>> snapshots;
     if (s.snapshot_interval > 0)
-      snapshots = std::make_unique<core::PointCloudOutput<dim>>(s.output_directory, "particles");
-    core::ProgressReporter progress(steps * dt, s.progress_interval);
+      snapshots = std::make_unique<core::PointCloudOutput<dim>> (
+        s.output_directory, "particles");
+    core::ProgressReporter progress (steps * dt, s.progress_interval);
     unsigned int           n_snapshots = 0;
 
     bool first_step = true;
     // u'^n from the staggered u'^{n-1/2} and F^n (u'^0 before the first step).
-    const auto synchronized_velocity = [&](const unsigned int i) {
-      if (first_step || prescribed.is_driven(i))
+    const auto synchronized_velocity = [&] (const unsigned int i)
+    {
+      if (first_step || prescribed.is_driven (i))
         return particles.velocity[i];
-      return dealii::Tensor<1, dim>(particles.velocity[i] +
-                                    0.5 * dt * particles.inverse_mass[i] * particles.force[i]);
+      return dealii::Tensor<1, dim> (particles.velocity[i] +
+                                     0.5 * dt * particles.inverse_mass[i] *
+                                       particles.force[i]);
     };
-    const auto synchronized_angular_velocity = [&](const unsigned int i) {
+    const auto synchronized_angular_velocity = [&] (const unsigned int i)
+    {
       if (first_step)
         return particles.angular_velocity[i];
-      return AngularVector<dim>(particles.angular_velocity[i] +
-                                0.5 * dt * particles.inverse_inertia[i] * particles.torque[i]);
+      return AngularVector<dim> (particles.angular_velocity[i] +
+                                 0.5 * dt * particles.inverse_inertia[i] *
+                                   particles.torque[i]);
     };
 
-    const auto compute_forces = [&](const double t) {
-      for (unsigned int i = 0; i < particles.size(); ++i)
-        {
-          particles.force[i]  = 0;
-          particles.torque[i] = 0;
-        }
-      loads.apply(t, particles);
-      contacts.compute(particles, s.walls, dt);
-      loads.apply_background_damping(particles);
+    const auto compute_forces = [&] (const double t)
+    {
+      for (unsigned int i = 0; i < particles.size (); ++i)
+      {
+        particles.force[i]  = 0;
+        particles.torque[i] = 0;
+      }
+      loads.apply (t, particles);
+      contacts.compute (particles, s.walls, dt);
+      loads.apply_background_damping (particles);
     };
 
-    const auto check_state = [&](const double t) {
-      if (contacts.max_relative_overlap() > max_relative_overlap)
-        {
-          const auto [i, j, wall] = contacts.most_overlapping_contact();
-          AssertThrow(false,
-                      dealii::ExcMessage("at t = " + core::format_number(t) + " s the contact of particle " +
-                                         std::to_string(i) + " with " + (wall ? "wall " : "particle ") +
-                                         std::to_string(j) + " overlaps by " +
-                                         core::format_number(contacts.max_relative_overlap()) +
-                                         " of the smaller radius (limit " +
-                                         core::format_number(max_relative_overlap) +
-                                         "): the contact is too soft for the load or impact "
-                                         "speed, or the time step is too large"));
-        }
-      for (unsigned int i = 0; i < particles.size(); ++i)
-        AssertThrow(std::isfinite(particles.force[i].norm_square()) &&
-                      std::isfinite(particles.position[i].norm_square()),
-                    dealii::ExcMessage("at t = " + core::format_number(t) + " s particle " +
-                                       std::to_string(i) +
-                                       " has a non-finite position or force: the run "
-                                       "became unstable (time step above the critical one?)"));
+    const auto check_state = [&] (const double t)
+    {
+      if (contacts.max_relative_overlap () > max_relative_overlap)
+      {
+        const auto [i, j, wall] = contacts.most_overlapping_contact ();
+        AssertThrow (false,
+                     dealii::ExcMessage (
+                       "at t = " + core::format_number (t) +
+                       " s the contact of particle " + std::to_string (i) +
+                       " with " + (wall ? "wall " : "particle ") +
+                       std::to_string (j) + " overlaps by " +
+                       core::format_number (contacts.max_relative_overlap ()) +
+                       " of the smaller radius (limit " +
+                       core::format_number (max_relative_overlap) +
+                       "): the contact is too soft for the load or impact "
+                       "speed, or the time step is too large"));
+      }
+      for (unsigned int i = 0; i < particles.size (); ++i)
+        AssertThrow (std::isfinite (particles.force[i].norm_square ()) &&
+                       std::isfinite (particles.position[i].norm_square ()),
+                     dealii::ExcMessage (
+                       "at t = " + core::format_number (t) + " s particle " +
+                       std::to_string (i) +
+                       " has a non-finite position or force: the run "
+                       "became unstable (time step above the critical one?)"));
     };
 
-    std::vector<ContactKinematics<dim>> probe_kinematics(s.probe_contacts.size());
-    const auto observe = [&](const unsigned long step, const double t) {
-      for (unsigned int k = 0; k < s.probe_contacts.size(); ++k)
-        {
-          const ContactProbeInput &c = s.probe_contacts[k];
-          const unsigned int       i = c.first;
-          const unsigned int       j = c.second;
-          probe_kinematics[k] =
-            c.with_wall ?
-              plane_kinematics(particles.position[i], synchronized_velocity(i),
-                               synchronized_angular_velocity(i), particles.radius[i],
-                               particles.mass[i], s.walls[j].point, s.walls[j].normal,
-                               dealii::Tensor<1, dim>()) :
-              particle_kinematics(particles.position[i], synchronized_velocity(i),
-                                  synchronized_angular_velocity(i), particles.radius[i],
-                                  particles.mass[i], particles.position[j], synchronized_velocity(j),
-                                  synchronized_angular_velocity(j), particles.radius[j],
-                                  particles.mass[j]);
-          const auto &probe = contacts.probe(probe_ids[k]);
-          monitors[k].update({t, probe_kinematics[k].gap, probe_kinematics[k].normal_velocity,
-                              probe.in_contact, probe.in_contact ? probe.force : ContactForce<dim>{}});
-        }
+    std::vector<ContactKinematics<dim>> probe_kinematics (
+      s.probe_contacts.size ());
+    const auto observe = [&] (const unsigned long step, const double t)
+    {
+      for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
+      {
+        const ContactProbeInput &c = s.probe_contacts[k];
+        const unsigned int       i = c.first;
+        const unsigned int       j = c.second;
+        probe_kinematics[k] =
+          c.with_wall ? plane_kinematics (particles.position[i],
+                                          synchronized_velocity (i),
+                                          synchronized_angular_velocity (i),
+                                          particles.radius[i],
+                                          particles.mass[i],
+                                          s.walls[j].point,
+                                          s.walls[j].normal,
+                                          dealii::Tensor<1, dim> ())
+                      : particle_kinematics (particles.position[i],
+                                             synchronized_velocity (i),
+                                             synchronized_angular_velocity (i),
+                                             particles.radius[i],
+                                             particles.mass[i],
+                                             particles.position[j],
+                                             synchronized_velocity (j),
+                                             synchronized_angular_velocity (j),
+                                             particles.radius[j],
+                                             particles.mass[j]);
+        const auto &probe = contacts.probe (probe_ids[k]);
+        monitors[k].update (
+          {t,
+           probe_kinematics[k].gap,
+           probe_kinematics[k].normal_velocity,
+           probe.in_contact,
+           probe.in_contact ? probe.force : ContactForce<dim>{}});
+      }
       if (step % s.history_interval == 0 || step == steps)
+      {
+        std::vector<double> row = {t};
+        for (const unsigned int i : s.probe_particles)
         {
-          std::vector<double> row = {t};
-          for (const unsigned int i : s.probe_particles)
-            {
-              const auto v    = synchronized_velocity(i);
-              const auto fext = loads.force(i, t, particles);
-              for (unsigned int d = 0; d < dim; ++d)
-                row.push_back(particles.position[i][d]);
-              for (unsigned int d = 0; d < dim; ++d)
-                row.push_back(v[d]);
-              for (unsigned int d = 0; d < dim; ++d)
-                row.push_back(particles.force[i][d]);
-              for (unsigned int d = 0; d < dim; ++d)
-                row.push_back(fext[d]);
-              const auto w = synchronized_angular_velocity(i);
-              for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
-                row.push_back(w[d]);
-            }
-          for (unsigned int k = 0; k < s.probe_contacts.size(); ++k)
-            {
-              const auto             &probe = contacts.probe(probe_ids[k]);
-              const ContactForce<dim> f     = probe.in_contact ? probe.force : ContactForce<dim>{};
-              row.insert(row.end(), {probe_kinematics[k].gap, probe_kinematics[k].normal_velocity, f.normal_elastic, f.normal_damping, f.normal()});
-              for (unsigned int d = 0; d < dim; ++d)
-                row.push_back(f.tangential[d]);
-              row.push_back(f.tangential.norm());
-              row.push_back(f.slipping ? 1. : 0.);
-            }
-          history.write_row(row);
+          const auto v    = synchronized_velocity (i);
+          const auto fext = loads.force (i, t, particles);
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back (particles.position[i][d]);
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back (v[d]);
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back (particles.force[i][d]);
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back (fext[d]);
+          const auto w = synchronized_angular_velocity (i);
+          for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+            row.push_back (w[d]);
         }
+        for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
+        {
+          const auto             &probe = contacts.probe (probe_ids[k]);
+          const ContactForce<dim> f =
+            probe.in_contact ? probe.force : ContactForce<dim>{};
+          row.insert (row.end (),
+                      {probe_kinematics[k].gap,
+                       probe_kinematics[k].normal_velocity,
+                       f.normal_elastic,
+                       f.normal_damping,
+                       f.normal ()});
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back (f.tangential[d]);
+          row.push_back (f.tangential.norm ());
+          row.push_back (f.slipping ? 1. : 0.);
+        }
+        history.write_row (row);
+      }
       if (snapshots && (step % s.snapshot_interval == 0 || step == steps))
+      {
+        const unsigned int  n = particles.size ();
+        std::vector<double> radius (particles.radius), material (n), id (n);
+        std::vector<double> velocity, force, omega;
+        for (unsigned int i = 0; i < n; ++i)
         {
-          const unsigned int  n = particles.size();
-          std::vector<double> radius(particles.radius), material(n), id(n);
-          std::vector<double> velocity, force, omega;
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              material[i]          = particles.material[i];
-              id[i]                = i;
-              const auto v         = synchronized_velocity(i);
-              const auto w         = synchronized_angular_velocity(i);
-              for (unsigned int d = 0; d < dim; ++d)
-                {
-                  velocity.push_back(v[d]);
-                  force.push_back(particles.force[i][d]);
-                }
-              for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
-                omega.push_back(w[d]);
-            }
-          snapshots->start(particles.position);
-          snapshots->add_scalar("radius", radius);
-          snapshots->add_scalar("material", material);
-          snapshots->add_scalar("id", id);
-          snapshots->add_vector("velocity", dim, velocity);
-          snapshots->add_vector("angular_velocity", rotation_dim<dim>, omega);
-          snapshots->add_vector("force", dim, force);
-          snapshots->write(t, n_snapshots++);
+          material[i]  = particles.material[i];
+          id[i]        = i;
+          const auto v = synchronized_velocity (i);
+          const auto w = synchronized_angular_velocity (i);
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            velocity.push_back (v[d]);
+            force.push_back (particles.force[i][d]);
+          }
+          for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+            omega.push_back (w[d]);
         }
-      progress.update(t, step);
+        snapshots->start (particles.position);
+        snapshots->add_scalar ("radius", radius);
+        snapshots->add_scalar ("material", material);
+        snapshots->add_scalar ("id", id);
+        snapshots->add_vector ("velocity", dim, velocity);
+        snapshots->add_vector ("angular_velocity", rotation_dim<dim>, omega);
+        snapshots->add_vector ("force", dim, force);
+        snapshots->write (t, n_snapshots++);
+      }
+      progress.update (t, step);
     };
 
     nlohmann::json summary;
-    summary["application"]       = "dem";
-    summary["prm_file"]          = s.prm_file;
-    summary["dimension"]         = dim;
-    summary["number_of_particles"] = particles.size();
-    summary["number_of_walls"]   = s.walls.size();
-    summary["contact_law"]       = {{"normal", name_of(s.contact_law.choice.normal)},
-                                    {"damping", name_of(s.contact_law.choice.damping)},
-                                    {"tangential", name_of(s.contact_law.choice.tangential)}};
-    summary["time_step"]         = dt;
-    summary["critical_time_step"] = dt_critical;
+    summary["application"]         = "dem";
+    summary["prm_file"]            = s.prm_file;
+    summary["dimension"]           = dim;
+    summary["number_of_particles"] = particles.size ();
+    summary["number_of_walls"]     = s.walls.size ();
+    summary["contact_law"]         = {
+              {"normal", name_of (s.contact_law.choice.normal)},
+              {"damping", name_of (s.contact_law.choice.damping)},
+              {"tangential", name_of (s.contact_law.choice.tangential)}};
+    summary["time_step"]             = dt;
+    summary["critical_time_step"]    = dt_critical;
     summary["time_step_to_critical"] = dt / dt_critical;
 
     double        t    = 0.;
     unsigned long step = 0;
     dealii::Timer stepping;
     try
+    {
+      compute_forces (t);
+      check_state (t);
+      observe (step, t);
+      first_step = false;
+      for (step = 1; step <= steps; ++step)
       {
-        compute_forces(t);
-        check_state(t);
-        observe(step, t);
-        first_step = false;
-        for (step = 1; step <= steps; ++step)
-          {
-            central_difference_step(particles, prescribed, t, dt, step == 1);
-            t = step * dt;
-            compute_forces(t);
-            check_state(t);
-            observe(step, t);
-          }
+        central_difference_step (particles, prescribed, t, dt, step == 1);
+        t = step * dt;
+        compute_forces (t);
+        check_state (t);
+        observe (step, t);
       }
+    }
     catch (...)
+    {
+      summary["status"]         = "failed";
+      summary["failed_at_time"] = t;
+      summary["steps"]          = step;
+      summary["wall_time"]      = timer.wall_time ();
+      try
       {
-        summary["status"]     = "failed";
-        summary["failed_at_time"] = t;
-        summary["steps"]      = step;
-        summary["wall_time"]  = timer.wall_time();
-        try
-          {
-            throw;
-          }
-        catch (const std::exception &exc)
-          {
-            summary["message"] = core::message_of(exc);
-          }
-        core::write_json(summary_file, summary);
         throw;
       }
-    stepping.stop();
+      catch (const std::exception &exc)
+      {
+        summary["message"] = core::message_of (exc);
+      }
+      core::write_json (summary_file, summary);
+      throw;
+    }
+    stepping.stop ();
 
-    summary["status"]         = "completed";
-    summary["end_time"]       = t;
-    summary["steps"]          = steps;
-    summary["wall_time"]      = timer.wall_time();
-    summary["stepping_wall_time"] = stepping.wall_time();
+    summary["status"]             = "completed";
+    summary["end_time"]           = t;
+    summary["steps"]              = steps;
+    summary["wall_time"]          = timer.wall_time ();
+    summary["stepping_wall_time"] = stepping.wall_time ();
     summary["particle_steps_per_second"] =
-      stepping.wall_time() > 0. ? particles.size() * steps / stepping.wall_time() : 0.;
-    summary["final_contacts"] = {{"particle_particle", contacts.n_pair_contacts()},
-                                 {"particle_wall", contacts.n_wall_contacts()}};
+      stepping.wall_time () > 0.
+        ? particles.size () * steps / stepping.wall_time ()
+        : 0.;
+    summary["final_contacts"] = {
+      {"particle_particle", contacts.n_pair_contacts ()},
+      {"particle_wall", contacts.n_wall_contacts ()}};
 
     nlohmann::json probes;
-    for (unsigned int k = 0; k < s.probe_contacts.size(); ++k)
-      {
-        const ContactProbeInput &c = s.probe_contacts[k];
-        nlohmann::json           j = monitors[k].summary();
-        const unsigned int       i = c.first;
-        const unsigned int       mat_j =
-          c.with_wall ? s.walls[c.second].material : particles.material[c.second];
-        const auto &law_parameters = contacts.parameters(particles.material[i], mat_j);
-        const double r_j = c.with_wall ? std::numeric_limits<double>::infinity() :
-                                         particles.radius[c.second];
-        j["normal_stiffness"] =
-          Law::NormalSlot::max_stiffness(particles.radius[i], r_j, law_parameters.normal);
-        j["damping_ratio"] = Law::DampingSlot::damping_ratio(law_parameters.damping);
-        j["effective_mass"] =
-          c.with_wall ? particles.mass[i] :
-                        particles.mass[i] * particles.mass[c.second] /
-                          (particles.mass[i] + particles.mass[c.second]);
-        probes[c.label()] = j;
-      }
+    for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
+    {
+      const ContactProbeInput &c = s.probe_contacts[k];
+      nlohmann::json           j = monitors[k].summary ();
+      const unsigned int       i = c.first;
+      const unsigned int       mat_j =
+        c.with_wall ? s.walls[c.second].material : particles.material[c.second];
+      const auto &law_parameters =
+        contacts.parameters (particles.material[i], mat_j);
+      const double r_j = c.with_wall ? std::numeric_limits<double>::infinity ()
+                                     : particles.radius[c.second];
+      j["normal_stiffness"] = Law::NormalSlot::max_stiffness (
+        particles.radius[i], r_j, law_parameters.normal);
+      j["damping_ratio"] =
+        Law::DampingSlot::damping_ratio (law_parameters.damping);
+      j["effective_mass"] =
+        c.with_wall ? particles.mass[i]
+                    : particles.mass[i] * particles.mass[c.second] /
+                        (particles.mass[i] + particles.mass[c.second]);
+      probes[c.label ()] = j;
+    }
     summary["contacts"] = probes;
 
     nlohmann::json final_state;
     for (const unsigned int i : s.probe_particles)
-      final_state[std::to_string(i)] = {{"position", to_json<dim>(particles.position[i])},
-                                        {"velocity", to_json<dim>(synchronized_velocity(i))},
-                                        {"angular_velocity",
-                                         to_json<rotation_dim<dim>>(synchronized_angular_velocity(i))}};
+      final_state[std::to_string (i)] = {
+        {"position", to_json<dim> (particles.position[i])},
+        {"velocity", to_json<dim> (synchronized_velocity (i))},
+        {"angular_velocity",
+         to_json<rotation_dim<dim>> (synchronized_angular_velocity (i))}};
     summary["particles"] = final_state;
-    nlohmann::json walls = nlohmann::json::object();
-    for (unsigned int w = 0; w < s.walls.size(); ++w)
-      walls[std::to_string(w)] = {{"force", to_json<dim>(contacts.force_on_wall(w))}};
+    nlohmann::json walls = nlohmann::json::object ();
+    for (unsigned int w = 0; w < s.walls.size (); ++w)
+      walls[std::to_string (w)] = {
+        {"force", to_json<dim> (contacts.force_on_wall (w))}};
     summary["walls"] = walls;
 
-    core::write_json(summary_file, summary);
+    core::write_json (summary_file, summary);
     return summary;
   }
 

@@ -1,28 +1,70 @@
 // The central-difference scheme (eqs. 8-13) through the engine: a particle
 // under constant force, gravity and moment follows x = x0 + v0 t + a t^2 / 2
 // and omega = omega0 + T t / J exactly (to round-off); the velocity
-// reported at t is the synchronized u'^n, equal to v0 + a t.
+// reported at t is the synchronized u'^n, equal to v0 + a t. Particles with
+// a prescribed displacement or velocity follow it, and viscous background
+// damping decays the velocity as exp(-c t) (first order in dt).
 #include "../test_tools.h"
 
 using namespace demfe;
 
 int
-main(int argc, char **argv)
+  main (int argc, char **argv)
 {
-  return testing::guarded_main([&]() {
-    AssertThrow(argc == 3, dealii::ExcMessage("usage: central_difference <prm> <output dir>"));
-    testing::Checker check;
-    const nlohmann::json s = testing::run_scene<3>(argv[1], argv[2]);
-    const double m = 8000. * 4. / 3. * M_PI * 1e-6, J = 0.4 * m * 1e-4, t = s["end_time"].get<double>();
-    const double ax = 0.1 / m, az = -9.81;
-    const nlohmann::json &p = s["particles"]["0"];
-    check.relative("end time", t, 0.1, 1e-12);
-    check.relative("x = v0 t + a t^2 / 2", p["position"][0].get<double>(), 1. * t + 0.5 * ax * t * t, 1e-12);
-    check.relative("y = v0 t", p["position"][1].get<double>(), 2. * t, 1e-12);
-    check.relative("z = z0 - g t^2 / 2", p["position"][2].get<double>(), 1. + 0.5 * az * t * t, 1e-12);
-    check.relative("v_x = v0 + a t", p["velocity"][0].get<double>(), 1. + ax * t, 1e-12);
-    check.relative("v_z = -g t", p["velocity"][2].get<double>(), az * t, 1e-12);
-    check.relative("omega_z = omega0 + T t / J", p["angular_velocity"][2].get<double>(), 5. + 1e-6 * t / J, 1e-12);
-    return check.exit_code();
-  });
+  return testing::guarded_main (
+    [&] ()
+    {
+      AssertThrow (argc == 4,
+                   dealii::ExcMessage ("usage: central_difference <free flight "
+                                       "prm> <drivers prm> <output dir>"));
+      testing::Checker     check;
+      const nlohmann::json s =
+        testing::run_scene<3> (argv[1], std::string (argv[3]) + "/free_flight");
+      const double m = 8000. * 4. / 3. * M_PI * 1e-6, J = 0.4 * m * 1e-4,
+                   t           = s["end_time"].get<double> ();
+      const double          ax = 0.1 / m, az = -9.81;
+      const nlohmann::json &p = s["particles"]["0"];
+      check.relative ("end time", t, 0.1, 1e-12);
+      check.relative ("x = v0 t + a t^2 / 2",
+                      p["position"][0].get<double> (),
+                      1. * t + 0.5 * ax * t * t,
+                      1e-12);
+      check.relative (
+        "y = v0 t", p["position"][1].get<double> (), 2. * t, 1e-12);
+      check.relative ("z = z0 - g t^2 / 2",
+                      p["position"][2].get<double> (),
+                      1. + 0.5 * az * t * t,
+                      1e-12);
+      check.relative (
+        "v_x = v0 + a t", p["velocity"][0].get<double> (), 1. + ax * t, 1e-12);
+      check.relative (
+        "v_z = -g t", p["velocity"][2].get<double> (), az * t, 1e-12);
+      check.relative ("omega_z = omega0 + T t / J",
+                      p["angular_velocity"][2].get<double> (),
+                      5. + 1e-6 * t / J,
+                      1e-12);
+
+      const nlohmann::json d =
+        testing::run_scene<3> (argv[2], std::string (argv[3]) + "/drivers");
+      const nlohmann::json &q = d["particles"];
+      const double          T = d["end_time"].get<double> ();
+      check.relative ("prescribed displacement: x = u(T)",
+                      q["0"]["position"][0].get<double> (),
+                      0.01 * T * T,
+                      1e-12);
+      check.relative ("prescribed velocity: x = x0 + 2 T",
+                      q["1"]["position"][0].get<double> (),
+                      1. + 2. * T,
+                      1e-12);
+      // The midpoint rule of the scheme integrates cos to O(dt^2).
+      check.relative ("prescribed velocity: y = sin(T)",
+                      q["1"]["position"][1].get<double> (),
+                      std::sin (T),
+                      1e-8);
+      check.relative ("viscous background damping: v = v0 exp(-c T)",
+                      q["2"]["velocity"][0].get<double> (),
+                      std::exp (-10. * T),
+                      1e-4);
+      return check.exit_code ();
+    });
 }

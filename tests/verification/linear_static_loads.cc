@@ -24,86 +24,107 @@ namespace
   const double k_n    = 0.5 * alpha * M_PI * E * R;
 
   double
-  damping_coefficient(const double e)
+    damping_coefficient (const double e)
   {
-    const double log_e = std::log(e);
-    const double zeta  = -log_e / std::sqrt(M_PI * M_PI + log_e * log_e);
-    return 2. * zeta * std::sqrt(m_star * k_n);
+    const double log_e = std::log (e);
+    const double zeta  = -log_e / std::sqrt (M_PI * M_PI + log_e * log_e);
+    return 2. * zeta * std::sqrt (m_star * k_n);
   }
 
   /// Largest |F_n + F_applied(t)| over the rows of history.csv.
   double
-  ramp_tracking_error(const std::string &history_file)
+    ramp_tracking_error (const std::string &history_file)
   {
-    std::ifstream in(history_file);
+    std::ifstream in (history_file);
     std::string   line;
-    std::getline(in, line);
+    std::getline (in, line);
     std::vector<std::string> names;
-    std::stringstream        header(line);
-    for (std::string name; std::getline(header, name, ',');)
-      names.push_back(name);
-    const auto column = [&](const std::string &n) {
-      return std::find(names.begin(), names.end(), n) - names.begin();
-    };
-    const auto t_col = column("time"), fn_col = column("c0_1_fn");
+    std::stringstream        header (line);
+    for (std::string name; std::getline (header, name, ',');)
+      names.push_back (name);
+    const auto column = [&] (const std::string &n)
+    { return std::find (names.begin (), names.end (), n) - names.begin (); };
+    const auto t_col = column ("time"), fn_col = column ("c0_1_fn");
     double     worst = 0.;
-    while (std::getline(in, line))
-      {
-        std::vector<double> v;
-        std::stringstream   row(line);
-        for (std::string x; std::getline(row, x, ',');)
-          v.push_back(std::stod(x));
-        const double t       = v[t_col];
-        const double applied = t < 0.5 ? 40000. * t : F;
-        worst                = std::max(worst, std::abs(v[fn_col] + applied));
-      }
+    while (std::getline (in, line))
+    {
+      std::vector<double> v;
+      std::stringstream   row (line);
+      for (std::string x; std::getline (row, x, ',');)
+        v.push_back (std::stod (x));
+      const double t       = v[t_col];
+      const double applied = t < 0.5 ? 40000. * t : F;
+      worst                = std::max (worst, std::abs (v[fn_col] + applied));
+    }
     return worst;
   }
 } // namespace
 
 int
-main(int argc, char **argv)
+  main (int argc, char **argv)
 {
-  return testing::guarded_main([&]() {
-    AssertThrow(argc == 3, dealii::ExcMessage("usage: linear_static_loads <parameter_files dir> <output dir>"));
-    const std::string prm = argv[1], out = argv[2];
-    testing::Checker check;
+  return testing::guarded_main (
+    [&] ()
+    {
+      AssertThrow (
+        argc == 3,
+        dealii::ExcMessage (
+          "usage: linear_static_loads <parameter_files dir> <output dir>"));
+      const std::string prm = argv[1], out = argv[2];
+      testing::Checker  check;
 
-    const double period = 2. * M_PI * std::sqrt(m_star / k_n);
-    check.relative("analytic period against the chapter's 72.6 us", period, 72.6e-6, 1e-3);
-    check.relative("analytic static overlap against the chapter's 159.1 um", F / k_n, 159.1e-6, 1e-3);
+      const double period = 2. * M_PI * std::sqrt (m_star / k_n);
+      check.relative (
+        "analytic period against the chapter's 72.6 us", period, 72.6e-6, 1e-3);
+      check.relative ("analytic static overlap against the chapter's 159.1 um",
+                      F / k_n,
+                      159.1e-6,
+                      1e-3);
 
-    for (const double e : {0.05, 0.5, 0.8, 1.})
+      for (const double e : {0.05, 0.5, 0.8, 1.})
       {
-        const std::string cor = core::format_number(e);
-        const nlohmann::json s =
-          testing::run_scene<3>(prm + "/step_load_linear.prm", out + "/step_load_cor_" + cor,
-                                {{"Contact law/Coefficient of restitution", cor}});
+        const std::string    cor = core::format_number (e);
+        const nlohmann::json s   = testing::run_scene<3> (
+          prm + "/step_load_linear.prm",
+          out + "/step_load_cor_" + cor,
+          {{"Contact law/Coefficient of restitution", cor}});
         const nlohmann::json &c = s["contacts"]["c0_1"];
         if (e == 1.)
-          check.relative("step load COR 1: period of the overlap oscillation",
-                         c["overlap_oscillation_period"].get<double>(), period, 1e-3);
+          check.relative ("step load COR 1: period of the overlap oscillation",
+                          c["overlap_oscillation_period"].get<double> (),
+                          period,
+                          1e-3);
         else
-          check.relative("step load COR " + cor + ": static overlap F/k_n at t = 3 ms",
-                         -c["final_gap"].get<double>(), F / k_n, 1e-3);
+          check.relative ("step load COR " + cor +
+                            ": static overlap F/k_n at t = 3 ms",
+                          -c["final_gap"].get<double> (),
+                          F / k_n,
+                          1e-3);
       }
 
-    const double rate = 40000.; // F' [N/s]
-    for (const double e : {0.1, 0.5, 1.})
+      const double rate = 40000.; // F' [N/s]
+      for (const double e : {0.1, 0.5, 1.})
       {
-        const std::string cor = core::format_number(e);
-        const std::string dir = out + "/ramp_load_cor_" + cor;
-        const nlohmann::json s =
-          testing::run_scene<3>(prm + "/ramp_load_linear.prm", dir,
-                                {{"Contact law/Coefficient of restitution", cor},
-                                 {"Output/History interval", "50"}});
-        const double bound = 1.1 * (damping_coefficient(e) * rate / k_n + rate / std::sqrt(k_n / m_star));
-        const double worst = ramp_tracking_error(dir + "/history.csv");
-        check.at_most("ramp COR " + cor + ": max |F_contact - F_applied| [N] (bound c_n F'/k_n + F'/omega)",
-                      worst, bound);
-        check.relative("ramp COR " + cor + ": final overlap F/k_n", -s["contacts"]["c0_1"]["final_gap"].get<double>(),
-                       F / k_n, 1e-3);
+        const std::string    cor = core::format_number (e);
+        const std::string    dir = out + "/ramp_load_cor_" + cor;
+        const nlohmann::json s   = testing::run_scene<3> (
+          prm + "/ramp_load_linear.prm",
+          dir,
+          {{"Contact law/Coefficient of restitution", cor},
+             {"Output/History interval", "50"}});
+        const double bound = 1.1 * (damping_coefficient (e) * rate / k_n +
+                                    rate / std::sqrt (k_n / m_star));
+        const double worst = ramp_tracking_error (dir + "/history.csv");
+        check.at_most (
+          "ramp COR " + cor +
+            ": max |F_contact - F_applied| [N] (bound c_n F'/k_n + F'/omega)",
+          worst,
+          bound);
+        check.relative ("ramp COR " + cor + ": final overlap F/k_n",
+                        -s["contacts"]["c0_1"]["final_gap"].get<double> (),
+                        F / k_n,
+                        1e-3);
       }
-    return check.exit_code();
-  });
+      return check.exit_code ();
+    });
 }

@@ -12,35 +12,55 @@ namespace
 {
   template <int dim>
   void
-  check_sliding(testing::Checker &check, const std::string &prm, const std::string &out)
+    check_sliding (testing::Checker  &check,
+                   const std::string &prm,
+                   const std::string &out)
   {
     const double v0 = 1., mu = 0.3, g = 9.81, R = 0.01;
-    const double j  = dim == 3 ? 0.4 : 0.5; // J / (m R^2)
+    const double j = dim == 3 ? 0.4 : 0.5; // J / (m R^2)
     // m dv/dt = -mu m g, J domega/dt = mu m g R; rolling when v = omega R.
     const double t_roll = v0 / (mu * g * (1. + 1. / j));
     const double v_roll = v0 - mu * g * t_roll;
 
-    const nlohmann::json  s = testing::run_scene<dim>(prm, out);
-    const nlohmann::json &c = s["contacts"]["c0_w0"];
-    const std::string     tag = std::to_string(dim) + "D: ";
-    check.relative(tag + "time at which slipping ends", c["slip_end_time"].get<double>(), t_roll, 1e-3);
-    check.relative(tag + "rolling velocity", s["particles"]["0"]["velocity"][0].get<double>(), v_roll, 1e-3);
-    const double omega = s["particles"]["0"]["angular_velocity"][dim == 3 ? 1 : 0].get<double>();
-    check.relative(tag + "rolling without slipping: |omega| R = v", std::abs(omega) * R, v_roll, 1e-3);
-    check.at_most(tag + "max |F_t| / |F_n| over the run <= mu (to round-off)",
-                  c["max_tangential_to_normal_force_ratio"].get<double>(), mu * (1. + 1e-12));
+    const nlohmann::json  s   = testing::run_scene<dim> (prm, out);
+    const nlohmann::json &c   = s["contacts"]["c0_w0"];
+    const std::string     tag = std::to_string (dim) + "D: ";
+    check.relative (tag + "time at which slipping ends",
+                    c["slip_end_time"].get<double> (),
+                    t_roll,
+                    1e-3);
+    check.relative (tag + "rolling velocity",
+                    s["particles"]["0"]["velocity"][0].get<double> (),
+                    v_roll,
+                    1e-3);
+    const double omega =
+      s["particles"]["0"]["angular_velocity"][dim == 3 ? 1 : 0].get<double> ();
+    check.relative (tag + "rolling without slipping: |omega| R = v",
+                    std::abs (omega) * R,
+                    v_roll,
+                    1e-3);
+    check.at_most (tag + "max |F_t| / |F_n| over the run <= mu (to round-off)",
+                   c["max_tangential_to_normal_force_ratio"].get<double> (),
+                   mu * (1. + 1e-12));
   }
 } // namespace
 
 int
-main(int argc, char **argv)
+  main (int argc, char **argv)
 {
-  return testing::guarded_main([&]() {
-    AssertThrow(argc == 3, dealii::ExcMessage("usage: sliding_friction <parameter_files dir> <output dir>"));
-    const std::string prm = argv[1], out = argv[2];
-    testing::Checker check;
-    check_sliding<3>(check, prm + "/sliding_sphere_linear.prm", out + "/sliding_sphere");
-    check_sliding<2>(check, prm + "/sliding_disc_linear_2d.prm", out + "/sliding_disc");
-    return check.exit_code();
-  });
+  return testing::guarded_main (
+    [&] ()
+    {
+      AssertThrow (
+        argc == 3,
+        dealii::ExcMessage (
+          "usage: sliding_friction <parameter_files dir> <output dir>"));
+      const std::string prm = argv[1], out = argv[2];
+      testing::Checker  check;
+      check_sliding<3> (
+        check, prm + "/sliding_sphere_linear.prm", out + "/sliding_sphere");
+      check_sliding<2> (
+        check, prm + "/sliding_disc_linear_2d.prm", out + "/sliding_disc");
+      return check.exit_code ();
+    });
 }

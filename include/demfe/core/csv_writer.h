@@ -15,13 +15,14 @@ namespace demfe::core
   class CsvWriter
   {
   public:
-    CsvWriter(const std::string &filename, const std::vector<std::string> &columns);
+    CsvWriter (const std::string              &filename,
+               const std::vector<std::string> &columns);
 
     void
-    write_row(const std::vector<double> &values);
+      write_row (const std::vector<double> &values);
 
     std::size_t
-    n_columns() const;
+      n_columns () const;
 
   private:
     std::ofstream out;

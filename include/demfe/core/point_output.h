@@ -16,36 +16,36 @@ namespace demfe::core
    * per point, and collected over time in a PVD record that ParaView opens
    * as one time series.
    */
-  template <int spacedim>
-  class PointCloudOutput
+  template <int spacedim> class PointCloudOutput
   {
   public:
     /// @p directory holds the VTU files and @p basename.pvd.
-    PointCloudOutput(const std::string &directory, const std::string &basename);
+    PointCloudOutput (const std::string &directory,
+                      const std::string &basename);
 
     /// Start a new snapshot of @p points.
     void
-    start(const std::vector<dealii::Point<spacedim>> &points);
+      start (const std::vector<dealii::Point<spacedim>> &points);
     void
-    add_scalar(const std::string &name, const std::vector<double> &values);
+      add_scalar (const std::string &name, const std::vector<double> &values);
     /// A vector field with @p n_components per point (stored point by point).
     void
-    add_vector(const std::string         &name,
-               const unsigned int         n_components,
-               const std::vector<double> &values);
+      add_vector (const std::string         &name,
+                  const unsigned int         n_components,
+                  const std::vector<double> &values);
     /// Write the snapshot as file number @p index at time @p time and
     /// rewrite the PVD record.
     void
-    write(const double time, const unsigned int index);
+      write (const double time, const unsigned int index);
 
   private:
-    std::string                                   directory;
-    std::string                                   basename;
-    std::vector<dealii::Point<spacedim>>          points;
-    std::vector<std::string>                      names;
+    std::string                                        directory;
+    std::string                                        basename;
+    std::vector<dealii::Point<spacedim>>               points;
+    std::vector<std::string>                           names;
     std::vector<std::pair<unsigned int, unsigned int>> vector_ranges;
-    std::vector<std::vector<double>>              columns;
-    std::vector<std::pair<double, std::string>>   records;
+    std::vector<std::vector<double>>                   columns;
+    std::vector<std::pair<double, std::string>>        records;
   };
 } // namespace demfe::core
 

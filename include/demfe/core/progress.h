@@ -13,14 +13,14 @@ namespace demfe::core
   class ProgressReporter
   {
   public:
-    ProgressReporter(const double end_time, const double interval_seconds);
+    ProgressReporter (const double end_time, const double interval_seconds);
 
     /// Cheap to call every step: reads the clock only every 1024 calls.
     void
-    update(const double time, const unsigned long step);
+      update (const double time, const unsigned long step);
 
     double
-    wall_time() const;
+      wall_time () const;
 
   private:
     double        end_time;

@@ -17,24 +17,24 @@ namespace demfe::core
   {
   public:
     /// @p key is used in error messages (syntax errors, wrong component count).
-    TimeFunction(const std::string &key,
-                 const std::string &expression,
-                 const unsigned int n_components);
+    TimeFunction (const std::string &key,
+                  const std::string &expression,
+                  const unsigned int n_components);
 
     double
-    value(const double time, const unsigned int component) const;
+      value (const double time, const unsigned int component) const;
 
     unsigned int
-    n_components() const;
+      n_components () const;
 
     /// True when every component is the literal constant zero ("0").
     bool
-    is_zero() const;
+      is_zero () const;
 
   private:
-    std::string                                 key;
+    std::string                                key;
     std::unique_ptr<dealii::FunctionParser<1>> parser;
-    bool                                        zero;
+    bool                                       zero;
   };
 } // namespace demfe::core
 

@@ -16,8 +16,7 @@ namespace demfe::dem
   };
 
   /// Result of the tangential slot: the force on particle i.
-  template <int dim>
-  struct TangentialResult
+  template <int dim> struct TangentialResult
   {
     dealii::Tensor<1, dim> force;
     bool                   slipping;
@@ -30,8 +29,7 @@ namespace demfe::dem
    * normal part F_n n_ij with F_n = F_n^e + F_n^d (eq. 37, negative in
    * compression), plus the tangential part.
    */
-  template <int dim>
-  struct ContactForce
+  template <int dim> struct ContactForce
   {
     double                 normal_elastic;
     double                 normal_damping;
@@ -40,15 +38,15 @@ namespace demfe::dem
     double                 slip_dissipation;
 
     double
-    normal() const
+      normal () const
     {
       return normal_elastic + normal_damping;
     }
 
     dealii::Tensor<1, dim>
-    on_i(const dealii::Tensor<1, dim> &n_ij) const
+      on_i (const dealii::Tensor<1, dim> &n_ij) const
     {
-      return normal() * n_ij + tangential;
+      return normal () * n_ij + tangential;
     }
   };
 } // namespace demfe::dem

@@ -14,8 +14,7 @@ namespace demfe::dem
    * @brief Geometry and relative motion of one contact (eqs. 17-26), seen
    * from particle i. A wall is the partner j with infinite radius and mass.
    */
-  template <int dim>
-  struct ContactKinematics
+  template <int dim> struct ContactKinematics
   {
     /// n_ij, from i towards j (eq. 18).
     dealii::Tensor<1, dim> normal;
@@ -40,16 +39,18 @@ namespace demfe::dem
   /// Relative velocity and its split, once normal and arms are known.
   template <int dim>
   inline void
-  set_relative_motion(ContactKinematics<dim>       &k,
-                      const dealii::Tensor<1, dim> &v_i,
-                      const AngularVector<dim>     &omega_i,
-                      const dealii::Tensor<1, dim> &v_j,
-                      const AngularVector<dim>     &omega_j)
+    set_relative_motion (ContactKinematics<dim>       &k,
+                         const dealii::Tensor<1, dim> &v_i,
+                         const AngularVector<dim>     &omega_i,
+                         const dealii::Tensor<1, dim> &v_j,
+                         const AngularVector<dim>     &omega_j)
   {
-    k.relative_velocity = (v_j + rotational_velocity(omega_j, k.arm_j)) -
-                          (v_i + rotational_velocity(omega_i, k.arm_i)); // eq. 25
-    k.normal_velocity     = k.relative_velocity * k.normal;                 // eq. 26
-    k.tangential_velocity = k.relative_velocity - k.normal_velocity * k.normal; // eq. 24
+    k.relative_velocity =
+      (v_j + rotational_velocity (omega_j, k.arm_j)) -
+      (v_i + rotational_velocity (omega_i, k.arm_i));   // eq. 25
+    k.normal_velocity = k.relative_velocity * k.normal; // eq. 26
+    k.tangential_velocity =
+      k.relative_velocity - k.normal_velocity * k.normal; // eq. 24
   }
 
   /**
@@ -58,30 +59,30 @@ namespace demfe::dem
    */
   template <int dim>
   inline ContactKinematics<dim>
-  particle_kinematics(const dealii::Point<dim>     &x_i,
-                      const dealii::Tensor<1, dim> &v_i,
-                      const AngularVector<dim>     &omega_i,
-                      const double                  r_i,
-                      const double                  m_i,
-                      const dealii::Point<dim>     &x_j,
-                      const dealii::Tensor<1, dim> &v_j,
-                      const AngularVector<dim>     &omega_j,
-                      const double                  r_j,
-                      const double                  m_j)
+    particle_kinematics (const dealii::Point<dim>     &x_i,
+                         const dealii::Tensor<1, dim> &v_i,
+                         const AngularVector<dim>     &omega_i,
+                         const double                  r_i,
+                         const double                  m_i,
+                         const dealii::Point<dim>     &x_j,
+                         const dealii::Tensor<1, dim> &v_j,
+                         const AngularVector<dim>     &omega_j,
+                         const double                  r_j,
+                         const double                  m_j)
   {
-    ContactKinematics<dim> k;
+    ContactKinematics<dim>       k;
     const dealii::Tensor<1, dim> d        = x_j - x_i;
-    const double                 distance = d.norm(); // eq. 21
-    k.normal                              = d / distance;            // eq. 18
-    k.gap                                 = distance - r_i - r_j;    // eq. 20
-    k.overlap                             = -k.gap;                  // eq. 29
+    const double                 distance = d.norm ();            // eq. 21
+    k.normal                              = d / distance;         // eq. 18
+    k.gap                                 = distance - r_i - r_j; // eq. 20
+    k.overlap                             = -k.gap;               // eq. 29
     k.arm_i                               = (r_i - 0.5 * k.overlap) * k.normal;
     k.arm_j                               = -(r_j - 0.5 * k.overlap) * k.normal;
     k.radius_i                            = r_i;
     k.radius_j                            = r_j;
-    k.effective_radius                    = r_i * r_j / (r_i + r_j);  // eq. 56
-    k.effective_mass                      = m_i * m_j / (m_i + m_j);  // eq. 61
-    set_relative_motion(k, v_i, omega_i, v_j, omega_j);
+    k.effective_radius                    = r_i * r_j / (r_i + r_j); // eq. 56
+    k.effective_mass                      = m_i * m_j / (m_i + m_j); // eq. 61
+    set_relative_motion (k, v_i, omega_i, v_j, omega_j);
     return k;
   }
 
@@ -93,27 +94,27 @@ namespace demfe::dem
    */
   template <int dim>
   inline ContactKinematics<dim>
-  plane_kinematics(const dealii::Point<dim>     &x_i,
-                   const dealii::Tensor<1, dim> &v_i,
-                   const AngularVector<dim>     &omega_i,
-                   const double                  r_i,
-                   const double                  m_i,
-                   const dealii::Point<dim>     &p,
-                   const dealii::Tensor<1, dim> &wall_normal,
-                   const dealii::Tensor<1, dim> &v_wall)
+    plane_kinematics (const dealii::Point<dim>     &x_i,
+                      const dealii::Tensor<1, dim> &v_i,
+                      const AngularVector<dim>     &omega_i,
+                      const double                  r_i,
+                      const double                  m_i,
+                      const dealii::Point<dim>     &p,
+                      const dealii::Tensor<1, dim> &wall_normal,
+                      const dealii::Tensor<1, dim> &v_wall)
   {
     ContactKinematics<dim> k;
-    const double distance = (x_i - p) * wall_normal;
-    k.normal              = -wall_normal;
-    k.gap                 = distance - r_i;
-    k.overlap             = -k.gap;
-    k.arm_i               = distance * k.normal;
-    k.arm_j               = dealii::Tensor<1, dim>();
-    k.radius_i            = r_i;
-    k.radius_j            = std::numeric_limits<double>::infinity();
-    k.effective_radius    = r_i;
-    k.effective_mass      = m_i;
-    set_relative_motion(k, v_i, omega_i, v_wall, AngularVector<dim>());
+    const double           distance = (x_i - p) * wall_normal;
+    k.normal                        = -wall_normal;
+    k.gap                           = distance - r_i;
+    k.overlap                       = -k.gap;
+    k.arm_i                         = distance * k.normal;
+    k.arm_j                         = dealii::Tensor<1, dim> ();
+    k.radius_i                      = r_i;
+    k.radius_j                      = std::numeric_limits<double>::infinity ();
+    k.effective_radius              = r_i;
+    k.effective_mass                = m_i;
+    set_relative_motion (k, v_i, omega_i, v_wall, AngularVector<dim> ());
     return k;
   }
 } // namespace demfe::dem

@@ -50,19 +50,32 @@ namespace demfe::dem
     };
 
     static Parameters
-    make_parameters(const Material &a, const Material &b, const ContactLawInput &input)
+      make_parameters (const Material        &a,
+                       const Material        &b,
+                       const ContactLawInput &input)
     {
-      return {Normal::make(a, b, input), Damping::make(a, b, input), Tangential::make(a, b, input)};
+      return {Normal::make (a, b, input),
+              Damping::make (a, b, input),
+              Tangential::make (a, b, input)};
     }
 
     /// Force on i for an overlapping contact (k.gap < 0); updates @p history.
     static ContactForce<dim>
-    evaluate(const ContactKinematics<dim> &k, const Parameters &p, History &history, const double dt)
+      evaluate (const ContactKinematics<dim> &k,
+                const Parameters             &p,
+                History                      &history,
+                const double                  dt)
     {
-      const NormalElasticResult elastic = Normal::evaluate(k, p.normal, history.normal);
-      const double              damping = Damping::evaluate(k, p.damping, elastic);
+      const NormalElasticResult elastic =
+        Normal::evaluate (k, p.normal, history.normal);
+      const double damping = Damping::evaluate (k, p.damping, elastic);
       const TangentialResult<dim> t =
-        Tangential::evaluate(k, p.tangential, elastic, elastic.force + damping, history.tangential, dt);
+        Tangential::evaluate (k,
+                              p.tangential,
+                              elastic,
+                              elastic.force + damping,
+                              history.tangential,
+                              dt);
       return {elastic.force, damping, t.force, t.slipping, t.dissipation};
     }
 
@@ -73,20 +86,23 @@ namespace demfe::dem
      * tangential spring acting on translation and rotation of both sides.
      */
     static double
-    critical_time_step(const ContactSide &i, const ContactSide &j, const Parameters &p)
+      critical_time_step (const ContactSide &i,
+                          const ContactSide &j,
+                          const Parameters  &p)
     {
-      const double m_star  = 1. / (i.inverse_mass + j.inverse_mass);
-      const double k_n     = Normal::max_stiffness(i.radius, j.radius, p.normal);
-      const double zeta    = Damping::damping_ratio(p.damping);
-      const double omega_n = std::sqrt(k_n / m_star);
-      double       dt      = 2. / omega_n * (std::sqrt(1. + zeta * zeta) - zeta);
-      const double k_t     = Tangential::max_stiffness(k_n, p.tangential);
+      const double m_star = 1. / (i.inverse_mass + j.inverse_mass);
+      const double k_n  = Normal::max_stiffness (i.radius, j.radius, p.normal);
+      const double zeta = Damping::damping_ratio (p.damping);
+      const double omega_n = std::sqrt (k_n / m_star);
+      double       dt  = 2. / omega_n * (std::sqrt (1. + zeta * zeta) - zeta);
+      const double k_t = Tangential::max_stiffness (k_n, p.tangential);
       if (k_t > 0.)
-        {
-          const double inverse_mass_t = i.inverse_mass + j.inverse_mass +
-                                        i.inverse_rotational_mass + j.inverse_rotational_mass;
-          dt = std::min(dt, 2. / std::sqrt(k_t * inverse_mass_t));
-        }
+      {
+        const double inverse_mass_t = i.inverse_mass + j.inverse_mass +
+                                      i.inverse_rotational_mass +
+                                      j.inverse_rotational_mass;
+        dt = std::min (dt, 2. / std::sqrt (k_t * inverse_mass_t));
+      }
       return dt;
     }
   };

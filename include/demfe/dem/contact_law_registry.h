@@ -24,11 +24,11 @@ namespace demfe::dem
    */
   template <typename Enum>
   const std::vector<std::pair<std::string, Enum>> &
-  choices();
+    choices ();
 
   template <>
   inline const std::vector<std::pair<std::string, NormalForceModel>> &
-  choices<NormalForceModel>()
+    choices<NormalForceModel> ()
   {
     static const std::vector<std::pair<std::string, NormalForceModel>> c = {
       {"linear", NormalForceModel::linear}};
@@ -37,118 +37,134 @@ namespace demfe::dem
 
   template <>
   inline const std::vector<std::pair<std::string, NormalDampingModel>> &
-  choices<NormalDampingModel>()
+    choices<NormalDampingModel> ()
   {
     static const std::vector<std::pair<std::string, NormalDampingModel>> c = {
-      {"none", NormalDampingModel::none}, {"linear", NormalDampingModel::linear}};
+      {"none", NormalDampingModel::none},
+      {"linear", NormalDampingModel::linear}};
     return c;
   }
 
   template <>
   inline const std::vector<std::pair<std::string, TangentialForceModel>> &
-  choices<TangentialForceModel>()
+    choices<TangentialForceModel> ()
   {
     static const std::vector<std::pair<std::string, TangentialForceModel>> c = {
-      {"none", TangentialForceModel::none}, {"coulomb", TangentialForceModel::coulomb}};
+      {"none", TangentialForceModel::none},
+      {"coulomb", TangentialForceModel::coulomb}};
     return c;
   }
 
   template <>
   inline const std::vector<std::pair<std::string, DampingInput>> &
-  choices<DampingInput>()
+    choices<DampingInput> ()
   {
     static const std::vector<std::pair<std::string, DampingInput>> c = {
-      {"restitution", DampingInput::restitution}, {"ratio", DampingInput::ratio}};
+      {"restitution", DampingInput::restitution},
+      {"ratio", DampingInput::ratio}};
     return c;
   }
 
   /// "a|b|c", for dealii::Patterns::Selection.
   template <typename Enum>
   std::string
-  selection_pattern()
+    selection_pattern ()
   {
     std::string s;
-    for (const auto &[name, value] : choices<Enum>())
-      s += (s.empty() ? "" : "|") + name;
+    for (const auto &[name, value] : choices<Enum> ())
+      s += (s.empty () ? "" : "|") + name;
     return s;
   }
 
   template <typename Enum>
   Enum
-  parse_choice(const std::string &key, const std::string &text)
+    parse_choice (const std::string &key, const std::string &text)
   {
-    for (const auto &[name, value] : choices<Enum>())
+    for (const auto &[name, value] : choices<Enum> ())
       if (name == text)
         return value;
-    AssertThrow(false,
-                dealii::ExcMessage("parameter '" + key + "' = '" + text +
-                                   "' is not one of " + selection_pattern<Enum>()));
-    return choices<Enum>().front().second;
+    AssertThrow (false,
+                 dealii::ExcMessage ("parameter '" + key + "' = '" + text +
+                                     "' is not one of " +
+                                     selection_pattern<Enum> ()));
+    return choices<Enum> ().front ().second;
   }
 
   template <typename Enum>
   std::string
-  name_of(const Enum value)
+    name_of (const Enum value)
   {
-    for (const auto &[name, v] : choices<Enum>())
+    for (const auto &[name, v] : choices<Enum> ())
       if (v == value)
         return name;
     return "unknown";
   }
 
   template <typename F>
-  decltype(auto)
-  with_normal(const NormalForceModel m, F &&f)
+  decltype (auto)
+    with_normal (const NormalForceModel m, F &&f)
   {
     switch (m)
-      {
-        case NormalForceModel::linear:
-          break;
-      }
-    return f(laws::LinearSpring{});
+    {
+    case NormalForceModel::linear:
+      break;
+    }
+    return f (laws::LinearSpring{});
   }
 
   template <typename F>
-  decltype(auto)
-  with_damping(const NormalDampingModel m, F &&f)
+  decltype (auto)
+    with_damping (const NormalDampingModel m, F &&f)
   {
     switch (m)
-      {
-        case NormalDampingModel::none:
-          return f(laws::NoDamping{});
-        case NormalDampingModel::linear:
-          break;
-      }
-    return f(laws::LinearDashpot{});
+    {
+    case NormalDampingModel::none:
+      return f (laws::NoDamping{});
+    case NormalDampingModel::linear:
+      break;
+    }
+    return f (laws::LinearDashpot{});
   }
 
   template <typename F>
-  decltype(auto)
-  with_tangential(const TangentialForceModel m, F &&f)
+  decltype (auto)
+    with_tangential (const TangentialForceModel m, F &&f)
   {
     switch (m)
-      {
-        case TangentialForceModel::none:
-          return f(laws::Frictionless{});
-        case TangentialForceModel::coulomb:
-          break;
-      }
-    return f(laws::RegularizedCoulomb{});
+    {
+    case TangentialForceModel::none:
+      return f (laws::Frictionless{});
+    case TangentialForceModel::coulomb:
+      break;
+    }
+    return f (laws::RegularizedCoulomb{});
   }
 
   /// Call @p visitor with a default-constructed ContactLaw<dim, ...> of the
   /// composition @p choice.
   template <int dim, typename Visitor>
-  decltype(auto)
-  visit_contact_law(const ContactLawChoice &choice, Visitor &&visitor)
+  decltype (auto)
+    visit_contact_law (const ContactLawChoice &choice, Visitor &&visitor)
   {
-    return with_normal(choice.normal, [&](auto normal) {
-      return with_damping(choice.damping, [&](auto damping) {
-        return with_tangential(choice.tangential, [&](auto tangential) {
-          return visitor(ContactLaw<dim, decltype(normal), decltype(damping), decltype(tangential)>{});
-        });
-      });
-    });
+    return with_normal (choice.normal,
+                        [&] (auto normal)
+                        {
+                          return with_damping (
+                            choice.damping,
+                            [&] (auto damping)
+                            {
+                              return with_tangential (
+                                choice.tangential,
+                                [&] (auto tangential)
+                                {
+                                  return visitor (
+                                    ContactLaw<dim,
+                                               decltype (normal),
+                                               decltype (damping),
+                                               decltype (tangential)>{});
+                                });
+                            });
+                        });
   }
 } // namespace demfe::dem
 

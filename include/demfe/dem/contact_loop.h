@@ -24,8 +24,7 @@ namespace demfe::dem
    * few-body scenes); the linked-cell / Verlet-list search of the engine
    * issue feeds the same loop in the same (i, j) order.
    */
-  template <int dim, typename Law>
-  class ContactLoop
+  template <int dim, typename Law> class ContactLoop
   {
   public:
     using History    = typename Law::History;
@@ -41,36 +40,43 @@ namespace demfe::dem
       ContactForce<dim> force;
     };
 
-    ContactLoop(const std::vector<Material> &materials, const ContactLawInput &input)
-      : n_materials(materials.size())
+    ContactLoop (const std::vector<Material> &materials,
+                 const ContactLawInput       &input)
+        : n_materials (materials.size ())
     {
       for (const Material &a : materials)
         for (const Material &b : materials)
-          table.push_back(Law::make_parameters(a, b, input));
+          table.push_back (Law::make_parameters (a, b, input));
     }
 
     const Parameters &
-    parameters(const unsigned int material_i, const unsigned int material_j) const
+      parameters (const unsigned int material_i,
+                  const unsigned int material_j) const
     {
       return table[material_i * n_materials + material_j];
     }
 
     /// Returns the index to pass to probe().
     unsigned int
-    add_probe(const unsigned int first, const unsigned int second, const bool with_wall)
+      add_probe (const unsigned int first,
+                 const unsigned int second,
+                 const bool         with_wall)
     {
-      probes.push_back({first, second, with_wall, false, {}});
-      (with_wall ? wall_probe_order : pair_probe_order).push_back(probes.size() - 1);
-      const auto by_key = [this](const unsigned int a, const unsigned int b) {
-        return std::tie(probes[a].first, probes[a].second) < std::tie(probes[b].first, probes[b].second);
+      probes.push_back ({first, second, with_wall, false, {}});
+      (with_wall ? wall_probe_order : pair_probe_order)
+        .push_back (probes.size () - 1);
+      const auto by_key = [this] (const unsigned int a, const unsigned int b)
+      {
+        return std::tie (probes[a].first, probes[a].second) <
+               std::tie (probes[b].first, probes[b].second);
       };
-      std::sort(pair_probe_order.begin(), pair_probe_order.end(), by_key);
-      std::sort(wall_probe_order.begin(), wall_probe_order.end(), by_key);
-      return probes.size() - 1;
+      std::sort (pair_probe_order.begin (), pair_probe_order.end (), by_key);
+      std::sort (wall_probe_order.begin (), wall_probe_order.end (), by_key);
+      return probes.size () - 1;
     }
 
     const Probe &
-    probe(const unsigned int index) const
+      probe (const unsigned int index) const
     {
       return probes[index];
     }
@@ -78,114 +84,135 @@ namespace demfe::dem
     /// Find the contacts of the current positions, evaluate the law and add
     /// contact forces and moments to p.force and p.torque.
     void
-    compute(Particles<dim> &p, const std::vector<PlaneWall<dim>> &walls, const double dt)
+      compute (Particles<dim>                    &p,
+               const std::vector<PlaneWall<dim>> &walls,
+               const double                       dt)
     {
       for (Probe &pr : probes)
         pr.in_contact = false;
       largest_relative_overlap = 0.;
       worst_contact            = {0, 0, false};
 
-      next_pairs.clear();
-      std::size_t  old          = 0;
-      unsigned int probe_cursor = 0;
-      const unsigned int n      = p.size();
+      next_pairs.clear ();
+      std::size_t        old          = 0;
+      unsigned int       probe_cursor = 0;
+      const unsigned int n            = p.size ();
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int j = i + 1; j < n; ++j)
-          {
-            const double reach = p.radius[i] + p.radius[j];
-            if ((p.position[j] - p.position[i]).norm_square() >= reach * reach)
-              continue;
-            const ContactKinematics<dim> k = particle_kinematics(p.position[i], p.velocity[i],
-                                                                 p.angular_velocity[i], p.radius[i],
-                                                                 p.mass[i], p.position[j], p.velocity[j],
-                                                                 p.angular_velocity[j], p.radius[j],
-                                                                 p.mass[j]);
-            while (old < pairs.size() && std::tie(pairs[old].i, pairs[old].j) < std::tie(i, j))
-              ++old;
-            History h = (old < pairs.size() && pairs[old].i == i && pairs[old].j == j) ?
-                          pairs[old].history :
-                          History{};
-            const ContactForce<dim> f = Law::evaluate(k, parameters(p.material[i], p.material[j]), h, dt);
-            const dealii::Tensor<1, dim> f_ij = f.on_i(k.normal);
-            p.force[i] += f_ij;
-            p.force[j] -= f_ij;
-            p.torque[i] += moment_of(k.arm_i, f_ij);
-            p.torque[j] -= moment_of(k.arm_j, f_ij);
-            next_pairs.push_back({i, j, h});
-            note_overlap(k, i, j, false);
-            while (probe_cursor < pair_probe_order.size() &&
-                   std::tie(probes[pair_probe_order[probe_cursor]].first,
-                            probes[pair_probe_order[probe_cursor]].second) < std::tie(i, j))
-              ++probe_cursor;
-            if (probe_cursor < pair_probe_order.size())
-              record(probes[pair_probe_order[probe_cursor]], i, j, f);
-          }
-      pairs.swap(next_pairs);
+        {
+          const double reach = p.radius[i] + p.radius[j];
+          if ((p.position[j] - p.position[i]).norm_square () >= reach * reach)
+            continue;
+          const ContactKinematics<dim> k =
+            particle_kinematics (p.position[i],
+                                 p.velocity[i],
+                                 p.angular_velocity[i],
+                                 p.radius[i],
+                                 p.mass[i],
+                                 p.position[j],
+                                 p.velocity[j],
+                                 p.angular_velocity[j],
+                                 p.radius[j],
+                                 p.mass[j]);
+          while (old < pairs.size () &&
+                 std::tie (pairs[old].i, pairs[old].j) < std::tie (i, j))
+            ++old;
+          History h =
+            (old < pairs.size () && pairs[old].i == i && pairs[old].j == j)
+              ? pairs[old].history
+              : History{};
+          const ContactForce<dim> f =
+            Law::evaluate (k, parameters (p.material[i], p.material[j]), h, dt);
+          const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+          p.force[i] += f_ij;
+          p.force[j] -= f_ij;
+          p.torque[i] += moment_of (k.arm_i, f_ij);
+          p.torque[j] -= moment_of (k.arm_j, f_ij);
+          next_pairs.push_back ({i, j, h});
+          note_overlap (k, i, j, false);
+          while (probe_cursor < pair_probe_order.size () &&
+                 std::tie (probes[pair_probe_order[probe_cursor]].first,
+                           probes[pair_probe_order[probe_cursor]].second) <
+                   std::tie (i, j))
+            ++probe_cursor;
+          if (probe_cursor < pair_probe_order.size ())
+            record (probes[pair_probe_order[probe_cursor]], i, j, f);
+        }
+      pairs.swap (next_pairs);
 
-      next_walls.clear();
+      next_walls.clear ();
       old          = 0;
       probe_cursor = 0;
-      wall_force.assign(walls.size(), dealii::Tensor<1, dim>());
+      wall_force.assign (walls.size (), dealii::Tensor<1, dim> ());
       for (unsigned int i = 0; i < n; ++i)
-        for (unsigned int w = 0; w < walls.size(); ++w)
-          {
-            if ((p.position[i] - walls[w].point) * walls[w].normal >= p.radius[i])
-              continue;
-            const ContactKinematics<dim> k =
-              plane_kinematics(p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i],
-                               p.mass[i], walls[w].point, walls[w].normal, dealii::Tensor<1, dim>());
-            while (old < wall_contacts.size() &&
-                   std::tie(wall_contacts[old].i, wall_contacts[old].j) < std::tie(i, w))
-              ++old;
-            History h = (old < wall_contacts.size() && wall_contacts[old].i == i &&
-                         wall_contacts[old].j == w) ?
-                          wall_contacts[old].history :
-                          History{};
-            const ContactForce<dim> f = Law::evaluate(k, parameters(p.material[i], walls[w].material), h, dt);
-            const dealii::Tensor<1, dim> f_ij = f.on_i(k.normal);
-            p.force[i] += f_ij;
-            p.torque[i] += moment_of(k.arm_i, f_ij);
-            wall_force[w] -= f_ij;
-            next_walls.push_back({i, w, h});
-            note_overlap(k, i, w, true);
-            while (probe_cursor < wall_probe_order.size() &&
-                   std::tie(probes[wall_probe_order[probe_cursor]].first,
-                            probes[wall_probe_order[probe_cursor]].second) < std::tie(i, w))
-              ++probe_cursor;
-            if (probe_cursor < wall_probe_order.size())
-              record(probes[wall_probe_order[probe_cursor]], i, w, f);
-          }
-      wall_contacts.swap(next_walls);
+        for (unsigned int w = 0; w < walls.size (); ++w)
+        {
+          if ((p.position[i] - walls[w].point) * walls[w].normal >= p.radius[i])
+            continue;
+          const ContactKinematics<dim> k =
+            plane_kinematics (p.position[i],
+                              p.velocity[i],
+                              p.angular_velocity[i],
+                              p.radius[i],
+                              p.mass[i],
+                              walls[w].point,
+                              walls[w].normal,
+                              dealii::Tensor<1, dim> ());
+          while (old < wall_contacts.size () &&
+                 std::tie (wall_contacts[old].i, wall_contacts[old].j) <
+                   std::tie (i, w))
+            ++old;
+          History                 h = (old < wall_contacts.size () &&
+                       wall_contacts[old].i == i && wall_contacts[old].j == w)
+                                        ? wall_contacts[old].history
+                                        : History{};
+          const ContactForce<dim> f = Law::evaluate (
+            k, parameters (p.material[i], walls[w].material), h, dt);
+          const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+          p.force[i] += f_ij;
+          p.torque[i] += moment_of (k.arm_i, f_ij);
+          wall_force[w] -= f_ij;
+          next_walls.push_back ({i, w, h});
+          note_overlap (k, i, w, true);
+          while (probe_cursor < wall_probe_order.size () &&
+                 std::tie (probes[wall_probe_order[probe_cursor]].first,
+                           probes[wall_probe_order[probe_cursor]].second) <
+                   std::tie (i, w))
+            ++probe_cursor;
+          if (probe_cursor < wall_probe_order.size ())
+            record (probes[wall_probe_order[probe_cursor]], i, w, f);
+        }
+      wall_contacts.swap (next_walls);
     }
 
     std::size_t
-    n_pair_contacts() const
+      n_pair_contacts () const
     {
-      return pairs.size();
+      return pairs.size ();
     }
 
     std::size_t
-    n_wall_contacts() const
+      n_wall_contacts () const
     {
-      return wall_contacts.size();
+      return wall_contacts.size ();
     }
 
     /// Largest overlap of this step relative to the smaller radius, and where.
     double
-    max_relative_overlap() const
+      max_relative_overlap () const
     {
       return largest_relative_overlap;
     }
 
     std::tuple<unsigned int, unsigned int, bool>
-    most_overlapping_contact() const
+      most_overlapping_contact () const
     {
       return worst_contact;
     }
 
     /// Force the particles exert on wall @p w in this step.
     const dealii::Tensor<1, dim> &
-    force_on_wall(const unsigned int w) const
+      force_on_wall (const unsigned int w) const
     {
       return wall_force[w];
     }
@@ -199,37 +226,43 @@ namespace demfe::dem
     };
 
     void
-    note_overlap(const ContactKinematics<dim> &k, const unsigned int i, const unsigned int j, const bool wall)
+      note_overlap (const ContactKinematics<dim> &k,
+                    const unsigned int            i,
+                    const unsigned int            j,
+                    const bool                    wall)
     {
-      const double relative = k.overlap / std::min(k.radius_i, k.radius_j);
+      const double relative = k.overlap / std::min (k.radius_i, k.radius_j);
       if (relative > largest_relative_overlap)
-        {
-          largest_relative_overlap = relative;
-          worst_contact            = {i, j, wall};
-        }
+      {
+        largest_relative_overlap = relative;
+        worst_contact            = {i, j, wall};
+      }
     }
 
     static void
-    record(Probe &pr, const unsigned int i, const unsigned int j, const ContactForce<dim> &f)
+      record (Probe                   &pr,
+              const unsigned int       i,
+              const unsigned int       j,
+              const ContactForce<dim> &f)
     {
       if (pr.first == i && pr.second == j)
-        {
-          pr.in_contact = true;
-          pr.force      = f;
-        }
+      {
+        pr.in_contact = true;
+        pr.force      = f;
+      }
     }
 
-    std::size_t                  n_materials;
-    std::vector<Parameters>      table;
-    std::vector<Contact>         pairs;
-    std::vector<Contact>         next_pairs;
-    std::vector<Contact>         wall_contacts;
-    std::vector<Contact>         next_walls;
-    std::vector<dealii::Tensor<1, dim>> wall_force;
-    std::vector<Probe>           probes;
-    std::vector<unsigned int>    pair_probe_order;
-    std::vector<unsigned int>    wall_probe_order;
-    double                       largest_relative_overlap = 0.;
+    std::size_t                                  n_materials;
+    std::vector<Parameters>                      table;
+    std::vector<Contact>                         pairs;
+    std::vector<Contact>                         next_pairs;
+    std::vector<Contact>                         wall_contacts;
+    std::vector<Contact>                         next_walls;
+    std::vector<dealii::Tensor<1, dim>>          wall_force;
+    std::vector<Probe>                           probes;
+    std::vector<unsigned int>                    pair_probe_order;
+    std::vector<unsigned int>                    wall_probe_order;
+    double                                       largest_relative_overlap = 0.;
     std::tuple<unsigned int, unsigned int, bool> worst_contact;
   };
 } // namespace demfe::dem

@@ -6,8 +6,8 @@
 #include <demfe/dem/walls.h>
 
 #include <algorithm>
-#include <limits>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -24,37 +24,41 @@ namespace demfe::dem
    */
   template <int dim, typename Law, typename ParameterLookup>
   double
-  estimate_critical_time_step(const Particles<dim>              &p,
-                              const std::vector<PlaneWall<dim>> &walls,
-                              const ParameterLookup             &parameters)
+    estimate_critical_time_step (const Particles<dim>              &p,
+                                 const std::vector<PlaneWall<dim>> &walls,
+                                 const ParameterLookup             &parameters)
   {
     // Each kind with the number of its particles: a kind meets itself only
     // when it has two.
     std::map<std::tuple<unsigned int, double, double>, unsigned int> kinds;
-    for (unsigned int i = 0; i < p.size(); ++i)
+    for (unsigned int i = 0; i < p.size (); ++i)
       ++kinds[{p.material[i], p.radius[i], p.mass[i]}];
     std::set<unsigned int> wall_materials;
     for (const PlaneWall<dim> &w : walls)
-      wall_materials.insert(w.material);
+      wall_materials.insert (w.material);
 
-    const auto side = [](const double r, const double m) {
+    const auto side = [] (const double r, const double m) {
       return ContactSide{r, 1. / m, 1. / (inertia_factor<dim> * m)};
     };
-    const ContactSide wall{std::numeric_limits<double>::infinity(), 0., 0.};
+    const ContactSide wall{std::numeric_limits<double>::infinity (), 0., 0.};
 
-    double dt = std::numeric_limits<double>::infinity();
-    for (auto a = kinds.begin(); a != kinds.end(); ++a)
+    double dt = std::numeric_limits<double>::infinity ();
+    for (auto a = kinds.begin (); a != kinds.end (); ++a)
+    {
+      const auto [mat_a, r_a, m_a] = a->first;
+      for (auto b = (a->second > 1 ? a : std::next (a)); b != kinds.end (); ++b)
       {
-        const auto [mat_a, r_a, m_a] = a->first;
-        for (auto b = (a->second > 1 ? a : std::next(a)); b != kinds.end(); ++b)
-          {
-            const auto [mat_b, r_b, m_b] = b->first;
-            dt = std::min(dt, Law::critical_time_step(side(r_a, m_a), side(r_b, m_b),
-                                                      parameters(mat_a, mat_b)));
-          }
-        for (const unsigned int mat_w : wall_materials)
-          dt = std::min(dt, Law::critical_time_step(side(r_a, m_a), wall, parameters(mat_a, mat_w)));
+        const auto [mat_b, r_b, m_b] = b->first;
+        dt                           = std::min (dt,
+                       Law::critical_time_step (side (r_a, m_a),
+                                                side (r_b, m_b),
+                                                parameters (mat_a, mat_b)));
       }
+      for (const unsigned int mat_w : wall_materials)
+        dt = std::min (dt,
+                       Law::critical_time_step (
+                         side (r_a, m_a), wall, parameters (mat_a, mat_w)));
+    }
     return dt;
   }
 } // namespace demfe::dem

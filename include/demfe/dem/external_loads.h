@@ -15,29 +15,30 @@ namespace demfe::dem
    * moments (functions of t), gravity, and background damping. Only the
    * particles with a non-zero load carry a function.
    */
-  template <int dim>
-  class ExternalLoads
+  template <int dim> class ExternalLoads
   {
   public:
-    explicit ExternalLoads(const SceneParameters<dim> &scene);
+    explicit ExternalLoads (const SceneParameters<dim> &scene);
 
     /// Add F_i^ext (with gravity) and T_i^ext at time @p time.
     void
-    apply(const double time, Particles<dim> &p) const;
+      apply (const double time, Particles<dim> &p) const;
 
     /// F_i^ext (with gravity) of particle @p i, for output.
     dealii::Tensor<1, dim>
-    force(const unsigned int i, const double time, const Particles<dim> &p) const;
+      force (const unsigned int    i,
+             const double          time,
+             const Particles<dim> &p) const;
 
     /// Add F_i^damp and T_i^damp, from the current velocities and the
     /// resultants accumulated so far (call last).
     void
-    apply_background_damping(Particles<dim> &p) const;
+      apply_background_damping (Particles<dim> &p) const;
 
   private:
     struct Load
     {
-      unsigned int                       particle;
+      unsigned int                        particle;
       std::unique_ptr<core::TimeFunction> force;
       std::unique_ptr<core::TimeFunction> moment;
     };
@@ -54,23 +55,24 @@ namespace demfe::dem
    * displacement (a function of t) instead of eq. 9; they still feel and
    * report contact forces, and rotate freely.
    */
-  template <int dim>
-  class PrescribedMotions
+  template <int dim> class PrescribedMotions
   {
   public:
-    explicit PrescribedMotions(const SceneParameters<dim> &scene);
+    explicit PrescribedMotions (const SceneParameters<dim> &scene);
 
     /// Place the driven particles at t = 0 (reference position + u(0)).
     void
-    initialize(Particles<dim> &p) const;
+      initialize (Particles<dim> &p) const;
 
     /// Overwrite the half-step velocity u'^{n+1/2} of the driven particles:
     /// v(t + dt/2), or (u(t + dt) - u(t)) / dt for a prescribed displacement.
     void
-    set_velocities(const double time, const double dt, Particles<dim> &p) const;
+      set_velocities (const double    time,
+                      const double    dt,
+                      Particles<dim> &p) const;
 
     bool
-    is_driven(const unsigned int i) const;
+      is_driven (const unsigned int i) const;
 
   private:
     struct Motion
@@ -94,11 +96,11 @@ namespace demfe::dem
    */
   template <int dim>
   void
-  central_difference_step(Particles<dim>               &p,
-                          const PrescribedMotions<dim> &prescribed,
-                          const double                  time,
-                          const double                  dt,
-                          const bool                    first_step);
+    central_difference_step (Particles<dim>               &p,
+                             const PrescribedMotions<dim> &prescribed,
+                             const double                  time,
+                             const double                  dt,
+                             const bool                    first_step);
 } // namespace demfe::dem
 
 #endif

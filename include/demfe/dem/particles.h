@@ -15,8 +15,7 @@ namespace demfe::dem
    * steps they hold u'^{n+1/2} and omega^{n+1/2}. Force and torque hold the
    * resultants F_i^n and T_i^n of eqs. 6-7.
    */
-  template <int dim>
-  struct Particles
+  template <int dim> struct Particles
   {
     std::vector<dealii::Point<dim>>     position;
     std::vector<dealii::Tensor<1, dim>> velocity;
@@ -31,27 +30,26 @@ namespace demfe::dem
     std::vector<unsigned int> material;
 
     std::size_t
-    size() const
+      size () const
     {
-      return position.size();
+      return position.size ();
     }
 
     /// Append a particle of density @p density; a cylinder of length
     /// @p thickness in 2D, a sphere in 3D.
     void
-    add(const dealii::Point<dim>     &x,
-        const double                  r,
-        const double                  density,
-        const double                  thickness,
-        const unsigned int            material_id,
-        const dealii::Tensor<1, dim> &v,
-        const AngularVector<dim>     &omega);
+      add (const dealii::Point<dim>     &x,
+           const double                  r,
+           const double                  density,
+           const double                  thickness,
+           const unsigned int            material_id,
+           const dealii::Tensor<1, dim> &v,
+           const AngularVector<dim>     &omega);
   };
 
   /// Moment of inertia factor J / (m R^2): 1/2 for a cylinder (eq. 4), 2/5
   /// for a sphere (eq. 5).
-  template <int dim>
-  constexpr double inertia_factor = (dim == 2 ? 0.5 : 0.4);
+  template <int dim> constexpr double inertia_factor = (dim == 2 ? 0.5 : 0.4);
 } // namespace demfe::dem
 
 #endif

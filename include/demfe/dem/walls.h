@@ -7,8 +7,7 @@ namespace demfe::dem
 {
   /// @brief A fixed plane wall: infinite radius and mass. Particles live on
   /// the side its unit normal points to.
-  template <int dim>
-  struct PlaneWall
+  template <int dim> struct PlaneWall
   {
     dealii::Point<dim>     point;
     dealii::Tensor<1, dim> normal;

@@ -28,12 +28,12 @@ namespace demfe::dem::laws
       double bar_modulus_j;
     };
 
-    template <int dim>
-    struct History
-    {};
+    template <int dim> struct History
+    {
+    };
 
     static Parameters
-    make(const Material &a, const Material &b, const ContactLawInput &input)
+      make (const Material &a, const Material &b, const ContactLawInput &input)
     {
       return {input.normal_stiffness,
               a.stiffness_area_fraction * M_PI * a.youngs_modulus,
@@ -41,26 +41,29 @@ namespace demfe::dem::laws
     }
 
     static double
-    stiffness(const double r_i, const double r_j, const Parameters &p)
+      stiffness (const double r_i, const double r_j, const Parameters &p)
     {
       if (p.given_stiffness > 0.)
         return p.given_stiffness;
-      return 1. / (1. / (p.bar_modulus_i * r_i) + 1. / (p.bar_modulus_j * r_j)); // eq. 52
+      return 1. / (1. / (p.bar_modulus_i * r_i) +
+                   1. / (p.bar_modulus_j * r_j)); // eq. 52
     }
 
     template <int dim>
     static NormalElasticResult
-    evaluate(const ContactKinematics<dim> &k, const Parameters &p, History<dim> &)
+      evaluate (const ContactKinematics<dim> &k,
+                const Parameters             &p,
+                History<dim> &)
     {
-      const double k_n = stiffness(k.radius_i, k.radius_j, p);
+      const double k_n = stiffness (k.radius_i, k.radius_j, p);
       return {k_n * k.gap, k_n}; // eq. 38
     }
 
     /// The stiffest tangent over any overlap: constant for this law.
     static double
-    max_stiffness(const double r_i, const double r_j, const Parameters &p)
+      max_stiffness (const double r_i, const double r_j, const Parameters &p)
     {
-      return stiffness(r_i, r_j, p);
+      return stiffness (r_i, r_j, p);
     }
   };
 } // namespace demfe::dem::laws

@@ -14,32 +14,33 @@ namespace demfe::dem::laws
   struct Frictionless
   {
     struct Parameters
-    {};
+    {
+    };
 
-    template <int dim>
-    struct History
-    {};
+    template <int dim> struct History
+    {
+    };
 
     static Parameters
-    make(const Material &, const Material &, const ContactLawInput &)
+      make (const Material &, const Material &, const ContactLawInput &)
     {
       return {};
     }
 
     template <int dim>
     static TangentialResult<dim>
-    evaluate(const ContactKinematics<dim> &,
-             const Parameters &,
-             const NormalElasticResult &,
-             const double,
-             History<dim> &,
-             const double)
+      evaluate (const ContactKinematics<dim> &,
+                const Parameters &,
+                const NormalElasticResult &,
+                const double,
+                History<dim> &,
+                const double)
     {
-      return {dealii::Tensor<1, dim>(), false, 0.};
+      return {dealii::Tensor<1, dim> (), false, 0.};
     }
 
     static double
-    max_stiffness(const double, const Parameters &)
+      max_stiffness (const double, const Parameters &)
     {
       return 0.;
     }
@@ -52,11 +53,12 @@ namespace demfe::dem::laws
    */
   template <int dim>
   inline dealii::Tensor<1, dim>
-  rotate_into_plane(const dealii::Tensor<1, dim> &t, const dealii::Tensor<1, dim> &n)
+    rotate_into_plane (const dealii::Tensor<1, dim> &t,
+                       const dealii::Tensor<1, dim> &n)
   {
     const dealii::Tensor<1, dim> projected = t - (t * n) * n;
-    const double                 length    = projected.norm();
-    return length > 0. ? projected * (t.norm() / length) : projected;
+    const double                 length    = projected.norm ();
+    return length > 0. ? projected * (t.norm () / length) : projected;
   }
 
   /**
@@ -77,48 +79,50 @@ namespace demfe::dem::laws
       double friction;
     };
 
-    template <int dim>
-    struct History
+    template <int dim> struct History
     {
       dealii::Tensor<1, dim> force;
     };
 
     static Parameters
-    make(const Material &, const Material &, const ContactLawInput &input)
+      make (const Material &, const Material &, const ContactLawInput &input)
     {
       return {input.tangential_stiffness_ratio, input.friction};
     }
 
     template <int dim>
     static TangentialResult<dim>
-    evaluate(const ContactKinematics<dim> &k,
-             const Parameters             &p,
-             const NormalElasticResult    &elastic,
-             const double                  normal_force,
-             History<dim>                 &history,
-             const double                  dt)
+      evaluate (const ContactKinematics<dim> &k,
+                const Parameters             &p,
+                const NormalElasticResult    &elastic,
+                const double                  normal_force,
+                History<dim>                 &history,
+                const double                  dt)
     {
       const double k_t = p.stiffness_ratio * elastic.stiffness; // eq. 58
       const dealii::Tensor<1, dim> trial =
-        rotate_into_plane(history.force, k.normal) + k_t * dt * k.tangential_velocity; // eq. 40
-      const double limit       = p.friction * std::abs(normal_force);
-      const double trial_norm  = trial.norm();
+        rotate_into_plane (history.force, k.normal) +
+        k_t * dt * k.tangential_velocity; // eq. 40
+      const double          limit      = p.friction * std::abs (normal_force);
+      const double          trial_norm = trial.norm ();
       TangentialResult<dim> r;
       if (trial_norm - limit <= 0.) // eq. 41
-        {
-          r = {trial, false, 0.}; // eq. 42
-        }
+      {
+        r = {trial, false, 0.}; // eq. 42
+      }
       else
-        {
-          // eq. 43; the slider takes the excess (trial_norm - limit) / k_t.
-          r = {trial * (limit / trial_norm), true, limit * (trial_norm - limit) / k_t};
-        }
+      {
+        // eq. 43; the slider takes the excess (trial_norm - limit) / k_t.
+        r = {trial * (limit / trial_norm),
+             true,
+             limit * (trial_norm - limit) / k_t};
+      }
       history.force = r.force;
       return r;
     }
 
     static double
-    max_stiffness(const double normal_stiffness, const Parameters &p)
+      max_stiffness (const double normal_stiffness, const Parameters &p)
     {
       return p.stiffness_ratio * normal_stiffness;
     }
