@@ -24,10 +24,10 @@ namespace demfe::testing
   public:
     /// |computed - reference| <= tolerance |reference|
     void
-      relative (const std::string &what,
-                const double       computed,
-                const double       reference,
-                const double       tolerance)
+    relative (const std::string &what,
+              const double       computed,
+              const double       reference,
+              const double       tolerance)
     {
       const double error =
         std::abs (computed - reference) / std::abs (reference);
@@ -41,10 +41,10 @@ namespace demfe::testing
     }
 
     void
-      absolute (const std::string &what,
-                const double       computed,
-                const double       reference,
-                const double       tolerance)
+    absolute (const std::string &what,
+              const double       computed,
+              const double       reference,
+              const double       tolerance)
     {
       const double error = std::abs (computed - reference);
       report (what,
@@ -58,9 +58,7 @@ namespace demfe::testing
 
     /// computed <= bound
     void
-      at_most (const std::string &what,
-               const double       computed,
-               const double       bound)
+    at_most (const std::string &what, const double computed, const double bound)
     {
       std::cout << (computed <= bound ? "PASS " : "FAIL ") << what << ": "
                 << std::setprecision (8) << computed << " <= " << bound
@@ -69,14 +67,14 @@ namespace demfe::testing
     }
 
     void
-      is_true (const std::string &what, const bool condition)
+    is_true (const std::string &what, const bool condition)
     {
       std::cout << (condition ? "PASS " : "FAIL ") << what << std::endl;
       failures += condition ? 0 : 1;
     }
 
     int
-      exit_code () const
+    exit_code () const
     {
       std::cout << (failures == 0
                       ? "all checks passed"
@@ -87,13 +85,13 @@ namespace demfe::testing
 
   private:
     void
-      report (const std::string &what,
-              const bool         pass,
-              const double       computed,
-              const double       reference,
-              const char        *kind,
-              const double       error,
-              const double       tolerance)
+    report (const std::string &what,
+            const bool         pass,
+            const double       computed,
+            const double       reference,
+            const char        *kind,
+            const double       error,
+            const double       tolerance)
     {
       std::cout << (pass ? "PASS " : "FAIL ") << what << ": computed "
                 << std::setprecision (10) << computed << ", reference "
@@ -110,9 +108,9 @@ namespace demfe::testing
   /// Run a prm scene through the normal engine, output into @p output_dir.
   template <int dim>
   nlohmann::json
-    run_scene (const std::string &prm_file,
-               const std::string &output_dir,
-               Overrides          overrides = {})
+  run_scene (const std::string &prm_file,
+             const std::string &output_dir,
+             Overrides          overrides = {})
   {
     overrides.emplace_back ("Output/Directory", output_dir);
     overrides.emplace_back ("Output/Progress interval", "0");
@@ -129,12 +127,36 @@ namespace demfe::testing
 
   /// main() of a test program: exceptions count as failure.
   inline int
-    guarded_main (const std::function<int ()> &body)
+  guarded_main (const std::function<int ()> &body)
   {
     int result = 1;
     if (core::run_guarded ("test", [&] () { result = body (); }) != 0)
       return 1;
     return result;
+  }
+  /**
+   * main() of a verification program, called as
+   * `<program> <parameter_files dir> <output dir>`: runs @p body with both
+   * directories and a Checker, and returns non-zero on any failed check.
+   */
+  inline int
+  verification_main (
+    const int argc,
+    char    **argv,
+    const std::function<
+      void (const std::string &, const std::string &, Checker &)> &body)
+  {
+    return guarded_main (
+      [&] ()
+      {
+        AssertThrow (
+          argc == 3,
+          dealii::ExcMessage (std::string ("usage: ") + argv[0] +
+                              " <parameter_files dir> <output dir>"));
+        Checker check;
+        body (argv[1], argv[2], check);
+        return check.exit_code ();
+      });
   }
 } // namespace demfe::testing
 

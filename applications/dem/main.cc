@@ -3,7 +3,7 @@
 #include <demfe/dem/application.h>
 
 int
-  main (int argc, char **argv)
+main (int argc, char **argv)
 {
   const std::vector<std::string> arguments (argv + 1, argv + argc);
   return demfe::core::run_guarded (

@@ -18,7 +18,7 @@ namespace demfe::core
   }
 
   void
-    CsvWriter::write_row (const std::vector<double> &values)
+  CsvWriter::write_row (const std::vector<double> &values)
   {
     Assert (values.size () == columns,
             dealii::ExcDimensionMismatch (values.size (), columns));
@@ -33,7 +33,7 @@ namespace demfe::core
   }
 
   std::size_t
-    CsvWriter::n_columns () const
+  CsvWriter::n_columns () const
   {
     return columns;
   }

@@ -8,7 +8,7 @@
 namespace demfe::core
 {
   std::string
-    message_of (const std::exception &exc)
+  message_of (const std::exception &exc)
   {
     std::string text;
     if (const auto *dealii_exc =
@@ -39,8 +39,8 @@ namespace demfe::core
   }
 
   int
-    run_guarded (const std::string            &application,
-                 const std::function<void ()> &body)
+  run_guarded (const std::string            &application,
+               const std::function<void ()> &body)
   {
     dealii::deal_II_exceptions::suppress_stacktrace_in_exceptions ();
     try

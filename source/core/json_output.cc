@@ -8,7 +8,7 @@
 namespace demfe::core
 {
   void
-    write_json (const std::string &filename, const nlohmann::json &data)
+  write_json (const std::string &filename, const nlohmann::json &data)
   {
     const std::string temporary = filename + ".tmp";
     {
@@ -26,7 +26,7 @@ namespace demfe::core
   }
 
   nlohmann::json
-    read_json (const std::string &filename)
+  read_json (const std::string &filename)
   {
     std::ifstream in (filename);
     AssertThrow (in, dealii::ExcMessage ("cannot open '" + filename + "'"));

@@ -8,13 +8,13 @@
 namespace demfe::core
 {
   std::string
-    default_output_directory (const std::string &prm_file)
+  default_output_directory (const std::string &prm_file)
   {
     return "output/" + std::filesystem::path (prm_file).stem ().string ();
   }
 
   void
-    create_output_directory (const std::string &directory)
+  create_output_directory (const std::string &directory)
   {
     std::error_code error;
     std::filesystem::create_directories (directory, error);

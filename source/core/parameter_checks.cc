@@ -9,7 +9,7 @@
 namespace demfe::core
 {
   bool
-    Range::contains (const double value) const
+  Range::contains (const double value) const
   {
     const bool above = lower_closed ? value >= lower : value > lower;
     const bool below = upper_closed ? value <= upper : value < upper;
@@ -17,7 +17,7 @@ namespace demfe::core
   }
 
   std::string
-    Range::to_string () const
+  Range::to_string () const
   {
     const auto bound = [] (const double v)
     {
@@ -30,40 +30,40 @@ namespace demfe::core
   }
 
   Range
-    Range::open (const double lower, const double upper)
+  Range::open (const double lower, const double upper)
   {
     return {lower, upper, false, false};
   }
 
   Range
-    Range::closed (const double lower, const double upper)
+  Range::closed (const double lower, const double upper)
   {
     return {lower, upper, true, true};
   }
 
   Range
-    Range::left_open (const double lower, const double upper)
+  Range::left_open (const double lower, const double upper)
   {
     return {lower, upper, false, true};
   }
 
   Range
-    Range::positive ()
+  Range::positive ()
   {
     return open (0., std::numeric_limits<double>::infinity ());
   }
 
   Range
-    Range::non_negative ()
+  Range::non_negative ()
   {
     return {0., std::numeric_limits<double>::infinity (), true, false};
   }
 
   void
-    check_parameter (const std::string &key,
-                     const double       value,
-                     const Range       &range,
-                     const std::string &reason)
+  check_parameter (const std::string &key,
+                   const double       value,
+                   const Range       &range,
+                   const std::string &reason)
   {
     AssertThrow (std::isfinite (value) && range.contains (value),
                  dealii::ExcMessage (
@@ -73,7 +73,7 @@ namespace demfe::core
   }
 
   std::string
-    format_number (const double value)
+  format_number (const double value)
   {
     std::ostringstream s;
     s.precision (std::numeric_limits<double>::max_digits10 - 2);

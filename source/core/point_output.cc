@@ -22,8 +22,8 @@ namespace demfe::core
 
   template <int spacedim>
   void
-    PointCloudOutput<spacedim>::start (
-      const std::vector<dealii::Point<spacedim>> &new_points)
+  PointCloudOutput<spacedim>::start (
+    const std::vector<dealii::Point<spacedim>> &new_points)
   {
     points = new_points;
     names.clear ();
@@ -33,8 +33,8 @@ namespace demfe::core
 
   template <int spacedim>
   void
-    PointCloudOutput<spacedim>::add_scalar (const std::string         &name,
-                                            const std::vector<double> &values)
+  PointCloudOutput<spacedim>::add_scalar (const std::string         &name,
+                                          const std::vector<double> &values)
   {
     AssertDimension (values.size (), points.size ());
     names.push_back (name);
@@ -43,9 +43,9 @@ namespace demfe::core
 
   template <int spacedim>
   void
-    PointCloudOutput<spacedim>::add_vector (const std::string &name,
-                                            const unsigned int n_components,
-                                            const std::vector<double> &values)
+  PointCloudOutput<spacedim>::add_vector (const std::string &name,
+                                          const unsigned int n_components,
+                                          const std::vector<double> &values)
   {
     AssertDimension (values.size (), n_components * points.size ());
     // A vector of one component (2D angular velocity) is a scalar to ParaView.
@@ -64,8 +64,8 @@ namespace demfe::core
 
   template <int spacedim>
   void
-    PointCloudOutput<spacedim>::write (const double       time,
-                                       const unsigned int index)
+  PointCloudOutput<spacedim>::write (const double       time,
+                                     const unsigned int index)
   {
     std::vector<dealii::DataOutBase::Patch<0, spacedim>> patches (
       points.size ());

@@ -29,37 +29,37 @@ namespace demfe::core
   }
 
   std::string
-    PrmScope::path (const std::string &key) const
+  PrmScope::path (const std::string &key) const
   {
     return full_path + "/" + key;
   }
 
   std::string
-    PrmScope::get (const std::string &key) const
+  PrmScope::get (const std::string &key) const
   {
     return prm.get (key);
   }
 
   bool
-    PrmScope::get_bool (const std::string &key) const
+  PrmScope::get_bool (const std::string &key) const
   {
     return prm.get_bool (key);
   }
 
   long int
-    PrmScope::get_integer (const std::string &key) const
+  PrmScope::get_integer (const std::string &key) const
   {
     return prm.get_integer (key);
   }
 
   double
-    PrmScope::get_double (const std::string &key) const
+  PrmScope::get_double (const std::string &key) const
   {
     return prm.get_double (key);
   }
 
   double
-    PrmScope::get_double (const std::string &key, const Range &range) const
+  PrmScope::get_double (const std::string &key, const Range &range) const
   {
     const double value = prm.get_double (key);
     check_parameter (path (key), value, range);
@@ -68,7 +68,7 @@ namespace demfe::core
 
   template <int n>
   dealii::Tensor<1, n>
-    PrmScope::get_tensor (const std::string &key) const
+  PrmScope::get_tensor (const std::string &key) const
   {
     const std::vector<std::string> items =
       dealii::Utilities::split_string_list (prm.get (key), ',');
@@ -90,15 +90,15 @@ namespace demfe::core
   }
 
   dealii::ParameterHandler &
-    PrmScope::handler () const
+  PrmScope::handler () const
   {
     return prm;
   }
 
   void
-    read_parameter_file (dealii::ParameterHandler &prm,
-                         const std::string        &filename,
-                         const bool                skip_undefined)
+  read_parameter_file (dealii::ParameterHandler &prm,
+                       const std::string        &filename,
+                       const bool                skip_undefined)
   {
     AssertThrow (std::filesystem::is_regular_file (filename),
                  dealii::ExcMessage ("parameter file '" + filename +
@@ -125,9 +125,9 @@ namespace demfe::core
   }
 
   template dealii::Tensor<1, 1>
-    PrmScope::get_tensor<1> (const std::string &) const;
+  PrmScope::get_tensor<1> (const std::string &) const;
   template dealii::Tensor<1, 2>
-    PrmScope::get_tensor<2> (const std::string &) const;
+  PrmScope::get_tensor<2> (const std::string &) const;
   template dealii::Tensor<1, 3>
-    PrmScope::get_tensor<3> (const std::string &) const;
+  PrmScope::get_tensor<3> (const std::string &) const;
 } // namespace demfe::core

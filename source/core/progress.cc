@@ -14,7 +14,7 @@ namespace demfe::core
   }
 
   void
-    ProgressReporter::update (const double time, const unsigned long step)
+  ProgressReporter::update (const double time, const unsigned long step)
   {
     if ((++calls & 1023) != 0 || interval <= 0.)
       return;
@@ -32,7 +32,7 @@ namespace demfe::core
   }
 
   double
-    ProgressReporter::wall_time () const
+  ProgressReporter::wall_time () const
   {
     return timer.wall_time ();
   }

@@ -42,7 +42,7 @@ namespace demfe::core
   }
 
   double
-    TimeFunction::value (const double time, const unsigned int component) const
+  TimeFunction::value (const double time, const unsigned int component) const
   {
     parser->set_time (time);
     const double v = parser->value (dealii::Point<1> (), component);
@@ -54,13 +54,13 @@ namespace demfe::core
   }
 
   unsigned int
-    TimeFunction::n_components () const
+  TimeFunction::n_components () const
   {
     return parser->n_components;
   }
 
   bool
-    TimeFunction::is_zero () const
+  TimeFunction::is_zero () const
   {
     return zero;
   }

@@ -15,7 +15,7 @@ namespace demfe::dem
       "usage: demfe-dem file.prm | demfe-dem --print-parameters [2|3]";
 
     void
-      print_results (const nlohmann::json &summary)
+    print_results (const nlohmann::json &summary)
     {
       std::cout << "demfe-dem: done in " << summary["wall_time"].get<double> ()
                 << " s wall time";
@@ -33,7 +33,7 @@ namespace demfe::dem
 
     template <int dim>
     void
-      run_scene (const std::string &prm_file)
+    run_scene (const std::string &prm_file)
     {
       const SceneParameters<dim> parameters =
         read_scene_parameters<dim> (prm_file);
@@ -49,7 +49,7 @@ namespace demfe::dem
   } // namespace
 
   void
-    run_application (const std::vector<std::string> &arguments)
+  run_application (const std::vector<std::string> &arguments)
   {
     AssertThrow (!arguments.empty () && arguments.size () <= 2,
                  dealii::ExcMessage (usage));

@@ -9,10 +9,10 @@ namespace demfe::dem
   {
     /// Time at which the gap, linear between two steps, crosses zero.
     double
-      zero_crossing (const double t0,
-                     const double g0,
-                     const double t1,
-                     const double g1)
+    zero_crossing (const double t0,
+                   const double g0,
+                   const double t1,
+                   const double g1)
     {
       return t0 + (t1 - t0) * g0 / (g0 - g1);
     }
@@ -20,7 +20,7 @@ namespace demfe::dem
 
   template <int dim>
   void
-    ContactMonitor<dim>::update (const ContactSample<dim> &s)
+  ContactMonitor<dim>::update (const ContactSample<dim> &s)
   {
     ++n_samples;
     final_gap = s.gap;
@@ -90,7 +90,7 @@ namespace demfe::dem
 
   template <int dim>
   nlohmann::json
-    ContactMonitor<dim>::summary () const
+  ContactMonitor<dim>::summary () const
   {
     nlohmann::json j;
     j["number_of_contact_starts"] = n_contact_starts;

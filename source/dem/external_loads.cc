@@ -7,14 +7,14 @@ namespace demfe::dem
   namespace
   {
     std::string
-      particle_key (const unsigned int i, const std::string &key)
+    particle_key (const unsigned int i, const std::string &key)
     {
       return "Particles/Particle " + std::to_string (i) + "/" + key;
     }
 
     /// sign(v) with sign(0) = 0: a particle at rest feels no local damping.
     double
-      sign (const double v)
+    sign (const double v)
     {
       return (v > 0.) - (v < 0.);
     }
@@ -46,7 +46,7 @@ namespace demfe::dem
 
   template <int dim>
   void
-    ExternalLoads<dim>::apply (const double time, Particles<dim> &p) const
+  ExternalLoads<dim>::apply (const double time, Particles<dim> &p) const
   {
     if (gravity.norm_square () > 0.)
       for (unsigned int i = 0; i < p.size (); ++i)
@@ -64,9 +64,9 @@ namespace demfe::dem
 
   template <int dim>
   dealii::Tensor<1, dim>
-    ExternalLoads<dim>::force (const unsigned int    i,
-                               const double          time,
-                               const Particles<dim> &p) const
+  ExternalLoads<dim>::force (const unsigned int    i,
+                             const double          time,
+                             const Particles<dim> &p) const
   {
     dealii::Tensor<1, dim> f = p.mass[i] * gravity;
     if (load_of_particle[i] >= 0 && loads[load_of_particle[i]].force)
@@ -77,7 +77,7 @@ namespace demfe::dem
 
   template <int dim>
   void
-    ExternalLoads<dim>::apply_background_damping (Particles<dim> &p) const
+  ExternalLoads<dim>::apply_background_damping (Particles<dim> &p) const
   {
     if (damping == BackgroundDamping::none || damping_coefficient == 0.)
       return;
@@ -122,7 +122,7 @@ namespace demfe::dem
 
   template <int dim>
   void
-    PrescribedMotions<dim>::initialize (Particles<dim> &p) const
+  PrescribedMotions<dim>::initialize (Particles<dim> &p) const
   {
     for (const Motion &m : motions)
     {
@@ -138,9 +138,9 @@ namespace demfe::dem
 
   template <int dim>
   void
-    PrescribedMotions<dim>::set_velocities (const double    time,
-                                            const double    dt,
-                                            Particles<dim> &p) const
+  PrescribedMotions<dim>::set_velocities (const double    time,
+                                          const double    dt,
+                                          Particles<dim> &p) const
   {
     for (const Motion &m : motions)
       for (unsigned int d = 0; d < dim; ++d)
@@ -153,18 +153,18 @@ namespace demfe::dem
 
   template <int dim>
   bool
-    PrescribedMotions<dim>::is_driven (const unsigned int i) const
+  PrescribedMotions<dim>::is_driven (const unsigned int i) const
   {
     return driven[i];
   }
 
   template <int dim>
   void
-    central_difference_step (Particles<dim>               &p,
-                             const PrescribedMotions<dim> &prescribed,
-                             const double                  time,
-                             const double                  dt,
-                             const bool                    first_step)
+  central_difference_step (Particles<dim>               &p,
+                           const PrescribedMotions<dim> &prescribed,
+                           const double                  time,
+                           const double                  dt,
+                           const bool                    first_step)
   {
     const double kick = first_step ? 0.5 * dt : dt;
     for (unsigned int i = 0; i < p.size (); ++i)
@@ -183,9 +183,9 @@ namespace demfe::dem
   template class PrescribedMotions<2>;
   template class PrescribedMotions<3>;
   template void
-    central_difference_step<2> (
-      Particles<2> &, const PrescribedMotions<2> &, double, double, bool);
+  central_difference_step<2> (
+    Particles<2> &, const PrescribedMotions<2> &, double, double, bool);
   template void
-    central_difference_step<3> (
-      Particles<3> &, const PrescribedMotions<3> &, double, double, bool);
+  central_difference_step<3> (
+    Particles<3> &, const PrescribedMotions<3> &, double, double, bool);
 } // namespace demfe::dem

@@ -6,13 +6,13 @@ namespace demfe::dem
 {
   template <int dim>
   void
-    Particles<dim>::add (const dealii::Point<dim>     &x,
-                         const double                  r,
-                         const double                  density,
-                         const double                  thickness,
-                         const unsigned int            material_id,
-                         const dealii::Tensor<1, dim> &v,
-                         const AngularVector<dim>     &omega)
+  Particles<dim>::add (const dealii::Point<dim>     &x,
+                       const double                  r,
+                       const double                  density,
+                       const double                  thickness,
+                       const unsigned int            material_id,
+                       const dealii::Tensor<1, dim> &v,
+                       const AngularVector<dim>     &omega)
   {
     const double volume =
       dim == 2 ? M_PI * r * r * thickness : 4. / 3. * M_PI * r * r * r;

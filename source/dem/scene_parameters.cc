@@ -26,16 +26,16 @@ namespace demfe::dem
     const std::string dimension_key = "Dimension";
 
     std::string
-      numbered (const std::string &name, const unsigned int i)
+    numbered (const std::string &name, const unsigned int i)
     {
       return name + " " + std::to_string (i);
     }
 
     /// Parse "0, 1, 3" into particle indices below @p n.
     std::vector<unsigned int>
-      parse_indices (const PrmScope    &s,
-                     const std::string &key,
-                     const unsigned int n)
+    parse_indices (const PrmScope    &s,
+                   const std::string &key,
+                   const unsigned int n)
     {
       std::vector<unsigned int> result;
       for (const std::string &item :
@@ -54,9 +54,9 @@ namespace demfe::dem
 
     /// Parse "0-1, 2-w0" (particle-particle and particle-wall contacts).
     std::vector<ContactProbeInput>
-      parse_contact_probes (const PrmScope    &s,
-                            const std::string &key,
-                            const SceneCounts &c)
+    parse_contact_probes (const PrmScope    &s,
+                          const std::string &key,
+                          const SceneCounts &c)
     {
       std::vector<ContactProbeInput> result;
       for (const std::string &item :
@@ -96,9 +96,9 @@ namespace demfe::dem
     }
 
     void
-      set_override (ParameterHandler  &prm,
-                    const std::string &path,
-                    const std::string &value)
+    set_override (ParameterHandler  &prm,
+                  const std::string &path,
+                  const std::string &value)
     {
       const std::vector<std::string> parts =
         dealii::Utilities::split_string_list (path, '/');
@@ -111,14 +111,14 @@ namespace demfe::dem
   } // namespace
 
   std::string
-    ContactProbeInput::label () const
+  ContactProbeInput::label () const
   {
     return "c" + std::to_string (first) + "_" + (with_wall ? "w" : "") +
            std::to_string (second);
   }
 
   SceneCounts
-    SceneCounts::read (const std::string &prm_file)
+  SceneCounts::read (const std::string &prm_file)
   {
     ParameterHandler prm;
     prm.declare_entry ("Application", "dem", Anything ());
@@ -149,7 +149,7 @@ namespace demfe::dem
   }
 
   void
-    declare_scene_parameters (ParameterHandler &prm, const SceneCounts &counts)
+  declare_scene_parameters (ParameterHandler &prm, const SceneCounts &counts)
   {
     prm.declare_entry (
       "Application",
@@ -369,9 +369,9 @@ namespace demfe::dem
 
   template <int dim>
   SceneParameters<dim>
-    parse_scene_parameters (ParameterHandler  &prm,
-                            const SceneCounts &counts,
-                            const std::string &prm_file)
+  parse_scene_parameters (ParameterHandler  &prm,
+                          const SceneCounts &counts,
+                          const std::string &prm_file)
   {
     AssertThrow (prm.get_integer (dimension_key) == dim,
                  dealii::ExcMessage ("internal: dimension mismatch"));
@@ -509,9 +509,9 @@ namespace demfe::dem
 
   template <int dim>
   SceneParameters<dim>
-    read_scene_parameters (
-      const std::string                                      &prm_file,
-      const std::vector<std::pair<std::string, std::string>> &overrides)
+  read_scene_parameters (
+    const std::string                                      &prm_file,
+    const std::vector<std::pair<std::string, std::string>> &overrides)
   {
     const SceneCounts counts = SceneCounts::read (prm_file);
     AssertThrow (
@@ -528,19 +528,19 @@ namespace demfe::dem
   }
 
   template SceneParameters<2>
-    parse_scene_parameters<2> (ParameterHandler &,
-                               const SceneCounts &,
-                               const std::string &);
+  parse_scene_parameters<2> (ParameterHandler &,
+                             const SceneCounts &,
+                             const std::string &);
   template SceneParameters<3>
-    parse_scene_parameters<3> (ParameterHandler &,
-                               const SceneCounts &,
-                               const std::string &);
+  parse_scene_parameters<3> (ParameterHandler &,
+                             const SceneCounts &,
+                             const std::string &);
   template SceneParameters<2>
-    read_scene_parameters<2> (
-      const std::string &,
-      const std::vector<std::pair<std::string, std::string>> &);
+  read_scene_parameters<2> (
+    const std::string &,
+    const std::vector<std::pair<std::string, std::string>> &);
   template SceneParameters<3>
-    read_scene_parameters<3> (
-      const std::string &,
-      const std::vector<std::pair<std::string, std::string>> &);
+  read_scene_parameters<3> (
+    const std::string &,
+    const std::vector<std::pair<std::string, std::string>> &);
 } // namespace demfe::dem

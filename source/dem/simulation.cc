@@ -32,7 +32,7 @@ namespace demfe::dem
 
     template <int n>
     nlohmann::json
-      to_json (const dealii::Tensor<1, n> &t)
+    to_json (const dealii::Tensor<1, n> &t)
     {
       nlohmann::json j = nlohmann::json::array ();
       for (unsigned int d = 0; d < n; ++d)
@@ -42,7 +42,7 @@ namespace demfe::dem
 
     template <int dim>
     std::vector<std::string>
-      history_columns (const SceneParameters<dim> &s)
+    history_columns (const SceneParameters<dim> &s)
     {
       std::vector<std::string> c = {"time"};
       for (const unsigned int i : s.probe_particles)
@@ -126,28 +126,28 @@ namespace demfe::dem
 
   template <int dim>
   double
-    Simulation<dim>::critical_time_step () const
+  Simulation<dim>::critical_time_step () const
   {
     return dt_critical;
   }
 
   template <int dim>
   double
-    Simulation<dim>::time_step () const
+  Simulation<dim>::time_step () const
   {
     return dt;
   }
 
   template <int dim>
   unsigned long
-    Simulation<dim>::n_steps () const
+  Simulation<dim>::n_steps () const
   {
     return steps;
   }
 
   template <int dim>
   std::string
-    Simulation<dim>::description () const
+  Simulation<dim>::description () const
   {
     std::ostringstream s;
     s << dim << "D, " << particles.size () << " particles, "
@@ -163,7 +163,7 @@ namespace demfe::dem
 
   template <int dim>
   nlohmann::json
-    Simulation<dim>::run ()
+  Simulation<dim>::run ()
   {
     core::create_output_directory (parameters.output_directory);
     return visit_contact_law<dim> (parameters.contact_law.choice,
@@ -174,7 +174,7 @@ namespace demfe::dem
   template <int dim>
   template <typename Law>
   nlohmann::json
-    Simulation<dim>::run_with ()
+  Simulation<dim>::run_with ()
   {
     const SceneParameters<dim> &s  = parameters;
     const std::string summary_file = s.output_directory + "/summary.json";

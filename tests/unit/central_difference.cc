@@ -9,7 +9,7 @@
 using namespace demfe;
 
 int
-  main (int argc, char **argv)
+main (int argc, char **argv)
 {
   return testing::guarded_main (
     [&] ()

@@ -17,9 +17,9 @@ namespace
                           laws::RegularizedCoulomb>;
 
   ContactKinematics<3>
-    kinematics (const double                gap,
-                const double                v_n,
-                const dealii::Tensor<1, 3> &v_t)
+  kinematics (const double                gap,
+              const double                v_n,
+              const dealii::Tensor<1, 3> &v_t)
   {
     ContactKinematics<3> k;
     k.normal              = dealii::Tensor<1, 3> ({1., 0., 0.});
@@ -36,7 +36,7 @@ namespace
 } // namespace
 
 int
-  main ()
+main ()
 {
   return testing::guarded_main (
     [] ()

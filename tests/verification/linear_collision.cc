@@ -11,9 +11,9 @@ namespace
 {
   template <int dim>
   void
-    check_collisions (testing::Checker  &check,
-                      const std::string &prm,
-                      const std::string &out)
+  check_collisions (testing::Checker  &check,
+                    const std::string &prm,
+                    const std::string &out)
   {
     const double R = 0.01, rho = 8000., E = 200e9, alpha = 0.04;
     const double mass =
@@ -89,21 +89,16 @@ namespace
 } // namespace
 
 int
-  main (int argc, char **argv)
+main (int argc, char **argv)
 {
-  return testing::guarded_main (
-    [&] ()
+  return testing::verification_main (
+    argc,
+    argv,
+    [] (const std::string &prm, const std::string &out, testing::Checker &check)
     {
-      AssertThrow (
-        argc == 3,
-        dealii::ExcMessage (
-          "usage: linear_collision <parameter_files dir> <output dir>"));
-      const std::string prm = argv[1], out = argv[2];
-      testing::Checker  check;
       check_collisions<3> (
         check, prm + "/collision_linear.prm", out + "/collision_3d");
       check_collisions<2> (
         check, prm + "/collision_linear_2d.prm", out + "/collision_2d");
-      return check.exit_code ();
     });
 }

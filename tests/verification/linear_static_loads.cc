@@ -24,7 +24,7 @@ namespace
   const double k_n    = 0.5 * alpha * M_PI * E * R;
 
   double
-    damping_coefficient (const double e)
+  damping_coefficient (const double e)
   {
     const double log_e = std::log (e);
     const double zeta  = -log_e / std::sqrt (M_PI * M_PI + log_e * log_e);
@@ -33,7 +33,7 @@ namespace
 
   /// Largest |F_n + F_applied(t)| over the rows of history.csv.
   double
-    ramp_tracking_error (const std::string &history_file)
+  ramp_tracking_error (const std::string &history_file)
   {
     std::ifstream in (history_file);
     std::string   line;
@@ -61,18 +61,13 @@ namespace
 } // namespace
 
 int
-  main (int argc, char **argv)
+main (int argc, char **argv)
 {
-  return testing::guarded_main (
-    [&] ()
+  return testing::verification_main (
+    argc,
+    argv,
+    [] (const std::string &prm, const std::string &out, testing::Checker &check)
     {
-      AssertThrow (
-        argc == 3,
-        dealii::ExcMessage (
-          "usage: linear_static_loads <parameter_files dir> <output dir>"));
-      const std::string prm = argv[1], out = argv[2];
-      testing::Checker  check;
-
       const double period = 2. * M_PI * std::sqrt (m_star / k_n);
       check.relative (
         "analytic period against the chapter's 72.6 us", period, 72.6e-6, 1e-3);
@@ -125,6 +120,5 @@ int
                         F / k_n,
                         1e-3);
       }
-      return check.exit_code ();
     });
 }

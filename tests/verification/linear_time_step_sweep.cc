@@ -15,18 +15,14 @@
 using namespace demfe;
 
 int
-  main (int argc, char **argv)
+main (int argc, char **argv)
 {
-  return testing::guarded_main (
-    [&] ()
+  return testing::verification_main (
+    argc,
+    argv,
+    [] (const std::string &prm, const std::string &out, testing::Checker &check)
     {
-      AssertThrow (
-        argc == 3,
-        dealii::ExcMessage (
-          "usage: linear_time_step_sweep <parameter_files dir> <output dir>"));
-      const std::string prm = std::string (argv[1]) + "/collision_linear.prm",
-                        out = argv[2];
-      testing::Checker check;
+      const std::string scene = prm + "/collision_linear.prm";
       core::create_output_directory (out);
       core::CsvWriter table (out + "/time_step_sweep.csv",
                              {"cor",
@@ -53,7 +49,7 @@ int
         {
           const std::string    cor = core::format_number (e);
           const nlohmann::json s   = testing::run_scene<3> (
-            prm,
+            scene,
             out + "/run",
             {{"Contact law/Coefficient of restitution", cor},
                {"Time/Safety factor", core::format_number (r)},
@@ -95,6 +91,5 @@ int
           duration_errors.back () * 50.,
           *std::max_element (duration_errors.begin (), duration_errors.end ()));
       }
-      return check.exit_code ();
     });
 }

@@ -12,9 +12,9 @@ namespace
 {
   template <int dim>
   void
-    check_sliding (testing::Checker  &check,
-                   const std::string &prm,
-                   const std::string &out)
+  check_sliding (testing::Checker  &check,
+                 const std::string &prm,
+                 const std::string &out)
   {
     const double v0 = 1., mu = 0.3, g = 9.81, R = 0.01;
     const double j = dim == 3 ? 0.4 : 0.5; // J / (m R^2)
@@ -46,21 +46,16 @@ namespace
 } // namespace
 
 int
-  main (int argc, char **argv)
+main (int argc, char **argv)
 {
-  return testing::guarded_main (
-    [&] ()
+  return testing::verification_main (
+    argc,
+    argv,
+    [] (const std::string &prm, const std::string &out, testing::Checker &check)
     {
-      AssertThrow (
-        argc == 3,
-        dealii::ExcMessage (
-          "usage: sliding_friction <parameter_files dir> <output dir>"));
-      const std::string prm = argv[1], out = argv[2];
-      testing::Checker  check;
       check_sliding<3> (
         check, prm + "/sliding_sphere_linear.prm", out + "/sliding_sphere");
       check_sliding<2> (
         check, prm + "/sliding_disc_linear_2d.prm", out + "/sliding_disc");
-      return check.exit_code ();
     });
 }

@@ -19,10 +19,10 @@ namespace demfe::core
                const std::vector<std::string> &columns);
 
     void
-      write_row (const std::vector<double> &values);
+    write_row (const std::vector<double> &values);
 
     std::size_t
-      n_columns () const;
+    n_columns () const;
 
   private:
     std::ofstream out;

@@ -13,12 +13,12 @@ namespace demfe::core
    * the message names the parameter, its value and the allowed range.
    */
   int
-    run_guarded (const std::string            &application,
-                 const std::function<void ()> &body);
+  run_guarded (const std::string            &application,
+               const std::function<void ()> &body);
 
   /// The text of the current exception without deal.II's location block.
   std::string
-    message_of (const std::exception &exc);
+  message_of (const std::exception &exc);
 } // namespace demfe::core
 
 #endif

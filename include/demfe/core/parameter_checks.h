@@ -17,23 +17,23 @@ namespace demfe::core
     bool   upper_closed;
 
     bool
-      contains (const double value) const;
+    contains (const double value) const;
 
     std::string
-      to_string () const;
+    to_string () const;
 
     static Range
-      open (const double lower, const double upper);
+    open (const double lower, const double upper);
     static Range
-      closed (const double lower, const double upper);
+    closed (const double lower, const double upper);
     static Range
-      left_open (const double lower, const double upper);
+    left_open (const double lower, const double upper);
     /// (0, inf)
     static Range
-      positive ();
+    positive ();
     /// [0, inf)
     static Range
-      non_negative ();
+    non_negative ();
   };
 
   /**
@@ -41,14 +41,14 @@ namespace demfe::core
    * the allowed range unless @p value is finite and lies in @p range.
    */
   void
-    check_parameter (const std::string &key,
-                     const double       value,
-                     const Range       &range,
-                     const std::string &reason = "");
+  check_parameter (const std::string &key,
+                   const double       value,
+                   const Range       &range,
+                   const std::string &reason = "");
 
   /// Format a double the way messages and files print it (shortest exact).
   std::string
-    format_number (const double value);
+  format_number (const double value);
 } // namespace demfe::core
 
 #endif

@@ -25,18 +25,18 @@ namespace demfe::core
 
     /// Start a new snapshot of @p points.
     void
-      start (const std::vector<dealii::Point<spacedim>> &points);
+    start (const std::vector<dealii::Point<spacedim>> &points);
     void
-      add_scalar (const std::string &name, const std::vector<double> &values);
+    add_scalar (const std::string &name, const std::vector<double> &values);
     /// A vector field with @p n_components per point (stored point by point).
     void
-      add_vector (const std::string         &name,
-                  const unsigned int         n_components,
-                  const std::vector<double> &values);
+    add_vector (const std::string         &name,
+                const unsigned int         n_components,
+                const std::vector<double> &values);
     /// Write the snapshot as file number @p index at time @p time and
     /// rewrite the PVD record.
     void
-      write (const double time, const unsigned int index);
+    write (const double time, const unsigned int index);
 
   private:
     std::string                                        directory;

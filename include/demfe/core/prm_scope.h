@@ -27,30 +27,30 @@ namespace demfe::core
 
     PrmScope (const PrmScope &) = delete;
     PrmScope &
-      operator= (const PrmScope &) = delete;
+    operator= (const PrmScope &) = delete;
 
     /// "Section/Subsection/key"
     std::string
-      path (const std::string &key) const;
+    path (const std::string &key) const;
 
     std::string
-      get (const std::string &key) const;
+    get (const std::string &key) const;
     bool
-      get_bool (const std::string &key) const;
+    get_bool (const std::string &key) const;
     long int
-      get_integer (const std::string &key) const;
+    get_integer (const std::string &key) const;
     double
-      get_double (const std::string &key) const;
+    get_double (const std::string &key) const;
     /// A double that must lie in @p range (clear error otherwise).
     double
-      get_double (const std::string &key, const Range &range) const;
+    get_double (const std::string &key, const Range &range) const;
     /// A comma separated list of exactly @p n doubles.
     template <int n>
     dealii::Tensor<1, n>
-      get_tensor (const std::string &key) const;
+    get_tensor (const std::string &key) const;
 
     dealii::ParameterHandler &
-      handler () const;
+    handler () const;
 
   private:
     dealii::ParameterHandler &prm;
@@ -63,9 +63,9 @@ namespace demfe::core
    * names the file, the line and the key.
    */
   void
-    read_parameter_file (dealii::ParameterHandler &prm,
-                         const std::string        &filename,
-                         const bool                skip_undefined = false);
+  read_parameter_file (dealii::ParameterHandler &prm,
+                       const std::string        &filename,
+                       const bool                skip_undefined = false);
 } // namespace demfe::core
 
 #endif

@@ -17,10 +17,10 @@ namespace demfe::core
 
     /// Cheap to call every step: reads the clock only every 1024 calls.
     void
-      update (const double time, const unsigned long step);
+    update (const double time, const unsigned long step);
 
     double
-      wall_time () const;
+    wall_time () const;
 
   private:
     double        end_time;

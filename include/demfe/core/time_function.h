@@ -22,14 +22,14 @@ namespace demfe::core
                   const unsigned int n_components);
 
     double
-      value (const double time, const unsigned int component) const;
+    value (const double time, const unsigned int component) const;
 
     unsigned int
-      n_components () const;
+    n_components () const;
 
     /// True when every component is the literal constant zero ("0").
     bool
-      is_zero () const;
+    is_zero () const;
 
   private:
     std::string                                key;

@@ -12,7 +12,7 @@ namespace demfe::dem
    * and documentation. Throws on any error (see core::run_guarded).
    */
   void
-    run_application (const std::vector<std::string> &arguments);
+  run_application (const std::vector<std::string> &arguments);
 } // namespace demfe::dem
 
 #endif

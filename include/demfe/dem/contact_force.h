@@ -38,13 +38,13 @@ namespace demfe::dem
     double                 slip_dissipation;
 
     double
-      normal () const
+    normal () const
     {
       return normal_elastic + normal_damping;
     }
 
     dealii::Tensor<1, dim>
-      on_i (const dealii::Tensor<1, dim> &n_ij) const
+    on_i (const dealii::Tensor<1, dim> &n_ij) const
     {
       return normal () * n_ij + tangential;
     }

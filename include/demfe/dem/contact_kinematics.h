@@ -39,11 +39,11 @@ namespace demfe::dem
   /// Relative velocity and its split, once normal and arms are known.
   template <int dim>
   inline void
-    set_relative_motion (ContactKinematics<dim>       &k,
-                         const dealii::Tensor<1, dim> &v_i,
-                         const AngularVector<dim>     &omega_i,
-                         const dealii::Tensor<1, dim> &v_j,
-                         const AngularVector<dim>     &omega_j)
+  set_relative_motion (ContactKinematics<dim>       &k,
+                       const dealii::Tensor<1, dim> &v_i,
+                       const AngularVector<dim>     &omega_i,
+                       const dealii::Tensor<1, dim> &v_j,
+                       const AngularVector<dim>     &omega_j)
   {
     k.relative_velocity =
       (v_j + rotational_velocity (omega_j, k.arm_j)) -
@@ -59,16 +59,16 @@ namespace demfe::dem
    */
   template <int dim>
   inline ContactKinematics<dim>
-    particle_kinematics (const dealii::Point<dim>     &x_i,
-                         const dealii::Tensor<1, dim> &v_i,
-                         const AngularVector<dim>     &omega_i,
-                         const double                  r_i,
-                         const double                  m_i,
-                         const dealii::Point<dim>     &x_j,
-                         const dealii::Tensor<1, dim> &v_j,
-                         const AngularVector<dim>     &omega_j,
-                         const double                  r_j,
-                         const double                  m_j)
+  particle_kinematics (const dealii::Point<dim>     &x_i,
+                       const dealii::Tensor<1, dim> &v_i,
+                       const AngularVector<dim>     &omega_i,
+                       const double                  r_i,
+                       const double                  m_i,
+                       const dealii::Point<dim>     &x_j,
+                       const dealii::Tensor<1, dim> &v_j,
+                       const AngularVector<dim>     &omega_j,
+                       const double                  r_j,
+                       const double                  m_j)
   {
     ContactKinematics<dim>       k;
     const dealii::Tensor<1, dim> d        = x_j - x_i;
@@ -94,14 +94,14 @@ namespace demfe::dem
    */
   template <int dim>
   inline ContactKinematics<dim>
-    plane_kinematics (const dealii::Point<dim>     &x_i,
-                      const dealii::Tensor<1, dim> &v_i,
-                      const AngularVector<dim>     &omega_i,
-                      const double                  r_i,
-                      const double                  m_i,
-                      const dealii::Point<dim>     &p,
-                      const dealii::Tensor<1, dim> &wall_normal,
-                      const dealii::Tensor<1, dim> &v_wall)
+  plane_kinematics (const dealii::Point<dim>     &x_i,
+                    const dealii::Tensor<1, dim> &v_i,
+                    const AngularVector<dim>     &omega_i,
+                    const double                  r_i,
+                    const double                  m_i,
+                    const dealii::Point<dim>     &p,
+                    const dealii::Tensor<1, dim> &wall_normal,
+                    const dealii::Tensor<1, dim> &v_wall)
   {
     ContactKinematics<dim> k;
     const double           distance = (x_i - p) * wall_normal;

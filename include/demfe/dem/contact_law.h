@@ -50,9 +50,9 @@ namespace demfe::dem
     };
 
     static Parameters
-      make_parameters (const Material        &a,
-                       const Material        &b,
-                       const ContactLawInput &input)
+    make_parameters (const Material        &a,
+                     const Material        &b,
+                     const ContactLawInput &input)
     {
       return {Normal::make (a, b, input),
               Damping::make (a, b, input),
@@ -61,10 +61,10 @@ namespace demfe::dem
 
     /// Force on i for an overlapping contact (k.gap < 0); updates @p history.
     static ContactForce<dim>
-      evaluate (const ContactKinematics<dim> &k,
-                const Parameters             &p,
-                History                      &history,
-                const double                  dt)
+    evaluate (const ContactKinematics<dim> &k,
+              const Parameters             &p,
+              History                      &history,
+              const double                  dt)
     {
       const NormalElasticResult elastic =
         Normal::evaluate (k, p.normal, history.normal);
@@ -86,9 +86,9 @@ namespace demfe::dem
      * tangential spring acting on translation and rotation of both sides.
      */
     static double
-      critical_time_step (const ContactSide &i,
-                          const ContactSide &j,
-                          const Parameters  &p)
+    critical_time_step (const ContactSide &i,
+                        const ContactSide &j,
+                        const Parameters  &p)
     {
       const double m_star = 1. / (i.inverse_mass + j.inverse_mass);
       const double k_n  = Normal::max_stiffness (i.radius, j.radius, p.normal);

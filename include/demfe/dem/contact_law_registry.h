@@ -24,11 +24,11 @@ namespace demfe::dem
    */
   template <typename Enum>
   const std::vector<std::pair<std::string, Enum>> &
-    choices ();
+  choices ();
 
   template <>
   inline const std::vector<std::pair<std::string, NormalForceModel>> &
-    choices<NormalForceModel> ()
+  choices<NormalForceModel> ()
   {
     static const std::vector<std::pair<std::string, NormalForceModel>> c = {
       {"linear", NormalForceModel::linear}};
@@ -37,7 +37,7 @@ namespace demfe::dem
 
   template <>
   inline const std::vector<std::pair<std::string, NormalDampingModel>> &
-    choices<NormalDampingModel> ()
+  choices<NormalDampingModel> ()
   {
     static const std::vector<std::pair<std::string, NormalDampingModel>> c = {
       {"none", NormalDampingModel::none},
@@ -47,7 +47,7 @@ namespace demfe::dem
 
   template <>
   inline const std::vector<std::pair<std::string, TangentialForceModel>> &
-    choices<TangentialForceModel> ()
+  choices<TangentialForceModel> ()
   {
     static const std::vector<std::pair<std::string, TangentialForceModel>> c = {
       {"none", TangentialForceModel::none},
@@ -57,7 +57,7 @@ namespace demfe::dem
 
   template <>
   inline const std::vector<std::pair<std::string, DampingInput>> &
-    choices<DampingInput> ()
+  choices<DampingInput> ()
   {
     static const std::vector<std::pair<std::string, DampingInput>> c = {
       {"restitution", DampingInput::restitution},
@@ -68,7 +68,7 @@ namespace demfe::dem
   /// "a|b|c", for dealii::Patterns::Selection.
   template <typename Enum>
   std::string
-    selection_pattern ()
+  selection_pattern ()
   {
     std::string s;
     for (const auto &[name, value] : choices<Enum> ())
@@ -78,7 +78,7 @@ namespace demfe::dem
 
   template <typename Enum>
   Enum
-    parse_choice (const std::string &key, const std::string &text)
+  parse_choice (const std::string &key, const std::string &text)
   {
     for (const auto &[name, value] : choices<Enum> ())
       if (name == text)
@@ -92,7 +92,7 @@ namespace demfe::dem
 
   template <typename Enum>
   std::string
-    name_of (const Enum value)
+  name_of (const Enum value)
   {
     for (const auto &[name, v] : choices<Enum> ())
       if (v == value)
@@ -102,7 +102,7 @@ namespace demfe::dem
 
   template <typename F>
   decltype (auto)
-    with_normal (const NormalForceModel m, F &&f)
+  with_normal (const NormalForceModel m, F &&f)
   {
     switch (m)
     {
@@ -114,7 +114,7 @@ namespace demfe::dem
 
   template <typename F>
   decltype (auto)
-    with_damping (const NormalDampingModel m, F &&f)
+  with_damping (const NormalDampingModel m, F &&f)
   {
     switch (m)
     {
@@ -128,7 +128,7 @@ namespace demfe::dem
 
   template <typename F>
   decltype (auto)
-    with_tangential (const TangentialForceModel m, F &&f)
+  with_tangential (const TangentialForceModel m, F &&f)
   {
     switch (m)
     {
@@ -144,7 +144,7 @@ namespace demfe::dem
   /// composition @p choice.
   template <int dim, typename Visitor>
   decltype (auto)
-    visit_contact_law (const ContactLawChoice &choice, Visitor &&visitor)
+  visit_contact_law (const ContactLawChoice &choice, Visitor &&visitor)
   {
     return with_normal (choice.normal,
                         [&] (auto normal)

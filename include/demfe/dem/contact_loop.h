@@ -50,17 +50,17 @@ namespace demfe::dem
     }
 
     const Parameters &
-      parameters (const unsigned int material_i,
-                  const unsigned int material_j) const
+    parameters (const unsigned int material_i,
+                const unsigned int material_j) const
     {
       return table[material_i * n_materials + material_j];
     }
 
     /// Returns the index to pass to probe().
     unsigned int
-      add_probe (const unsigned int first,
-                 const unsigned int second,
-                 const bool         with_wall)
+    add_probe (const unsigned int first,
+               const unsigned int second,
+               const bool         with_wall)
     {
       probes.push_back ({first, second, with_wall, false, {}});
       (with_wall ? wall_probe_order : pair_probe_order)
@@ -76,7 +76,7 @@ namespace demfe::dem
     }
 
     const Probe &
-      probe (const unsigned int index) const
+    probe (const unsigned int index) const
     {
       return probes[index];
     }
@@ -84,9 +84,9 @@ namespace demfe::dem
     /// Find the contacts of the current positions, evaluate the law and add
     /// contact forces and moments to p.force and p.torque.
     void
-      compute (Particles<dim>                    &p,
-               const std::vector<PlaneWall<dim>> &walls,
-               const double                       dt)
+    compute (Particles<dim>                    &p,
+             const std::vector<PlaneWall<dim>> &walls,
+             const double                       dt)
     {
       for (Probe &pr : probes)
         pr.in_contact = false;
@@ -186,33 +186,33 @@ namespace demfe::dem
     }
 
     std::size_t
-      n_pair_contacts () const
+    n_pair_contacts () const
     {
       return pairs.size ();
     }
 
     std::size_t
-      n_wall_contacts () const
+    n_wall_contacts () const
     {
       return wall_contacts.size ();
     }
 
     /// Largest overlap of this step relative to the smaller radius, and where.
     double
-      max_relative_overlap () const
+    max_relative_overlap () const
     {
       return largest_relative_overlap;
     }
 
     std::tuple<unsigned int, unsigned int, bool>
-      most_overlapping_contact () const
+    most_overlapping_contact () const
     {
       return worst_contact;
     }
 
     /// Force the particles exert on wall @p w in this step.
     const dealii::Tensor<1, dim> &
-      force_on_wall (const unsigned int w) const
+    force_on_wall (const unsigned int w) const
     {
       return wall_force[w];
     }
@@ -226,10 +226,10 @@ namespace demfe::dem
     };
 
     void
-      note_overlap (const ContactKinematics<dim> &k,
-                    const unsigned int            i,
-                    const unsigned int            j,
-                    const bool                    wall)
+    note_overlap (const ContactKinematics<dim> &k,
+                  const unsigned int            i,
+                  const unsigned int            j,
+                  const bool                    wall)
     {
       const double relative = k.overlap / std::min (k.radius_i, k.radius_j);
       if (relative > largest_relative_overlap)
@@ -240,10 +240,10 @@ namespace demfe::dem
     }
 
     static void
-      record (Probe                   &pr,
-              const unsigned int       i,
-              const unsigned int       j,
-              const ContactForce<dim> &f)
+    record (Probe                   &pr,
+            const unsigned int       i,
+            const unsigned int       j,
+            const ContactForce<dim> &f)
     {
       if (pr.first == i && pr.second == j)
       {

@@ -34,10 +34,10 @@ namespace demfe::dem
   {
   public:
     void
-      update (const ContactSample<dim> &s);
+    update (const ContactSample<dim> &s);
 
     nlohmann::json
-      summary () const;
+    summary () const;
 
   private:
     bool               have_previous = false;

@@ -24,9 +24,9 @@ namespace demfe::dem
    */
   template <int dim, typename Law, typename ParameterLookup>
   double
-    estimate_critical_time_step (const Particles<dim>              &p,
-                                 const std::vector<PlaneWall<dim>> &walls,
-                                 const ParameterLookup             &parameters)
+  estimate_critical_time_step (const Particles<dim>              &p,
+                               const std::vector<PlaneWall<dim>> &walls,
+                               const ParameterLookup             &parameters)
   {
     // Each kind with the number of its particles: a kind meets itself only
     // when it has two.

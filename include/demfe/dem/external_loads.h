@@ -22,18 +22,18 @@ namespace demfe::dem
 
     /// Add F_i^ext (with gravity) and T_i^ext at time @p time.
     void
-      apply (const double time, Particles<dim> &p) const;
+    apply (const double time, Particles<dim> &p) const;
 
     /// F_i^ext (with gravity) of particle @p i, for output.
     dealii::Tensor<1, dim>
-      force (const unsigned int    i,
-             const double          time,
-             const Particles<dim> &p) const;
+    force (const unsigned int    i,
+           const double          time,
+           const Particles<dim> &p) const;
 
     /// Add F_i^damp and T_i^damp, from the current velocities and the
     /// resultants accumulated so far (call last).
     void
-      apply_background_damping (Particles<dim> &p) const;
+    apply_background_damping (Particles<dim> &p) const;
 
   private:
     struct Load
@@ -62,17 +62,17 @@ namespace demfe::dem
 
     /// Place the driven particles at t = 0 (reference position + u(0)).
     void
-      initialize (Particles<dim> &p) const;
+    initialize (Particles<dim> &p) const;
 
     /// Overwrite the half-step velocity u'^{n+1/2} of the driven particles:
     /// v(t + dt/2), or (u(t + dt) - u(t)) / dt for a prescribed displacement.
     void
-      set_velocities (const double    time,
-                      const double    dt,
-                      Particles<dim> &p) const;
+    set_velocities (const double    time,
+                    const double    dt,
+                    Particles<dim> &p) const;
 
     bool
-      is_driven (const unsigned int i) const;
+    is_driven (const unsigned int i) const;
 
   private:
     struct Motion
@@ -96,11 +96,11 @@ namespace demfe::dem
    */
   template <int dim>
   void
-    central_difference_step (Particles<dim>               &p,
-                             const PrescribedMotions<dim> &prescribed,
-                             const double                  time,
-                             const double                  dt,
-                             const bool                    first_step);
+  central_difference_step (Particles<dim>               &p,
+                           const PrescribedMotions<dim> &prescribed,
+                           const double                  time,
+                           const double                  dt,
+                           const bool                    first_step);
 } // namespace demfe::dem
 
 #endif

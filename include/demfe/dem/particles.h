@@ -30,7 +30,7 @@ namespace demfe::dem
     std::vector<unsigned int> material;
 
     std::size_t
-      size () const
+    size () const
     {
       return position.size ();
     }
@@ -38,13 +38,13 @@ namespace demfe::dem
     /// Append a particle of density @p density; a cylinder of length
     /// @p thickness in 2D, a sphere in 3D.
     void
-      add (const dealii::Point<dim>     &x,
-           const double                  r,
-           const double                  density,
-           const double                  thickness,
-           const unsigned int            material_id,
-           const dealii::Tensor<1, dim> &v,
-           const AngularVector<dim>     &omega);
+    add (const dealii::Point<dim>     &x,
+         const double                  r,
+         const double                  density,
+         const double                  thickness,
+         const unsigned int            material_id,
+         const dealii::Tensor<1, dim> &v,
+         const AngularVector<dim>     &omega);
   };
 
   /// Moment of inertia factor J / (m R^2): 1/2 for a cylinder (eq. 4), 2/5

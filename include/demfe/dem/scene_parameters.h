@@ -28,7 +28,7 @@ namespace demfe::dem
     unsigned int n_walls     = 0;
 
     static SceneCounts
-      read (const std::string &prm_file);
+    read (const std::string &prm_file);
   };
 
   enum class PrescribedMotion
@@ -69,7 +69,7 @@ namespace demfe::dem
 
     /// "c0_1" or "c0_w2", used in history.csv and summary.json.
     std::string
-      label () const;
+    label () const;
   };
 
   template <int dim> struct SceneParameters
@@ -103,8 +103,8 @@ namespace demfe::dem
 
   /// Declare every key of the DEM application for the given counts.
   void
-    declare_scene_parameters (dealii::ParameterHandler &prm,
-                              const SceneCounts        &counts);
+  declare_scene_parameters (dealii::ParameterHandler &prm,
+                            const SceneCounts        &counts);
 
   /**
    * Read and check every value: any physically invalid value stops here with
@@ -112,9 +112,9 @@ namespace demfe::dem
    */
   template <int dim>
   SceneParameters<dim>
-    parse_scene_parameters (dealii::ParameterHandler &prm,
-                            const SceneCounts        &counts,
-                            const std::string        &prm_file);
+  parse_scene_parameters (dealii::ParameterHandler &prm,
+                          const SceneCounts        &counts,
+                          const std::string        &prm_file);
 
   /**
    * Read @p prm_file (two passes, see SceneCounts), then apply @p overrides,
@@ -123,9 +123,9 @@ namespace demfe::dem
    */
   template <int dim>
   SceneParameters<dim>
-    read_scene_parameters (
-      const std::string                                      &prm_file,
-      const std::vector<std::pair<std::string, std::string>> &overrides = {});
+  read_scene_parameters (
+    const std::string                                      &prm_file,
+    const std::vector<std::pair<std::string, std::string>> &overrides = {});
 } // namespace demfe::dem
 
 #endif

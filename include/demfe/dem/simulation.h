@@ -25,25 +25,25 @@ namespace demfe::dem
 
     /// Run; returns the content of summary.json.
     nlohmann::json
-      run ();
+    run ();
 
     double
-      critical_time_step () const;
+    critical_time_step () const;
 
     double
-      time_step () const;
+    time_step () const;
 
     unsigned long
-      n_steps () const;
+    n_steps () const;
 
     /// A one-line description of the scene and its time step.
     std::string
-      description () const;
+    description () const;
 
   private:
     template <typename Law>
     nlohmann::json
-      run_with ();
+    run_with ();
 
     SceneParameters<dim>   parameters;
     Particles<dim>         particles;

@@ -14,15 +14,15 @@ namespace demfe::dem
 
   /// omega x s: velocity of a point at arm s from the centre (eq. 25).
   inline dealii::Tensor<1, 3>
-    rotational_velocity (const AngularVector<3>     &omega,
-                         const dealii::Tensor<1, 3> &s)
+  rotational_velocity (const AngularVector<3>     &omega,
+                       const dealii::Tensor<1, 3> &s)
   {
     return dealii::cross_product_3d (omega, s);
   }
 
   inline dealii::Tensor<1, 2>
-    rotational_velocity (const AngularVector<2>     &omega,
-                         const dealii::Tensor<1, 2> &s)
+  rotational_velocity (const AngularVector<2>     &omega,
+                       const dealii::Tensor<1, 2> &s)
   {
     dealii::Tensor<1, 2> v;
     v[0] = -omega[0] * s[1];
@@ -32,13 +32,13 @@ namespace demfe::dem
 
   /// s x F: moment of a force F applied at arm s (eq. 7).
   inline AngularVector<3>
-    moment_of (const dealii::Tensor<1, 3> &s, const dealii::Tensor<1, 3> &force)
+  moment_of (const dealii::Tensor<1, 3> &s, const dealii::Tensor<1, 3> &force)
   {
     return dealii::cross_product_3d (s, force);
   }
 
   inline AngularVector<2>
-    moment_of (const dealii::Tensor<1, 2> &s, const dealii::Tensor<1, 2> &force)
+  moment_of (const dealii::Tensor<1, 2> &s, const dealii::Tensor<1, 2> &force)
   {
     AngularVector<2> m;
     m[0] = s[0] * force[1] - s[1] * force[0];

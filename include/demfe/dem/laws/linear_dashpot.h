@@ -12,7 +12,7 @@ namespace demfe::dem::laws
 {
   /// zeta from the coefficient of restitution e (eq. 62); zeta(1) = 0.
   inline double
-    damping_ratio_from_restitution (const double e)
+  damping_ratio_from_restitution (const double e)
   {
     const double log_e = std::log (e);
     return -log_e / std::sqrt (M_PI * M_PI + log_e * log_e);
@@ -26,22 +26,22 @@ namespace demfe::dem::laws
     };
 
     static Parameters
-      make (const Material &, const Material &, const ContactLawInput &)
+    make (const Material &, const Material &, const ContactLawInput &)
     {
       return {};
     }
 
     template <int dim>
     static double
-      evaluate (const ContactKinematics<dim> &,
-                const Parameters &,
-                const NormalElasticResult &)
+    evaluate (const ContactKinematics<dim> &,
+              const Parameters &,
+              const NormalElasticResult &)
     {
       return 0.;
     }
 
     static double
-      damping_ratio (const Parameters &)
+    damping_ratio (const Parameters &)
     {
       return 0.;
     }
@@ -63,7 +63,7 @@ namespace demfe::dem::laws
     };
 
     static Parameters
-      make (const Material &, const Material &, const ContactLawInput &input)
+    make (const Material &, const Material &, const ContactLawInput &input)
     {
       return {input.damping_input == DampingInput::restitution
                 ? damping_ratio_from_restitution (input.restitution)
@@ -72,9 +72,9 @@ namespace demfe::dem::laws
 
     template <int dim>
     static double
-      evaluate (const ContactKinematics<dim> &k,
-                const Parameters             &p,
-                const NormalElasticResult    &elastic)
+    evaluate (const ContactKinematics<dim> &k,
+              const Parameters             &p,
+              const NormalElasticResult    &elastic)
     {
       const double c_n =
         p.damping_ratio * 2. * std::sqrt (k.effective_mass * elastic.stiffness);
@@ -82,7 +82,7 @@ namespace demfe::dem::laws
     }
 
     static double
-      damping_ratio (const Parameters &p)
+    damping_ratio (const Parameters &p)
     {
       return p.damping_ratio;
     }

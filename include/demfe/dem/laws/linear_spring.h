@@ -33,7 +33,7 @@ namespace demfe::dem::laws
     };
 
     static Parameters
-      make (const Material &a, const Material &b, const ContactLawInput &input)
+    make (const Material &a, const Material &b, const ContactLawInput &input)
     {
       return {input.normal_stiffness,
               a.stiffness_area_fraction * M_PI * a.youngs_modulus,
@@ -41,7 +41,7 @@ namespace demfe::dem::laws
     }
 
     static double
-      stiffness (const double r_i, const double r_j, const Parameters &p)
+    stiffness (const double r_i, const double r_j, const Parameters &p)
     {
       if (p.given_stiffness > 0.)
         return p.given_stiffness;
@@ -51,9 +51,9 @@ namespace demfe::dem::laws
 
     template <int dim>
     static NormalElasticResult
-      evaluate (const ContactKinematics<dim> &k,
-                const Parameters             &p,
-                History<dim> &)
+    evaluate (const ContactKinematics<dim> &k,
+              const Parameters             &p,
+              History<dim> &)
     {
       const double k_n = stiffness (k.radius_i, k.radius_j, p);
       return {k_n * k.gap, k_n}; // eq. 38
@@ -61,7 +61,7 @@ namespace demfe::dem::laws
 
     /// The stiffest tangent over any overlap: constant for this law.
     static double
-      max_stiffness (const double r_i, const double r_j, const Parameters &p)
+    max_stiffness (const double r_i, const double r_j, const Parameters &p)
     {
       return stiffness (r_i, r_j, p);
     }

@@ -22,25 +22,25 @@ namespace demfe::dem::laws
     };
 
     static Parameters
-      make (const Material &, const Material &, const ContactLawInput &)
+    make (const Material &, const Material &, const ContactLawInput &)
     {
       return {};
     }
 
     template <int dim>
     static TangentialResult<dim>
-      evaluate (const ContactKinematics<dim> &,
-                const Parameters &,
-                const NormalElasticResult &,
-                const double,
-                History<dim> &,
-                const double)
+    evaluate (const ContactKinematics<dim> &,
+              const Parameters &,
+              const NormalElasticResult &,
+              const double,
+              History<dim> &,
+              const double)
     {
       return {dealii::Tensor<1, dim> (), false, 0.};
     }
 
     static double
-      max_stiffness (const double, const Parameters &)
+    max_stiffness (const double, const Parameters &)
     {
       return 0.;
     }
@@ -53,8 +53,8 @@ namespace demfe::dem::laws
    */
   template <int dim>
   inline dealii::Tensor<1, dim>
-    rotate_into_plane (const dealii::Tensor<1, dim> &t,
-                       const dealii::Tensor<1, dim> &n)
+  rotate_into_plane (const dealii::Tensor<1, dim> &t,
+                     const dealii::Tensor<1, dim> &n)
   {
     const dealii::Tensor<1, dim> projected = t - (t * n) * n;
     const double                 length    = projected.norm ();
@@ -85,19 +85,19 @@ namespace demfe::dem::laws
     };
 
     static Parameters
-      make (const Material &, const Material &, const ContactLawInput &input)
+    make (const Material &, const Material &, const ContactLawInput &input)
     {
       return {input.tangential_stiffness_ratio, input.friction};
     }
 
     template <int dim>
     static TangentialResult<dim>
-      evaluate (const ContactKinematics<dim> &k,
-                const Parameters             &p,
-                const NormalElasticResult    &elastic,
-                const double                  normal_force,
-                History<dim>                 &history,
-                const double                  dt)
+    evaluate (const ContactKinematics<dim> &k,
+              const Parameters             &p,
+              const NormalElasticResult    &elastic,
+              const double                  normal_force,
+              History<dim>                 &history,
+              const double                  dt)
     {
       const double k_t = p.stiffness_ratio * elastic.stiffness; // eq. 58
       const dealii::Tensor<1, dim> trial =
@@ -122,7 +122,7 @@ namespace demfe::dem::laws
     }
 
     static double
-      max_stiffness (const double normal_stiffness, const Parameters &p)
+    max_stiffness (const double normal_stiffness, const Parameters &p)
     {
       return p.stiffness_ratio * normal_stiffness;
     }
