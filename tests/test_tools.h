@@ -112,6 +112,8 @@ namespace demfe::testing
              const std::string &output_dir,
              Overrides          overrides = {})
   {
+    // Snapshots off unless asked: a sweep at tiny steps would write thousands.
+    overrides.insert (overrides.begin (), {"Output/Snapshot interval", "0"});
     overrides.emplace_back ("Output/Directory", output_dir);
     overrides.emplace_back ("Output/Progress interval", "0");
     dem::Simulation<dim> simulation (
