@@ -114,13 +114,7 @@ namespace demfe::dem
                                  p.angular_velocity[j],
                                  p.radius[j],
                                  p.mass[j]);
-          while (old < pairs.size () &&
-                 std::tie (pairs[old].i, pairs[old].j) < std::tie (i, j))
-            ++old;
-          History h =
-            (old < pairs.size () && pairs[old].i == i && pairs[old].j == j)
-              ? pairs[old].history
-              : History{};
+          History                 h = carried_history (pairs, old, i, j);
           const ContactForce<dim> f =
             Law::evaluate (k, parameters (p.material[i], p.material[j]), h, dt);
           const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
@@ -130,13 +124,7 @@ namespace demfe::dem
           p.torque[j] -= moment_of (k.arm_j, f_ij);
           next_pairs.push_back ({i, j, h});
           note_overlap (k, i, j, false);
-          while (probe_cursor < pair_probe_order.size () &&
-                 std::tie (probes[pair_probe_order[probe_cursor]].first,
-                           probes[pair_probe_order[probe_cursor]].second) <
-                   std::tie (i, j))
-            ++probe_cursor;
-          if (probe_cursor < pair_probe_order.size ())
-            record (probes[pair_probe_order[probe_cursor]], i, j, f);
+          record_if_probed (pair_probe_order, probe_cursor, i, j, f);
         }
       pairs.swap (next_pairs);
 
@@ -158,14 +146,7 @@ namespace demfe::dem
                               walls[w].point,
                               walls[w].normal,
                               dealii::Tensor<1, dim> ());
-          while (old < wall_contacts.size () &&
-                 std::tie (wall_contacts[old].i, wall_contacts[old].j) <
-                   std::tie (i, w))
-            ++old;
-          History                 h = (old < wall_contacts.size () &&
-                       wall_contacts[old].i == i && wall_contacts[old].j == w)
-                                        ? wall_contacts[old].history
-                                        : History{};
+          History h = carried_history (wall_contacts, old, i, w);
           const ContactForce<dim> f = Law::evaluate (
             k, parameters (p.material[i], walls[w].material), h, dt);
           const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
@@ -174,13 +155,7 @@ namespace demfe::dem
           wall_force[w] -= f_ij;
           next_walls.push_back ({i, w, h});
           note_overlap (k, i, w, true);
-          while (probe_cursor < wall_probe_order.size () &&
-                 std::tie (probes[wall_probe_order[probe_cursor]].first,
-                           probes[wall_probe_order[probe_cursor]].second) <
-                   std::tie (i, w))
-            ++probe_cursor;
-          if (probe_cursor < wall_probe_order.size ())
-            record (probes[wall_probe_order[probe_cursor]], i, w, f);
+          record_if_probed (wall_probe_order, probe_cursor, i, w, f);
         }
       wall_contacts.swap (next_walls);
     }
@@ -237,6 +212,41 @@ namespace demfe::dem
         largest_relative_overlap = relative;
         worst_contact            = {i, j, wall};
       }
+    }
+
+    /// History of contact (i, j) in the sorted list @p old_contacts,
+    /// advancing @p cursor; an empty history for a new contact.
+    static History
+    carried_history (const std::vector<Contact> &old_contacts,
+                     std::size_t                &cursor,
+                     const unsigned int          i,
+                     const unsigned int          j)
+    {
+      while (cursor < old_contacts.size () &&
+             std::tie (old_contacts[cursor].i, old_contacts[cursor].j) <
+               std::tie (i, j))
+        ++cursor;
+      return (cursor < old_contacts.size () && old_contacts[cursor].i == i &&
+              old_contacts[cursor].j == j)
+               ? old_contacts[cursor].history
+               : History{};
+    }
+
+    /// Keep the force of contact (i, j) when it is probed; @p order lists
+    /// the probes sorted like the contacts, @p cursor walks it.
+    void
+    record_if_probed (const std::vector<unsigned int> &order,
+                      unsigned int                    &cursor,
+                      const unsigned int               i,
+                      const unsigned int               j,
+                      const ContactForce<dim>         &f)
+    {
+      while (cursor < order.size () &&
+             std::tie (probes[order[cursor]].first,
+                       probes[order[cursor]].second) < std::tie (i, j))
+        ++cursor;
+      if (cursor < order.size ())
+        record (probes[order[cursor]], i, j, f);
     }
 
     static void
