@@ -49,7 +49,8 @@ add_test(NAME unit.bad_prm.missing_file
 set_tests_properties(unit.bad_prm.missing_file PROPERTIES LABELS unit)
 
 # Verification against the chapter's and analytic values (section 4.1).
-foreach(name linear_collision linear_static_loads sliding_friction linear_time_step_sweep)
+foreach(name linear_collision linear_static_loads sliding_friction linear_time_step_sweep
+             hertz_collision)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)

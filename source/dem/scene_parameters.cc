@@ -180,6 +180,14 @@ namespace demfe::dem
       "false",
       Bool (),
       "Run even when Time step exceeds the critical estimate.");
+    prm.declare_entry (
+      "Impact velocity",
+      "0",
+      Double (),
+      "Relative impact speed [m/s] at which laws that stiffen with overlap "
+      "(Hertz-type) are evaluated for the critical time step; 0: twice the "
+      "largest initial particle speed (an overlap of 1 % of R* if all are at "
+      "rest).");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Output");
@@ -242,19 +250,23 @@ namespace demfe::dem
     prm.leave_subsection ();
 
     prm.enter_subsection ("Contact law");
-    prm.declare_entry ("Normal force",
-                       "linear",
-                       Selection (selection_pattern<NormalForceModel> ()),
-                       "Normal elastic slot: linear spring, eq. 38.");
-    prm.declare_entry ("Normal damping",
-                       "linear",
-                       Selection (selection_pattern<NormalDampingModel> ()),
-                       "Normal damping slot: linear dashpot, eq. 39.");
+    prm.declare_entry (
+      "Normal force",
+      "linear",
+      Selection (selection_pattern<NormalForceModel> ()),
+      "Normal elastic slot: linear (spring, eq. 38) or hertz (eqs. 64-66).");
+    prm.declare_entry (
+      "Normal damping",
+      "linear",
+      Selection (selection_pattern<NormalDampingModel> ()),
+      "Normal damping slot: none, linear (eq. 39) or hunt_crossley "
+      "(eqs. 67-69).");
     prm.declare_entry (
       "Tangential force",
       "coulomb",
       Selection (selection_pattern<TangentialForceModel> ()),
-      "Tangential slot: regularized Coulomb friction, eqs. 40-43.");
+      "Tangential slot: none, coulomb (regularized Coulomb, eqs. 40-43) or "
+      "mindlin (Mindlin-Deresiewicz after Tsuji, eqs. 70-75).");
     prm.declare_entry ("Normal stiffness",
                        "0",
                        Double (),
@@ -275,6 +287,25 @@ namespace demfe::dem
                        "beta = k_t / k_n (eq. 58), >= 0.");
     prm.declare_entry (
       "Friction coefficient", "0.5", Double (), "mu of eq. 27, >= 0.");
+    prm.declare_entry ("Hunt-Crossley overlap exponent",
+                       "0.25",
+                       Double (),
+                       "p of eq. 67 (Tsuji: 1/4), >= 0.");
+    prm.declare_entry ("Hunt-Crossley velocity exponent",
+                       "1",
+                       Double (),
+                       "q of eq. 67 (Tsuji: 1), > 0.");
+    prm.declare_entry ("Mindlin two-thirds factor",
+                       "false",
+                       Bool (),
+                       "Scale the Mindlin stiffness by 2/3 (Di Renzo and "
+                       "Di Maio, eq. 75).");
+    prm.declare_entry ("Clip tensile normal force",
+                       "false",
+                       Bool (),
+                       "Cut the total normal force at zero, so the dashpot "
+                       "never pulls the particles together (the chapter "
+                       "lets it: Figs. 12, 17).");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Materials");
@@ -385,6 +416,8 @@ namespace demfe::dem
         t.get_double ("Safety factor", Range::left_open (0., 1.));
       s.allow_step_above_critical =
         t.get_bool ("Allow time step above critical");
+      s.impact_velocity =
+        t.get_double ("Impact velocity", Range::non_negative ());
     }
     {
       PrmScope o (prm, "Output");
@@ -433,6 +466,12 @@ namespace demfe::dem
         c.get_double ("Tangential stiffness ratio", Range::non_negative ());
       law.friction =
         c.get_double ("Friction coefficient", Range::non_negative ());
+      law.hunt_crossley_p =
+        c.get_double ("Hunt-Crossley overlap exponent", Range::non_negative ());
+      law.hunt_crossley_q =
+        c.get_double ("Hunt-Crossley velocity exponent", Range::positive ());
+      law.mindlin_two_thirds = c.get_bool ("Mindlin two-thirds factor");
+      law.clip_tension       = c.get_bool ("Clip tensile normal force");
     }
     {
       PrmScope ms (prm, "Materials");

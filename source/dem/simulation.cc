@@ -85,6 +85,11 @@ namespace demfe::dem
                      in.angular_velocity);
     prescribed.initialize (particles);
 
+    impact_velocity = p.impact_velocity;
+    if (impact_velocity == 0.)
+      for (const auto &v : particles.velocity)
+        impact_velocity = std::max (impact_velocity, 2. * v.norm ());
+
     dt_critical = visit_contact_law<dim> (
       p.contact_law.choice,
       [&] (auto law)
@@ -95,7 +100,8 @@ namespace demfe::dem
           particles,
           p.walls,
           [&] (const unsigned int a, const unsigned int b)
-          { return contacts.parameters (a, b); });
+          { return contacts.parameters (a, b); },
+          impact_velocity);
       });
 
     if (p.time_step == 0.)
@@ -367,9 +373,10 @@ namespace demfe::dem
               {"normal", name_of (s.contact_law.choice.normal)},
               {"damping", name_of (s.contact_law.choice.damping)},
               {"tangential", name_of (s.contact_law.choice.tangential)}};
-    summary["time_step"]             = dt;
-    summary["critical_time_step"]    = dt_critical;
-    summary["time_step_to_critical"] = dt / dt_critical;
+    summary["time_step"]                              = dt;
+    summary["critical_time_step"]                     = dt_critical;
+    summary["impact_velocity_for_critical_time_step"] = impact_velocity;
+    summary["time_step_to_critical"]                  = dt / dt_critical;
 
     double        t    = 0.;
     unsigned long step = 0;
@@ -431,10 +438,20 @@ namespace demfe::dem
         c.with_wall ? s.walls[c.second].material : particles.material[c.second];
       const auto &law_parameters =
         contacts.parameters (particles.material[i], mat_j);
-      const double r_j = c.with_wall ? std::numeric_limits<double>::infinity ()
-                                     : particles.radius[c.second];
-      j["normal_stiffness"] = Law::NormalSlot::max_stiffness (
-        particles.radius[i], r_j, law_parameters.normal);
+      const auto side = [&] (const unsigned int q)
+      {
+        return ContactSide{particles.radius[q],
+                           particles.inverse_mass[q],
+                           1. / (inertia_factor<dim> * particles.mass[q])};
+      };
+      const ContactSide wall{std::numeric_limits<double>::infinity (), 0., 0.};
+      const ContactExtreme extreme =
+        Law::NormalSlot::extreme (side (i),
+                                  c.with_wall ? wall : side (c.second),
+                                  law_parameters.normal,
+                                  impact_velocity);
+      j["normal_stiffness"] = extreme.normal_stiffness;
+      j["critical_overlap"] = extreme.overlap;
       j["damping_ratio"] =
         Law::DampingSlot::damping_ratio (law_parameters.damping);
       j["effective_mass"] =

@@ -162,7 +162,7 @@ main ()
         2. / std::sqrt (0.5 * k_n * (2. / m + 2. * r2_over_j));
       check.relative (
         "critical time step (eq. 15 with damping and tangential limit)",
-        Law3::critical_time_step (side, side, p),
+        Law3::critical_time_step (side, side, p, 20.),
         std::min (dt_n, dt_t),
         1e-14);
 

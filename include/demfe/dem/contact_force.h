@@ -13,6 +13,16 @@ namespace demfe::dem
     /// Tangent stiffness -dF_n^e/dh, used by damping, friction and the
     /// critical time step.
     double stiffness;
+    /// The law's own stiffness parameter: k_n (eq. 38) or K_nHz (eq. 65),
+    /// which the Hunt-Crossley coefficient of eq. 69 refers to.
+    double law_stiffness;
+  };
+
+  /// The stiffest state a contact is expected to reach (critical time step).
+  struct ContactExtreme
+  {
+    double overlap;
+    double normal_stiffness;
   };
 
   /// Result of the tangential slot: the force on particle i.

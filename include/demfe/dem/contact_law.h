@@ -4,6 +4,7 @@
 #include <demfe/dem/contact_force.h>
 #include <demfe/dem/contact_kinematics.h>
 #include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/contact_side.h>
 #include <demfe/dem/material.h>
 
 #include <algorithm>
@@ -11,15 +12,6 @@
 
 namespace demfe::dem
 {
-  /// Translational and rotational inertia of one side of a contact, as the
-  /// critical time step needs them; a wall has zero inverse mass.
-  struct ContactSide
-  {
-    double radius;
-    double inverse_mass;
-    /// R^2 / J: how a force at the surface accelerates the surface by rotation.
-    double inverse_rotational_mass;
-  };
 
   /**
    * @brief A contact law composed of a normal elastic slot, a normal damping
@@ -40,6 +32,7 @@ namespace demfe::dem
       typename Normal::Parameters     normal;
       typename Damping::Parameters    damping;
       typename Tangential::Parameters tangential;
+      bool                            clip_tension;
     };
 
     /// Per contact, carried from step to step while the contact lasts.
@@ -56,7 +49,8 @@ namespace demfe::dem
     {
       return {Normal::make (a, b, input),
               Damping::make (a, b, input),
-              Tangential::make (a, b, input)};
+              Tangential::make (a, b, input),
+              input.clip_tension};
     }
 
     /// Force on i for an overlapping contact (k.gap < 0); updates @p history.
@@ -68,7 +62,9 @@ namespace demfe::dem
     {
       const NormalElasticResult elastic =
         Normal::evaluate (k, p.normal, history.normal);
-      const double damping = Damping::evaluate (k, p.damping, elastic);
+      double damping = Damping::evaluate (k, p.damping, elastic);
+      if (p.clip_tension && elastic.force + damping > 0.)
+        damping = -elastic.force;
       const TangentialResult<dim> t =
         Tangential::evaluate (k,
                               p.tangential,
@@ -81,21 +77,25 @@ namespace demfe::dem
 
     /**
      * Critical time step of one contact (eqs. 14-15) with the stiffest
-     * tangent of the law: 2/omega for the normal oscillator, reduced by
-     * damping to (2/omega)(sqrt(1 + zeta^2) - zeta), and 2/omega_t for the
-     * tangential spring acting on translation and rotation of both sides.
+     * tangent of the law, reached in an impact at @p impact_velocity:
+     * 2/omega for the normal oscillator, reduced by damping to
+     * (2/omega)(sqrt(1 + zeta^2) - zeta), and 2/omega_t for the tangential
+     * spring acting on translation and rotation of both sides.
      */
     static double
     critical_time_step (const ContactSide &i,
                         const ContactSide &j,
-                        const Parameters  &p)
+                        const Parameters  &p,
+                        const double       impact_velocity)
     {
-      const double m_star = 1. / (i.inverse_mass + j.inverse_mass);
-      const double k_n  = Normal::max_stiffness (i.radius, j.radius, p.normal);
-      const double zeta = Damping::damping_ratio (p.damping);
-      const double omega_n = std::sqrt (k_n / m_star);
-      double       dt  = 2. / omega_n * (std::sqrt (1. + zeta * zeta) - zeta);
-      const double k_t = Tangential::max_stiffness (k_n, p.tangential);
+      const double         m_star = 1. / (i.inverse_mass + j.inverse_mass);
+      const ContactExtreme e =
+        Normal::extreme (i, j, p.normal, impact_velocity);
+      const double zeta    = Damping::damping_ratio (p.damping);
+      const double omega_n = std::sqrt (e.normal_stiffness / m_star);
+      double       dt = 2. / omega_n * (std::sqrt (1. + zeta * zeta) - zeta);
+      const double r_star = 1. / (1. / i.radius + 1. / j.radius);
+      const double k_t    = Tangential::max_stiffness (e, r_star, p.tangential);
       if (k_t > 0.)
       {
         const double inverse_mass_t = i.inverse_mass + j.inverse_mass +

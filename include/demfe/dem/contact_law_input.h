@@ -7,19 +7,22 @@ namespace demfe::dem
   /// choice has one string <-> enum mapping, in contact_law_registry.h.
   enum class NormalForceModel
   {
-    linear
+    linear,
+    hertz
   };
 
   enum class NormalDampingModel
   {
     none,
-    linear
+    linear,
+    hunt_crossley
   };
 
   enum class TangentialForceModel
   {
     none,
-    coulomb
+    coulomb,
+    mindlin
   };
 
   /// How the damping of the normal dashpot is given.
@@ -51,6 +54,15 @@ namespace demfe::dem
     double tangential_stiffness_ratio = 1.;
     /// mu of eq. 27.
     double friction = 0.;
+    /// Exponents p (overlap) and q (velocity) of the Hunt-Crossley dashpot
+    /// (eq. 67); Tsuji's p = 1/4, q = 1 (eq. 68) by default.
+    double hunt_crossley_p = 0.25;
+    double hunt_crossley_q = 1.;
+    /// Scale the Mindlin stiffness by 2/3 (Di Renzo and Di Maio, eq. 75).
+    bool mindlin_two_thirds = false;
+    /// Cut the total normal force at zero instead of letting the dashpot
+    /// pull the particles together at the end of a collision.
+    bool clip_tension = false;
   };
 } // namespace demfe::dem
 

@@ -5,8 +5,11 @@
 
 #include <demfe/dem/contact_law.h>
 #include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/laws/hertz.h>
+#include <demfe/dem/laws/hunt_crossley.h>
 #include <demfe/dem/laws/linear_dashpot.h>
 #include <demfe/dem/laws/linear_spring.h>
+#include <demfe/dem/laws/mindlin.h>
 #include <demfe/dem/laws/regularized_coulomb.h>
 
 #include <string>
@@ -31,7 +34,7 @@ namespace demfe::dem
   choices<NormalForceModel> ()
   {
     static const std::vector<std::pair<std::string, NormalForceModel>> c = {
-      {"linear", NormalForceModel::linear}};
+      {"linear", NormalForceModel::linear}, {"hertz", NormalForceModel::hertz}};
     return c;
   }
 
@@ -41,7 +44,8 @@ namespace demfe::dem
   {
     static const std::vector<std::pair<std::string, NormalDampingModel>> c = {
       {"none", NormalDampingModel::none},
-      {"linear", NormalDampingModel::linear}};
+      {"linear", NormalDampingModel::linear},
+      {"hunt_crossley", NormalDampingModel::hunt_crossley}};
     return c;
   }
 
@@ -51,7 +55,8 @@ namespace demfe::dem
   {
     static const std::vector<std::pair<std::string, TangentialForceModel>> c = {
       {"none", TangentialForceModel::none},
-      {"coulomb", TangentialForceModel::coulomb}};
+      {"coulomb", TangentialForceModel::coulomb},
+      {"mindlin", TangentialForceModel::mindlin}};
     return c;
   }
 
@@ -106,6 +111,8 @@ namespace demfe::dem
   {
     switch (m)
     {
+    case NormalForceModel::hertz:
+      return f (laws::HertzSpring{});
     case NormalForceModel::linear:
       break;
     }
@@ -120,6 +127,8 @@ namespace demfe::dem
     {
     case NormalDampingModel::none:
       return f (laws::NoDamping{});
+    case NormalDampingModel::hunt_crossley:
+      return f (laws::HuntCrossleyDashpot{});
     case NormalDampingModel::linear:
       break;
     }
@@ -134,6 +143,8 @@ namespace demfe::dem
     {
     case TangentialForceModel::none:
       return f (laws::Frictionless{});
+    case TangentialForceModel::mindlin:
+      return f (laws::MindlinTangential{});
     case TangentialForceModel::coulomb:
       break;
     }

@@ -18,7 +18,9 @@ namespace demfe::dem
   /**
    * @brief Critical time step of eqs. 14-16 before the run: the smallest
    * Law::critical_time_step over every pair of particle kinds (material,
-   * radius, mass) and every kind against every wall material. The bound of
+   * radius, mass) and every kind against every wall material, for laws
+   * that stiffen with overlap at the overlap of an impact at
+   * @p impact_velocity. The bound of
    * eq. 16 takes one contact at a time; a particle with several contacts
    * vibrates faster, which the safety factor of the prm has to cover.
    */
@@ -26,7 +28,8 @@ namespace demfe::dem
   double
   estimate_critical_time_step (const Particles<dim>              &p,
                                const std::vector<PlaneWall<dim>> &walls,
-                               const ParameterLookup             &parameters)
+                               const ParameterLookup             &parameters,
+                               const double impact_velocity)
   {
     // Each kind with the number of its particles: a kind meets itself only
     // when it has two.
@@ -52,12 +55,14 @@ namespace demfe::dem
         dt                           = std::min (dt,
                        Law::critical_time_step (side (r_a, m_a),
                                                 side (r_b, m_b),
-                                                parameters (mat_a, mat_b)));
+                                                parameters (mat_a, mat_b),
+                                                impact_velocity));
       }
       for (const unsigned int mat_w : wall_materials)
-        dt = std::min (dt,
-                       Law::critical_time_step (
-                         side (r_a, m_a), wall, parameters (mat_a, mat_w)));
+        dt = std::min (
+          dt,
+          Law::critical_time_step (
+            side (r_a, m_a), wall, parameters (mat_a, mat_w), impact_velocity));
     }
     return dt;
   }

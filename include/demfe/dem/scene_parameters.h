@@ -81,6 +81,8 @@ namespace demfe::dem
     double time_step;
     double safety_factor;
     bool   allow_step_above_critical;
+    /// For the critical time step of Hertz-type laws; 0: automatic.
+    double impact_velocity;
 
     std::string                    output_directory;
     unsigned int                   history_interval;

@@ -49,9 +49,11 @@ namespace demfe::dem
     Particles<dim>         particles;
     ExternalLoads<dim>     loads;
     PrescribedMotions<dim> prescribed;
-    double                 dt_critical;
-    double                 dt;
-    unsigned long          steps;
+    /// Relative speed the critical step of Hertz-type laws assumes.
+    double        impact_velocity;
+    double        dt_critical;
+    double        dt;
+    unsigned long steps;
   };
 } // namespace demfe::dem
 

@@ -4,6 +4,7 @@
 #include <demfe/dem/contact_force.h>
 #include <demfe/dem/contact_kinematics.h>
 #include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/contact_side.h>
 #include <demfe/dem/material.h>
 
 #include <cmath>
@@ -56,14 +57,20 @@ namespace demfe::dem::laws
               History<dim> &)
     {
       const double k_n = stiffness (k.radius_i, k.radius_j, p);
-      return {k_n * k.gap, k_n}; // eq. 38
+      return {k_n * k.gap, k_n, k_n}; // eq. 38
     }
 
-    /// The stiffest tangent over any overlap: constant for this law.
-    static double
-    max_stiffness (const double r_i, const double r_j, const Parameters &p)
+    /// Largest overlap of an undamped impact at @p v: h = v sqrt(m*/k_n);
+    /// the stiffness is constant.
+    static ContactExtreme
+    extreme (const ContactSide &i,
+             const ContactSide &j,
+             const Parameters  &p,
+             const double       v)
     {
-      return stiffness (r_i, r_j, p);
+      const double k_n = stiffness (i.radius, j.radius, p);
+      return {v * std::sqrt (1. / ((i.inverse_mass + j.inverse_mass) * k_n)),
+              k_n};
     }
   };
 } // namespace demfe::dem::laws

@@ -40,7 +40,7 @@ namespace demfe::dem::laws
     }
 
     static double
-    max_stiffness (const double, const Parameters &)
+    max_stiffness (const ContactExtreme &, const double, const Parameters &)
     {
       return 0.;
     }
@@ -122,9 +122,9 @@ namespace demfe::dem::laws
     }
 
     static double
-    max_stiffness (const double normal_stiffness, const Parameters &p)
+    max_stiffness (const ContactExtreme &e, const double, const Parameters &p)
     {
-      return p.stiffness_ratio * normal_stiffness;
+      return p.stiffness_ratio * e.normal_stiffness;
     }
   };
 } // namespace demfe::dem::laws

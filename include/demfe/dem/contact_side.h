@@ -1,0 +1,18 @@
+#ifndef demfe_dem_contact_side_h
+#define demfe_dem_contact_side_h
+
+namespace demfe::dem
+{
+  /// Translational and rotational inertia of one side of a contact, as the
+  /// critical time step needs them; a wall has infinite radius and zero
+  /// inverse masses.
+  struct ContactSide
+  {
+    double radius;
+    double inverse_mass;
+    /// R^2 / J: how a force at the surface accelerates the surface by rotation.
+    double inverse_rotational_mass;
+  };
+} // namespace demfe::dem
+
+#endif

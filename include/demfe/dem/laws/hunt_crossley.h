@@ -1,0 +1,71 @@
+#ifndef demfe_dem_laws_hunt_crossley_h
+#define demfe_dem_laws_hunt_crossley_h
+
+#include <demfe/dem/contact_force.h>
+#include <demfe/dem/contact_kinematics.h>
+#include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/laws/linear_dashpot.h>
+#include <demfe/dem/material.h>
+
+#include <cmath>
+
+namespace demfe::dem::laws
+{
+  /**
+   * @brief Damping slot: the nonlinear dashpot of Hunt and Crossley,
+   * F_n^d = eta_n h^p v_rn^q (eq. 67), with Tsuji's p = 1/4, q = 1 (eq. 68)
+   * by default, and eta_n = sqrt(5) sqrt(m* K_nHz) alpha (eq. 69) where
+   * alpha = |ln e| / sqrt(pi^2 + ln^2 e), or alpha = zeta when the damping
+   * ratio is given. Eq. 69 prints ln e (negative) and the chapter's sign
+   * convention makes compressive forces negative: the dashpot opposes v_rn,
+   * so |eta_n| is used and v_rn^q is read as sign(v_rn) |v_rn|^q. Eq. 69 is
+   * calibrated for Tsuji's exponents; other p, q keep its eta_n.
+   */
+  struct HuntCrossleyDashpot
+  {
+    struct Parameters
+    {
+      double alpha;
+      double p;
+      double q;
+    };
+
+    static Parameters
+    make (const Material &, const Material &, const ContactLawInput &input)
+    {
+      return {input.damping_input == DampingInput::restitution
+                ? damping_ratio_from_restitution (input.restitution)
+                : input.damping_ratio,
+              input.hunt_crossley_p,
+              input.hunt_crossley_q};
+    }
+
+    template <int dim>
+    static double
+    evaluate (const ContactKinematics<dim> &k,
+              const Parameters             &p,
+              const NormalElasticResult    &elastic)
+    {
+      const double eta =
+        std::sqrt (5. * k.effective_mass * elastic.law_stiffness) *
+        p.alpha; // eq. 69
+      const double v = k.normal_velocity;
+      const double v_q =
+        p.q == 1. ? v : std::copysign (std::pow (std::abs (v), p.q), v);
+      const double h_p = p.p == 0.25 ? std::sqrt (std::sqrt (k.overlap))
+                                     : std::pow (k.overlap, p.p);
+      return eta * h_p * v_q; // eq. 67
+    }
+
+    /// With Hertz and Tsuji's exponents the dashpot is a fixed fraction of
+    /// critical damping at every overlap: eta h^(1/4) / (2 sqrt(m* 3/2 K
+    /// sqrt(h))) = sqrt(5/6) alpha / 2.
+    static double
+    damping_ratio (const Parameters &p)
+    {
+      return 0.5 * std::sqrt (5. / 6.) * p.alpha;
+    }
+  };
+} // namespace demfe::dem::laws
+
+#endif
