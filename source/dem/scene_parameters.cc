@@ -254,7 +254,8 @@ namespace demfe::dem
       "Normal force",
       "linear",
       Selection (selection_pattern<NormalForceModel> ()),
-      "Normal elastic slot: linear (spring, eq. 38) or hertz (eqs. 64-66).");
+      "Normal elastic slot: linear (spring, eq. 38), hertz (eqs. 64-66) "
+      "or walton_braun (eqs. 76-80).");
     prm.declare_entry (
       "Normal damping",
       "linear",
@@ -300,6 +301,32 @@ namespace demfe::dem
                        Bool (),
                        "Scale the Mindlin stiffness by 2/3 (Di Renzo and "
                        "Di Maio, eq. 75).");
+    prm.declare_entry ("Yield stress",
+                       "200e6",
+                       Double (),
+                       "Uniaxial yield stress sigma_Y [Pa] of the plastic "
+                       "laws (eqs. 86-87, 98), > 0.");
+    prm.declare_entry ("Walton-Braun loading stiffness",
+                       "bar",
+                       Selection ("bar|storakers"),
+                       "k_L of eq. 76: bar (Normal stiffness, or eqs. 52-54 "
+                       "when it is 0) or storakers (6 pi c^2 sigma_Y R*, "
+                       "eq. 87).");
+    prm.declare_entry ("Walton-Braun unloading",
+                       "force",
+                       Selection (selection_pattern<WaltonBraunUnloading> ()),
+                       "k_U: constant (eq. 78), k_L + S F_max (eq. 79) or "
+                       "k_L + B h_max (eq. 80).");
+    prm.declare_entry ("Walton-Braun unloading stiffness",
+                       "0",
+                       Double (),
+                       "Constant k_U [N/m] (>= k_L) for 'constant'.");
+    prm.declare_entry ("Walton-Braun S",
+                       "0",
+                       Double (),
+                       "S of eq. 79 [1/N] (the chapter writes 1/m), >= 0.");
+    prm.declare_entry (
+      "Walton-Braun B", "0", Double (), "B of eq. 80 [N/m^2], >= 0.");
     prm.declare_entry ("Clip tensile normal force",
                        "false",
                        Bool (),
@@ -472,6 +499,27 @@ namespace demfe::dem
         c.get_double ("Hunt-Crossley velocity exponent", Range::positive ());
       law.mindlin_two_thirds = c.get_bool ("Mindlin two-thirds factor");
       law.clip_tension       = c.get_bool ("Clip tensile normal force");
+      law.yield_stress = c.get_double ("Yield stress", Range::positive ());
+      law.walton_braun_eq87 =
+        c.get ("Walton-Braun loading stiffness") == "storakers";
+      law.walton_braun_unloading = parse_choice<WaltonBraunUnloading> (
+        c.path ("Walton-Braun unloading"), c.get ("Walton-Braun unloading"));
+      law.walton_braun_s =
+        c.get_double ("Walton-Braun S", Range::non_negative ());
+      law.walton_braun_b =
+        c.get_double ("Walton-Braun B", Range::non_negative ());
+      law.walton_braun_unloading_stiffness = c.get_double (
+        "Walton-Braun unloading stiffness", Range::non_negative ());
+      if (law.choice.normal == NormalForceModel::walton_braun &&
+          law.walton_braun_unloading == WaltonBraunUnloading::constant)
+        AssertThrow (
+          law.walton_braun_unloading_stiffness > 0.,
+          dealii::ExcMessage (
+            "parameter '" + c.path ("Walton-Braun unloading stiffness") +
+            "' = " +
+            core::format_number (law.walton_braun_unloading_stiffness) +
+            " is out of range for constant unloading; allowed range: "
+            "[k_L, inf)"));
     }
     {
       PrmScope ms (prm, "Materials");

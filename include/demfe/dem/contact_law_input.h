@@ -8,7 +8,16 @@ namespace demfe::dem
   enum class NormalForceModel
   {
     linear,
-    hertz
+    hertz,
+    walton_braun
+  };
+
+  /// Unloading stiffness of the Walton-Braun law (eqs. 78-80).
+  enum class WaltonBraunUnloading
+  {
+    constant,
+    force,
+    overlap
   };
 
   enum class NormalDampingModel
@@ -63,6 +72,15 @@ namespace demfe::dem
     /// Cut the total normal force at zero instead of letting the dashpot
     /// pull the particles together at the end of a collision.
     bool clip_tension = false;
+    /// Uniaxial yield stress sigma_Y (eqs. 86-87, 98).
+    double yield_stress = 200e6;
+    /// Walton-Braun: k_L from eq. 87 instead of k_n, the unloading rule,
+    /// the constant k_U and S, B of eqs. 79-80.
+    bool                 walton_braun_eq87      = false;
+    WaltonBraunUnloading walton_braun_unloading = WaltonBraunUnloading::force;
+    double               walton_braun_unloading_stiffness = 0.;
+    double               walton_braun_s                   = 0.;
+    double               walton_braun_b                   = 0.;
   };
 } // namespace demfe::dem
 

@@ -11,6 +11,7 @@
 #include <demfe/dem/laws/linear_spring.h>
 #include <demfe/dem/laws/mindlin.h>
 #include <demfe/dem/laws/regularized_coulomb.h>
+#include <demfe/dem/laws/walton_braun.h>
 
 #include <string>
 #include <utility>
@@ -34,7 +35,9 @@ namespace demfe::dem
   choices<NormalForceModel> ()
   {
     static const std::vector<std::pair<std::string, NormalForceModel>> c = {
-      {"linear", NormalForceModel::linear}, {"hertz", NormalForceModel::hertz}};
+      {"linear", NormalForceModel::linear},
+      {"hertz", NormalForceModel::hertz},
+      {"walton_braun", NormalForceModel::walton_braun}};
     return c;
   }
 
@@ -67,6 +70,17 @@ namespace demfe::dem
     static const std::vector<std::pair<std::string, DampingInput>> c = {
       {"restitution", DampingInput::restitution},
       {"ratio", DampingInput::ratio}};
+    return c;
+  }
+
+  template <>
+  inline const std::vector<std::pair<std::string, WaltonBraunUnloading>> &
+  choices<WaltonBraunUnloading> ()
+  {
+    static const std::vector<std::pair<std::string, WaltonBraunUnloading>> c = {
+      {"constant", WaltonBraunUnloading::constant},
+      {"force", WaltonBraunUnloading::force},
+      {"overlap", WaltonBraunUnloading::overlap}};
     return c;
   }
 
@@ -113,6 +127,8 @@ namespace demfe::dem
     {
     case NormalForceModel::hertz:
       return f (laws::HertzSpring{});
+    case NormalForceModel::walton_braun:
+      return f (laws::WaltonBraunSpring{});
     case NormalForceModel::linear:
       break;
     }
