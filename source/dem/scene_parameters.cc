@@ -255,7 +255,7 @@ namespace demfe::dem
       "linear",
       Selection (selection_pattern<NormalForceModel> ()),
       "Normal elastic slot: linear (spring, eq. 38), hertz (eqs. 64-66) "
-      "or walton_braun (eqs. 76-80).");
+      "walton_braun (eqs. 76-80) or thornton (eqs. 89-104).");
     prm.declare_entry (
       "Normal damping",
       "linear",
@@ -306,6 +306,16 @@ namespace demfe::dem
                        Double (),
                        "Uniaxial yield stress sigma_Y [Pa] of the plastic "
                        "laws (eqs. 86-87, 98), > 0.");
+    prm.declare_entry ("Contact yield stress",
+                       "0",
+                       Double (),
+                       "Thornton's contact yield stress sigma_y [Pa]; 0: "
+                       "Yield stress factor x Yield stress (eq. 98).");
+    prm.declare_entry ("Yield stress factor",
+                       "1.61",
+                       Double (),
+                       "A_Y of eq. 98 (1.61 for Huber-Mises and nu = 0.3, "
+                       "1.74 for nu = 0.4), > 0.");
     prm.declare_entry ("Walton-Braun loading stiffness",
                        "bar",
                        Selection ("bar|storakers"),
@@ -500,6 +510,10 @@ namespace demfe::dem
       law.mindlin_two_thirds = c.get_bool ("Mindlin two-thirds factor");
       law.clip_tension       = c.get_bool ("Clip tensile normal force");
       law.yield_stress = c.get_double ("Yield stress", Range::positive ());
+      law.contact_yield_stress =
+        c.get_double ("Contact yield stress", Range::non_negative ());
+      law.yield_stress_factor =
+        c.get_double ("Yield stress factor", Range::positive ());
       law.walton_braun_eq87 =
         c.get ("Walton-Braun loading stiffness") == "storakers";
       law.walton_braun_unloading = parse_choice<WaltonBraunUnloading> (

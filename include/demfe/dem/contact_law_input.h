@@ -9,7 +9,8 @@ namespace demfe::dem
   {
     linear,
     hertz,
-    walton_braun
+    walton_braun,
+    thornton
   };
 
   /// Unloading stiffness of the Walton-Braun law (eqs. 78-80).
@@ -74,6 +75,9 @@ namespace demfe::dem
     bool clip_tension = false;
     /// Uniaxial yield stress sigma_Y (eqs. 86-87, 98).
     double yield_stress = 200e6;
+    /// Thornton: contact yield stress sigma_y, or 0 for A_Y sigma_Y (eq. 98).
+    double contact_yield_stress = 0.;
+    double yield_stress_factor  = 1.61;
     /// Walton-Braun: k_L from eq. 87 instead of k_n, the unloading rule,
     /// the constant k_U and S, B of eqs. 79-80.
     bool                 walton_braun_eq87      = false;

@@ -11,6 +11,7 @@
 #include <demfe/dem/laws/linear_spring.h>
 #include <demfe/dem/laws/mindlin.h>
 #include <demfe/dem/laws/regularized_coulomb.h>
+#include <demfe/dem/laws/thornton.h>
 #include <demfe/dem/laws/walton_braun.h>
 
 #include <string>
@@ -37,7 +38,8 @@ namespace demfe::dem
     static const std::vector<std::pair<std::string, NormalForceModel>> c = {
       {"linear", NormalForceModel::linear},
       {"hertz", NormalForceModel::hertz},
-      {"walton_braun", NormalForceModel::walton_braun}};
+      {"walton_braun", NormalForceModel::walton_braun},
+      {"thornton", NormalForceModel::thornton}};
     return c;
   }
 
@@ -129,6 +131,8 @@ namespace demfe::dem
       return f (laws::HertzSpring{});
     case NormalForceModel::walton_braun:
       return f (laws::WaltonBraunSpring{});
+    case NormalForceModel::thornton:
+      return f (laws::ThorntonSpring{});
     case NormalForceModel::linear:
       break;
     }
