@@ -10,9 +10,12 @@
 #include <demfe/dem/simulation.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -125,6 +128,29 @@ namespace demfe::testing
               << summary["steps"] << " steps, wall time "
               << summary["wall_time"] << " s" << std::endl;
     return summary;
+  }
+
+  /// The columns of a history.csv by name.
+  inline std::map<std::string, std::vector<double>>
+  read_history (const std::string &filename)
+  {
+    std::ifstream in (filename);
+    AssertThrow (in, dealii::ExcMessage ("cannot read " + filename));
+    std::string line;
+    std::getline (in, line);
+    std::vector<std::string> names;
+    std::stringstream        header (line);
+    for (std::string name; std::getline (header, name, ',');)
+      names.push_back (name);
+    std::map<std::string, std::vector<double>> columns;
+    while (std::getline (in, line))
+    {
+      std::stringstream row (line);
+      std::string       x;
+      for (unsigned int c = 0; std::getline (row, x, ','); ++c)
+        columns[names[c]].push_back (std::stod (x));
+    }
+    return columns;
   }
 
   /// main() of a test program: exceptions count as failure.

@@ -109,9 +109,9 @@ namespace demfe::dem
       j["contact_end_time"]               = end_time;
       j["contact_duration"]               = end_time - start_time;
       j["relative_normal_velocity_after"] = velocity_after;
-      // eq. 63
-      j["coefficient_of_restitution"] =
-        std::abs (velocity_after) / std::abs (velocity_before);
+      if (velocity_before != 0.) // eq. 63
+        j["coefficient_of_restitution"] =
+          std::abs (velocity_after) / std::abs (velocity_before);
       j["damping_force_at_end"]      = damping_at_end;
       j["elastic_force_at_end"]      = elastic_at_end;
       j["total_normal_force_at_end"] = total_at_end;

@@ -255,7 +255,8 @@ namespace demfe::dem
       "linear",
       Selection (selection_pattern<NormalForceModel> ()),
       "Normal elastic slot: linear (spring, eq. 38), hertz (eqs. 64-66) "
-      "walton_braun (eqs. 76-80) or thornton (eqs. 89-104).");
+      "walton_braun (eqs. 76-80), thornton (eqs. 89-104) or storakers "
+      "(eqs. 83-88).");
     prm.declare_entry (
       "Normal damping",
       "linear",
@@ -316,6 +317,15 @@ namespace demfe::dem
                        Double (),
                        "A_Y of eq. 98 (1.61 for Huber-Mises and nu = 0.3, "
                        "1.74 for nu = 0.4), > 0.");
+    prm.declare_entry ("Hardening exponent",
+                       "0",
+                       Double (),
+                       "Storakers: m of the Hollomon law (eq. 83), in [0, 1).");
+    prm.declare_entry ("Hollomon constant",
+                       "0",
+                       Double (),
+                       "Storakers: sigma_0 [Pa] of eq. 83; 0: sigma_Y (E / "
+                       "sigma_Y)^m, the curve through the yield point.");
     prm.declare_entry ("Walton-Braun loading stiffness",
                        "bar",
                        Selection ("bar|storakers"),
@@ -514,6 +524,10 @@ namespace demfe::dem
         c.get_double ("Contact yield stress", Range::non_negative ());
       law.yield_stress_factor =
         c.get_double ("Yield stress factor", Range::positive ());
+      law.hardening_exponent =
+        c.get_double ("Hardening exponent", Range{0., 1., true, false});
+      law.hollomon_constant =
+        c.get_double ("Hollomon constant", Range::non_negative ());
       law.walton_braun_eq87 =
         c.get ("Walton-Braun loading stiffness") == "storakers";
       law.walton_braun_unloading = parse_choice<WaltonBraunUnloading> (

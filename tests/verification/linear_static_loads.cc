@@ -11,9 +11,6 @@
 
 #include "../test_tools.h"
 
-#include <fstream>
-#include <sstream>
-
 using namespace demfe;
 
 namespace
@@ -35,26 +32,13 @@ namespace
   double
   ramp_tracking_error (const std::string &history_file)
   {
-    std::ifstream in (history_file);
-    std::string   line;
-    std::getline (in, line);
-    std::vector<std::string> names;
-    std::stringstream        header (line);
-    for (std::string name; std::getline (header, name, ',');)
-      names.push_back (name);
-    const auto column = [&] (const std::string &n)
-    { return std::find (names.begin (), names.end (), n) - names.begin (); };
-    const auto t_col = column ("time"), fn_col = column ("c0_1_fn");
+    const auto h     = testing::read_history (history_file);
     double     worst = 0.;
-    while (std::getline (in, line))
+    for (std::size_t r = 0; r < h.at ("time").size (); ++r)
     {
-      std::vector<double> v;
-      std::stringstream   row (line);
-      for (std::string x; std::getline (row, x, ',');)
-        v.push_back (std::stod (x));
-      const double t       = v[t_col];
+      const double t       = h.at ("time")[r];
       const double applied = t < 0.5 ? 40000. * t : F;
-      worst                = std::max (worst, std::abs (v[fn_col] + applied));
+      worst = std::max (worst, std::abs (h.at ("c0_1_fn")[r] + applied));
     }
     return worst;
   }

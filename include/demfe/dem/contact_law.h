@@ -9,9 +9,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace demfe::dem
 {
+
+  /// Whether a normal slot checks its parameters against the scene.
+  template <typename Slot, typename = void>
+  struct has_validate : std::false_type
+  {
+  };
+
+  template <typename Slot>
+  struct has_validate<Slot, std::void_t<decltype (&Slot::validate)>>
+      : std::true_type
+  {
+  };
 
   /**
    * @brief A contact law composed of a normal elastic slot, a normal damping
@@ -73,6 +86,18 @@ namespace demfe::dem
                               history.tangential,
                               dt);
       return {elastic.force, damping, t.force, t.slipping, t.dissipation};
+    }
+
+    /// Refuse, before the run, parameters that the normal slot cannot
+    /// serve for a contact between @p i and @p j at @p impact_velocity.
+    static void
+    validate (const ContactSide &i,
+              const ContactSide &j,
+              const Parameters  &p,
+              const double       impact_velocity)
+    {
+      if constexpr (has_validate<Normal>::value)
+        Normal::validate (i, j, p.normal, impact_velocity);
     }
 
     /**

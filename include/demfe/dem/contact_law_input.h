@@ -10,7 +10,8 @@ namespace demfe::dem
     linear,
     hertz,
     walton_braun,
-    thornton
+    thornton,
+    storakers
   };
 
   /// Unloading stiffness of the Walton-Braun law (eqs. 78-80).
@@ -78,6 +79,10 @@ namespace demfe::dem
     /// Thornton: contact yield stress sigma_y, or 0 for A_Y sigma_Y (eq. 98).
     double contact_yield_stress = 0.;
     double yield_stress_factor  = 1.61;
+    /// Storakers: Hollomon exponent m and constant sigma_0 (eq. 83); 0 for
+    /// sigma_0 from the yield point (sigma_Y / E, sigma_Y).
+    double hardening_exponent = 0.;
+    double hollomon_constant  = 0.;
     /// Walton-Braun: k_L from eq. 87 instead of k_n, the unloading rule,
     /// the constant k_U and S, B of eqs. 79-80.
     bool                 walton_braun_eq87      = false;

@@ -11,6 +11,7 @@
 #include <demfe/dem/laws/linear_spring.h>
 #include <demfe/dem/laws/mindlin.h>
 #include <demfe/dem/laws/regularized_coulomb.h>
+#include <demfe/dem/laws/storakers.h>
 #include <demfe/dem/laws/thornton.h>
 #include <demfe/dem/laws/walton_braun.h>
 
@@ -39,7 +40,8 @@ namespace demfe::dem
       {"linear", NormalForceModel::linear},
       {"hertz", NormalForceModel::hertz},
       {"walton_braun", NormalForceModel::walton_braun},
-      {"thornton", NormalForceModel::thornton}};
+      {"thornton", NormalForceModel::thornton},
+      {"storakers", NormalForceModel::storakers}};
     return c;
   }
 
@@ -133,6 +135,8 @@ namespace demfe::dem
       return f (laws::WaltonBraunSpring{});
     case NormalForceModel::thornton:
       return f (laws::ThorntonSpring{});
+    case NormalForceModel::storakers:
+      return f (laws::StorakersSpring{});
     case NormalForceModel::linear:
       break;
     }

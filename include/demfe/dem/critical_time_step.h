@@ -20,9 +20,10 @@ namespace demfe::dem
    * Law::critical_time_step over every pair of particle kinds (material,
    * radius, mass) and every kind against every wall material, for laws
    * that stiffen with overlap at the overlap of an impact at
-   * @p impact_velocity. The bound of
-   * eq. 16 takes one contact at a time; a particle with several contacts
-   * vibrates faster, which the safety factor of the prm has to cover.
+   * @p impact_velocity. Each pair is first checked by Law::validate, so
+   * that a parameter set a law cannot serve is refused before the run. The
+   * bound of eq. 16 takes one contact at a time; a particle with several
+   * contacts vibrates faster, which the safety factor of the prm has to cover.
    */
   template <int dim, typename Law, typename ParameterLookup>
   double
@@ -45,24 +46,23 @@ namespace demfe::dem
     };
     const ContactSide wall{std::numeric_limits<double>::infinity (), 0., 0.};
 
-    double dt = std::numeric_limits<double>::infinity ();
+    double     dt = std::numeric_limits<double>::infinity ();
+    const auto contact =
+      [&] (const ContactSide &i, const ContactSide &j, const auto &law)
+    {
+      Law::validate (i, j, law, impact_velocity);
+      dt = std::min (dt, Law::critical_time_step (i, j, law, impact_velocity));
+    };
     for (auto a = kinds.begin (); a != kinds.end (); ++a)
     {
       const auto [mat_a, r_a, m_a] = a->first;
       for (auto b = (a->second > 1 ? a : std::next (a)); b != kinds.end (); ++b)
       {
         const auto [mat_b, r_b, m_b] = b->first;
-        dt                           = std::min (dt,
-                       Law::critical_time_step (side (r_a, m_a),
-                                                side (r_b, m_b),
-                                                parameters (mat_a, mat_b),
-                                                impact_velocity));
+        contact (side (r_a, m_a), side (r_b, m_b), parameters (mat_a, mat_b));
       }
       for (const unsigned int mat_w : wall_materials)
-        dt = std::min (
-          dt,
-          Law::critical_time_step (
-            side (r_a, m_a), wall, parameters (mat_a, mat_w), impact_velocity));
+        contact (side (r_a, m_a), wall, parameters (mat_a, mat_w));
     }
     return dt;
   }
