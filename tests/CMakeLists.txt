@@ -14,6 +14,10 @@ demfe_add_test_program(linear_law unit/linear_law.cc)
 add_test(NAME unit.linear_law COMMAND test_linear_law)
 set_tests_properties(unit.linear_law PROPERTIES LABELS unit)
 
+demfe_add_test_program(tangential_history unit/tangential_history.cc)
+add_test(NAME unit.tangential_history COMMAND test_tangential_history)
+set_tests_properties(unit.tangential_history PROPERTIES LABELS unit)
+
 demfe_add_test_program(central_difference unit/central_difference.cc)
 add_test(NAME unit.central_difference
   COMMAND test_central_difference ${CMAKE_CURRENT_SOURCE_DIR}/unit/free_flight.prm

@@ -3,7 +3,8 @@
 // it up until it rolls without slipping. Rigid-body theory: the slip ends at
 // t = 2 v0 / (7 mu g) with v = 5 v0 / 7 for a sphere (J = 2/5 m R^2) and at
 // t = v0 / (3 mu g) with v = 2 v0 / 3 for a cylinder (J = 1/2 m R^2). The
-// tangential force never exceeds mu |F_n|.
+// tangential force never exceeds mu |F_n|. Checked for the linear law with
+// regularized Coulomb friction and for Hertz-Mindlin.
 #include "../test_tools.h"
 
 using namespace demfe;
@@ -12,9 +13,11 @@ namespace
 {
   template <int dim>
   void
-  check_sliding (testing::Checker  &check,
-                 const std::string &prm,
-                 const std::string &out)
+  check_sliding (testing::Checker         &check,
+                 const std::string        &prm,
+                 const std::string        &out,
+                 const std::string        &law,
+                 const testing::Overrides &overrides = {})
   {
     const double v0 = 1., mu = 0.3, g = 9.81, R = 0.01;
     const double j = dim == 3 ? 0.4 : 0.5; // J / (m R^2)
@@ -22,9 +25,9 @@ namespace
     const double t_roll = v0 / (mu * g * (1. + 1. / j));
     const double v_roll = v0 - mu * g * t_roll;
 
-    const nlohmann::json  s   = testing::run_scene<dim> (prm, out);
+    const nlohmann::json  s   = testing::run_scene<dim> (prm, out, overrides);
     const nlohmann::json &c   = s["contacts"]["c0_w0"];
-    const std::string     tag = std::to_string (dim) + "D: ";
+    const std::string     tag = std::to_string (dim) + "D " + law + ": ";
     check.relative (tag + "time at which slipping ends",
                     c["slip_end_time"].get<double> (),
                     t_roll,
@@ -53,9 +56,25 @@ main (int argc, char **argv)
     argv,
     [] (const std::string &prm, const std::string &out, testing::Checker &check)
     {
-      check_sliding<3> (
-        check, prm + "/sliding_sphere_linear.prm", out + "/sliding_sphere");
-      check_sliding<2> (
-        check, prm + "/sliding_disc_linear_2d.prm", out + "/sliding_disc");
+      check_sliding<3> (check,
+                        prm + "/sliding_sphere_linear.prm",
+                        out + "/sliding_sphere",
+                        "linear-Coulomb");
+      check_sliding<2> (check,
+                        prm + "/sliding_disc_linear_2d.prm",
+                        out + "/sliding_disc",
+                        "linear-Coulomb");
+      // Hertz-Mindlin (section 4.2): the same rigid-body result holds for any
+      // tangential law with the Coulomb limit (eq. 74).
+      for (const std::string two_thirds : {"false", "true"})
+        check_sliding<3> (
+          check,
+          prm + "/sliding_sphere_linear.prm",
+          out + "/sliding_sphere_hertz_mindlin_" + two_thirds,
+          "Hertz-Mindlin (2/3 factor " + two_thirds + ")",
+          {{"Contact law/Normal force", "hertz"},
+           {"Contact law/Normal damping", "hunt_crossley"},
+           {"Contact law/Tangential force", "mindlin"},
+           {"Contact law/Mindlin two-thirds factor", two_thirds}});
     });
 }
