@@ -9,9 +9,8 @@
 #include <demfe/core/point_output.h>
 #include <demfe/core/progress.h>
 #include <demfe/dem/contact_law_registry.h>
-#include <demfe/dem/contact_loop.h>
+#include <demfe/dem/contact_model.h>
 #include <demfe/dem/contact_monitor.h>
-#include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/simulation.h>
 
 #include <cmath>
@@ -90,19 +89,9 @@ namespace demfe::dem
       for (const auto &v : particles.velocity)
         impact_velocity = std::max (impact_velocity, 2. * v.norm ());
 
-    dt_critical = visit_contact_law<dim> (
-      p.contact_law.choice,
-      [&] (auto law)
-      {
-        using Law = decltype (law);
-        const ContactLoop<dim, Law> contacts (p.materials, p.contact_law);
-        return estimate_critical_time_step<dim, Law> (
-          particles,
-          p.walls,
-          [&] (const unsigned int a, const unsigned int b)
-          { return contacts.parameters (a, b); },
-          impact_velocity);
-      });
+    contacts = make_contact_model<dim> (p.materials, p.contact_law);
+    dt_critical =
+      contacts->critical_time_step (particles, p.walls, impact_velocity);
 
     if (p.time_step == 0.)
     {
@@ -172,21 +161,18 @@ namespace demfe::dem
   Simulation<dim>::run ()
   {
     core::create_output_directory (parameters.output_directory);
-    return visit_contact_law<dim> (parameters.contact_law.choice,
-                                   [&] (auto law)
-                                   { return run_with<decltype (law)> (); });
+    return run_engine ();
   }
 
   template <int dim>
-  template <typename Law>
   nlohmann::json
-  Simulation<dim>::run_with ()
+  Simulation<dim>::run_engine ()
   {
     const SceneParameters<dim> &s  = parameters;
     const std::string summary_file = s.output_directory + "/summary.json";
     dealii::Timer     timer;
 
-    ContactLoop<dim, Law>     contacts (s.materials, s.contact_law);
+    ContactModel<dim>        &contacts = *this->contacts;
     std::vector<unsigned int> probe_ids;
     for (const ContactProbeInput &c : s.probe_contacts)
       probe_ids.push_back (contacts.add_probe (c.first, c.second, c.with_wall));
@@ -436,8 +422,6 @@ namespace demfe::dem
       const unsigned int       i = c.first;
       const unsigned int       mat_j =
         c.with_wall ? s.walls[c.second].material : particles.material[c.second];
-      const auto &law_parameters =
-        contacts.parameters (particles.material[i], mat_j);
       const auto side = [&] (const unsigned int q)
       {
         return ContactSide{particles.radius[q],
@@ -446,14 +430,15 @@ namespace demfe::dem
       };
       const ContactSide wall{std::numeric_limits<double>::infinity (), 0., 0.};
       const ContactExtreme extreme =
-        Law::NormalSlot::extreme (side (i),
-                                  c.with_wall ? wall : side (c.second),
-                                  law_parameters.normal,
-                                  impact_velocity);
+        contacts.extreme (side (i),
+                          c.with_wall ? wall : side (c.second),
+                          particles.material[i],
+                          mat_j,
+                          impact_velocity);
       j["normal_stiffness"] = extreme.normal_stiffness;
       j["critical_overlap"] = extreme.overlap;
       j["damping_ratio"] =
-        Law::DampingSlot::damping_ratio (law_parameters.damping);
+        contacts.damping_ratio (particles.material[i], mat_j);
       j["effective_mass"] =
         c.with_wall ? particles.mass[i]
                     : particles.mass[i] * particles.mass[c.second] /

@@ -25,8 +25,10 @@ namespace demfe::dem
    * The registry of contact-law choices: the one place that maps prm strings
    * to enums and enums to slot types. Adding a law means adding its enum value
    * (contact_law_input.h), its string here and its case in the matching
-   * with_*() below; every combination is then instantiated by
-   * visit_contact_law() without further edits.
+   * with_*() below; every combination is then instantiated without further
+   * edits. A new normal slot also gets its one-line instantiation file
+   * source/dem/contact_model_<slot>.cc, so the compositions compile in
+   * parallel.
    */
   template <typename Enum>
   const std::vector<std::pair<std::string, Enum>> &
@@ -175,32 +177,6 @@ namespace demfe::dem
     return f (laws::RegularizedCoulomb{});
   }
 
-  /// Call @p visitor with a default-constructed ContactLaw<dim, ...> of the
-  /// composition @p choice.
-  template <int dim, typename Visitor>
-  decltype (auto)
-  visit_contact_law (const ContactLawChoice &choice, Visitor &&visitor)
-  {
-    return with_normal (choice.normal,
-                        [&] (auto normal)
-                        {
-                          return with_damping (
-                            choice.damping,
-                            [&] (auto damping)
-                            {
-                              return with_tangential (
-                                choice.tangential,
-                                [&] (auto tangential)
-                                {
-                                  return visitor (
-                                    ContactLaw<dim,
-                                               decltype (normal),
-                                               decltype (damping),
-                                               decltype (tangential)>{});
-                                });
-                            });
-                        });
-  }
 } // namespace demfe::dem
 
 #endif

@@ -3,6 +3,8 @@
 
 #include <demfe/dem/contact_kinematics.h>
 #include <demfe/dem/contact_law.h>
+#include <demfe/dem/contact_model.h>
+#include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/walls.h>
 
@@ -24,21 +26,14 @@ namespace demfe::dem
    * few-body scenes); the linked-cell / Verlet-list search of the engine
    * issue feeds the same loop in the same (i, j) order.
    */
-  template <int dim, typename Law> class ContactLoop
+  template <int dim, typename Law>
+  class ContactLoop final : public ContactModel<dim>
   {
   public:
     using History    = typename Law::History;
     using Parameters = typename Law::Parameters;
 
-    /// A contact whose force is kept each step for output.
-    struct Probe
-    {
-      unsigned int      first;
-      unsigned int      second;
-      bool              with_wall;
-      bool              in_contact;
-      ContactForce<dim> force;
-    };
+    using Probe = ContactProbe<dim>;
 
     ContactLoop (const std::vector<Material> &materials,
                  const ContactLawInput       &input)
@@ -60,7 +55,7 @@ namespace demfe::dem
     unsigned int
     add_probe (const unsigned int first,
                const unsigned int second,
-               const bool         with_wall)
+               const bool         with_wall) override
     {
       probes.push_back ({first, second, with_wall, false, {}});
       (with_wall ? wall_probe_order : pair_probe_order)
@@ -76,7 +71,7 @@ namespace demfe::dem
     }
 
     const Probe &
-    probe (const unsigned int index) const
+    probe (const unsigned int index) const override
     {
       return probes[index];
     }
@@ -86,7 +81,7 @@ namespace demfe::dem
     void
     compute (Particles<dim>                    &p,
              const std::vector<PlaneWall<dim>> &walls,
-             const double                       dt)
+             const double                       dt) override
     {
       for (Probe &pr : probes)
         pr.in_contact = false;
@@ -161,35 +156,67 @@ namespace demfe::dem
     }
 
     std::size_t
-    n_pair_contacts () const
+    n_pair_contacts () const override
     {
       return pairs.size ();
     }
 
     std::size_t
-    n_wall_contacts () const
+    n_wall_contacts () const override
     {
       return wall_contacts.size ();
     }
 
     /// Largest overlap of this step relative to the smaller radius, and where.
     double
-    max_relative_overlap () const
+    max_relative_overlap () const override
     {
       return largest_relative_overlap;
     }
 
     std::tuple<unsigned int, unsigned int, bool>
-    most_overlapping_contact () const
+    most_overlapping_contact () const override
     {
       return worst_contact;
     }
 
     /// Force the particles exert on wall @p w in this step.
     const dealii::Tensor<1, dim> &
-    force_on_wall (const unsigned int w) const
+    force_on_wall (const unsigned int w) const override
     {
       return wall_force[w];
+    }
+
+    double
+    critical_time_step (const Particles<dim>              &p,
+                        const std::vector<PlaneWall<dim>> &walls,
+                        const double impact_velocity) const override
+    {
+      return estimate_critical_time_step<dim, Law> (
+        p,
+        walls,
+        [this] (const unsigned int a, const unsigned int b)
+        { return parameters (a, b); },
+        impact_velocity);
+    }
+
+    ContactExtreme
+    extreme (const ContactSide &i,
+             const ContactSide &j,
+             const unsigned int material_i,
+             const unsigned int material_j,
+             const double       impact_velocity) const override
+    {
+      return Law::NormalSlot::extreme (
+        i, j, parameters (material_i, material_j).normal, impact_velocity);
+    }
+
+    double
+    damping_ratio (const unsigned int material_i,
+                   const unsigned int material_j) const override
+    {
+      return Law::DampingSlot::damping_ratio (
+        parameters (material_i, material_j).damping);
     }
 
   private:

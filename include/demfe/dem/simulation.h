@@ -1,12 +1,14 @@
 #ifndef demfe_dem_simulation_h
 #define demfe_dem_simulation_h
 
+#include <demfe/dem/contact_model.h>
 #include <demfe/dem/external_loads.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <string>
 
 namespace demfe::dem
@@ -41,19 +43,19 @@ namespace demfe::dem
     description () const;
 
   private:
-    template <typename Law>
     nlohmann::json
-    run_with ();
+    run_engine ();
 
     SceneParameters<dim>   parameters;
     Particles<dim>         particles;
     ExternalLoads<dim>     loads;
     PrescribedMotions<dim> prescribed;
     /// Relative speed the critical step of Hertz-type laws assumes.
-    double        impact_velocity;
-    double        dt_critical;
-    double        dt;
-    unsigned long steps;
+    double                             impact_velocity;
+    std::unique_ptr<ContactModel<dim>> contacts;
+    double                             dt_critical;
+    double                             dt;
+    unsigned long                      steps;
   };
 } // namespace demfe::dem
 

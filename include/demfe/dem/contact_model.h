@@ -1,0 +1,102 @@
+#ifndef demfe_dem_contact_model_h
+#define demfe_dem_contact_model_h
+
+#include <demfe/dem/contact_force.h>
+#include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/contact_side.h>
+#include <demfe/dem/material.h>
+#include <demfe/dem/particles.h>
+#include <demfe/dem/walls.h>
+
+#include <memory>
+#include <tuple>
+#include <vector>
+
+namespace demfe::dem
+{
+  /// A contact whose force is kept each step for output.
+  template <int dim> struct ContactProbe
+  {
+    unsigned int      first;
+    unsigned int      second;
+    bool              with_wall;
+    bool              in_contact;
+    ContactForce<dim> force;
+  };
+
+  /**
+   * @brief The contacts of a scene with the law it chose: detection, the
+   * contact loop and what the engine asks of the law. The engine calls it
+   * once per step through this interface; the loop over contacts behind it
+   * is a template over the composed law (ContactLoop), with no virtual call
+   * per contact. Keeping the engine out of the template keeps the build
+   * small: only the loop is instantiated for every law composition.
+   */
+  template <int dim> class ContactModel
+  {
+  public:
+    virtual ~ContactModel () = default;
+
+    /// Returns the index to pass to probe().
+    virtual unsigned int
+    add_probe (const unsigned int first,
+               const unsigned int second,
+               const bool         with_wall) = 0;
+
+    virtual const ContactProbe<dim> &
+    probe (const unsigned int index) const = 0;
+
+    /// Find the contacts of the current positions, evaluate the law and add
+    /// contact forces and moments to p.force and p.torque.
+    virtual void
+    compute (Particles<dim>                    &p,
+             const std::vector<PlaneWall<dim>> &walls,
+             const double                       dt) = 0;
+
+    virtual std::size_t
+    n_pair_contacts () const = 0;
+
+    virtual std::size_t
+    n_wall_contacts () const = 0;
+
+    /// Largest overlap of this step relative to the smaller radius, and where.
+    virtual double
+    max_relative_overlap () const = 0;
+
+    virtual std::tuple<unsigned int, unsigned int, bool>
+    most_overlapping_contact () const = 0;
+
+    /// Force the particles exert on wall @p w in this step.
+    virtual const dealii::Tensor<1, dim> &
+    force_on_wall (const unsigned int w) const = 0;
+
+    /// Critical time step of eqs. 14-16 over the scene's particle kinds and
+    /// walls (critical_time_step.h), after refusing parameters the law
+    /// cannot serve.
+    virtual double
+    critical_time_step (const Particles<dim>              &p,
+                        const std::vector<PlaneWall<dim>> &walls,
+                        const double impact_velocity) const = 0;
+
+    /// Stiffest state of a contact between @p i and @p j (materials
+    /// @p material_i, @p material_j) at @p impact_velocity.
+    virtual ContactExtreme
+    extreme (const ContactSide &i,
+             const ContactSide &j,
+             const unsigned int material_i,
+             const unsigned int material_j,
+             const double       impact_velocity) const = 0;
+
+    virtual double
+    damping_ratio (const unsigned int material_i,
+                   const unsigned int material_j) const = 0;
+  };
+
+  /// The contact model of the composition that @p input chooses.
+  template <int dim>
+  std::unique_ptr<ContactModel<dim>>
+  make_contact_model (const std::vector<Material> &materials,
+                      const ContactLawInput       &input);
+} // namespace demfe::dem
+
+#endif

@@ -1,0 +1,45 @@
+#ifndef demfe_source_dem_contact_model_for_h
+#define demfe_source_dem_contact_model_for_h
+
+// The contact models of one normal slot with every damping and tangential
+// slot. Each normal slot is instantiated in its own contact_model_<slot>.cc,
+// so that the compositions compile in parallel.
+
+#include <demfe/dem/contact_law_registry.h>
+#include <demfe/dem/contact_loop.h>
+#include <demfe/dem/contact_model.h>
+
+namespace demfe::dem
+{
+  template <int dim, typename Normal>
+  std::unique_ptr<ContactModel<dim>>
+  make_contact_model_for (const std::vector<Material> &materials,
+                          const ContactLawInput       &input)
+  {
+    return with_damping (
+      input.choice.damping,
+      [&] (auto damping)
+      {
+        return with_tangential (
+          input.choice.tangential,
+          [&] (auto tangential) -> std::unique_ptr<ContactModel<dim>>
+          {
+            using Law = ContactLaw<dim,
+                                   Normal,
+                                   decltype (damping),
+                                   decltype (tangential)>;
+            return std::make_unique<ContactLoop<dim, Law>> (materials, input);
+          });
+      });
+  }
+} // namespace demfe::dem
+
+#define DEMFE_INSTANTIATE_CONTACT_MODELS(Normal)                               \
+  template std::unique_ptr<ContactModel<2>>                                    \
+  make_contact_model_for<2, Normal> (const std::vector<Material> &,            \
+                                     const ContactLawInput &);                 \
+  template std::unique_ptr<ContactModel<3>>                                    \
+  make_contact_model_for<3, Normal> (const std::vector<Material> &,            \
+                                     const ContactLawInput &);
+
+#endif
