@@ -1,9 +1,9 @@
 #ifndef demfe_source_dem_contact_model_for_h
 #define demfe_source_dem_contact_model_for_h
 
-// The contact models of one normal slot with every damping and tangential
-// slot. Each normal slot is instantiated in its own contact_model_<slot>.cc,
-// so that the compositions compile in parallel.
+// The contact models of one normal slot with every damping, tangential and
+// rolling slot. Each normal slot is instantiated in its own
+// contact_model_<slot>.cc, so that the compositions compile in parallel.
 
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/contact_loop.h>
@@ -22,13 +22,20 @@ namespace demfe::dem
       {
         return with_tangential (
           input.choice.tangential,
-          [&] (auto tangential) -> std::unique_ptr<ContactModel<dim>>
+          [&] (auto tangential)
           {
-            using Law = ContactLaw<dim,
-                                   Normal,
-                                   decltype (damping),
-                                   decltype (tangential)>;
-            return std::make_unique<ContactLoop<dim, Law>> (materials, input);
+            return with_rolling (
+              input.choice.rolling,
+              [&] (auto rolling) -> std::unique_ptr<ContactModel<dim>>
+              {
+                using Law = ContactLaw<dim,
+                                       Normal,
+                                       decltype (damping),
+                                       decltype (tangential),
+                                       decltype (rolling)>;
+                return std::make_unique<ContactLoop<dim, Law>> (materials,
+                                                                input);
+              });
           });
       });
   }

@@ -269,6 +269,27 @@ namespace demfe::dem
       Selection (selection_pattern<TangentialForceModel> ()),
       "Tangential slot: none, coulomb (regularized Coulomb, eqs. 40-43) or "
       "mindlin (Mindlin-Deresiewicz after Tsuji, eqs. 70-75).");
+    prm.declare_entry ("Rolling resistance",
+                       "none",
+                       Selection (selection_pattern<RollingResistanceModel> ()),
+                       "Moment slot: none, or elastic_plastic rolling and "
+                       "twisting resistance (section 5, eqs. 109-121).");
+    prm.declare_entry ("Rolling resistance length",
+                       "0",
+                       Double (),
+                       "a_s [m]: rolling moment limit a_s |F_n| (eq. 119), >= 0.");
+    prm.declare_entry ("Twisting resistance length",
+                       "0",
+                       Double (),
+                       "a_n [m]: twisting moment limit a_n mu |F_n| (eq. 116), >= 0.");
+    prm.declare_entry ("Rolling stiffness factor",
+                       "1",
+                       Double (),
+                       "k_s^rot / (k_n R*^2) (eq. 121), >= 0.");
+    prm.declare_entry ("Twisting stiffness factor",
+                       "1",
+                       Double (),
+                       "k_n^rot / (k_n R*^2) (eq. 120), >= 0.");
     prm.declare_entry ("Normal stiffness",
                        "0",
                        Double (),
@@ -524,6 +545,16 @@ namespace demfe::dem
         c.get_double ("Contact yield stress", Range::non_negative ());
       law.yield_stress_factor =
         c.get_double ("Yield stress factor", Range::positive ());
+      law.choice.rolling = parse_choice<RollingResistanceModel> (
+        c.path ("Rolling resistance"), c.get ("Rolling resistance"));
+      law.rolling_resistance_length =
+        c.get_double ("Rolling resistance length", Range::non_negative ());
+      law.twisting_resistance_length =
+        c.get_double ("Twisting resistance length", Range::non_negative ());
+      law.rolling_stiffness_factor =
+        c.get_double ("Rolling stiffness factor", Range::non_negative ());
+      law.twisting_stiffness_factor =
+        c.get_double ("Twisting stiffness factor", Range::non_negative ());
       law.hardening_exponent =
         c.get_double ("Hardening exponent", Range{0., 1., true, false});
       law.hollomon_constant =

@@ -149,7 +149,8 @@ namespace demfe::dem
       << parameters.walls.size () << " walls, contact law "
       << name_of (parameters.contact_law.choice.normal) << " / "
       << name_of (parameters.contact_law.choice.damping) << " / "
-      << name_of (parameters.contact_law.choice.tangential)
+      << name_of (parameters.contact_law.choice.tangential) << " / "
+      << name_of (parameters.contact_law.choice.rolling)
       << "\n  critical time step " << dt_critical
       << " s (eqs. 14-16), time step " << dt << " s = " << dt / dt_critical
       << " x critical, " << steps << " steps to t = " << steps * dt << " s";
@@ -358,7 +359,8 @@ namespace demfe::dem
     summary["contact_law"]         = {
               {"normal", name_of (s.contact_law.choice.normal)},
               {"damping", name_of (s.contact_law.choice.damping)},
-              {"tangential", name_of (s.contact_law.choice.tangential)}};
+              {"tangential", name_of (s.contact_law.choice.tangential)},
+              {"rolling", name_of (s.contact_law.choice.rolling)}};
     summary["time_step"]                              = dt;
     summary["critical_time_step"]                     = dt_critical;
     summary["impact_velocity_for_critical_time_step"] = impact_velocity;

@@ -14,7 +14,8 @@ namespace
   using Law3 = ContactLaw<3,
                           laws::LinearSpring,
                           laws::LinearDashpot,
-                          laws::RegularizedCoulomb>;
+                          laws::RegularizedCoulomb,
+                          laws::NoRollingResistance>;
 
   ContactKinematics<3>
   kinematics (const double                gap,

@@ -17,7 +17,11 @@ namespace
   void
   check_rotation (testing::Checker &check, const std::string &name)
   {
-    using Law = ContactLaw<3, laws::HertzSpring, laws::NoDamping, Tangential>;
+    using Law = ContactLaw<3,
+                           laws::HertzSpring,
+                           laws::NoDamping,
+                           Tangential,
+                           laws::NoRollingResistance>;
     const Material  steel{8000., 200e9, 0.3, 0.04};
     ContactLawInput input;
     input.friction = 0.5;

@@ -3,6 +3,8 @@
 
 #include <deal.II/base/tensor.h>
 
+#include <demfe/dem/vector_ops.h>
+
 namespace demfe::dem
 {
   /// Result of the normal elastic (or elastoplastic) slot.
@@ -46,6 +48,8 @@ namespace demfe::dem
     dealii::Tensor<1, dim> tangential;
     bool                   slipping;
     double                 slip_dissipation;
+    /// Contact moment T_ij^cont on i (eqs. 7, 113); -T on j.
+    AngularVector<dim> moment;
 
     double
     normal () const

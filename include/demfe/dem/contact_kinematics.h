@@ -29,8 +29,10 @@ namespace demfe::dem
     dealii::Tensor<1, dim> relative_velocity;
     double                 normal_velocity;
     dealii::Tensor<1, dim> tangential_velocity;
-    double                 radius_i;
-    double                 radius_j;
+    /// omega_r = omega_i - omega_j (eq. 109).
+    AngularVector<dim> relative_angular_velocity;
+    double             radius_i;
+    double             radius_j;
     /// R* (eq. 56) and m* (eq. 61).
     double effective_radius;
     double effective_mass;
@@ -47,8 +49,9 @@ namespace demfe::dem
   {
     k.relative_velocity =
       (v_j + rotational_velocity (omega_j, k.arm_j)) -
-      (v_i + rotational_velocity (omega_i, k.arm_i));   // eq. 25
-    k.normal_velocity = k.relative_velocity * k.normal; // eq. 26
+      (v_i + rotational_velocity (omega_i, k.arm_i));             // eq. 25
+    k.normal_velocity           = k.relative_velocity * k.normal; // eq. 26
+    k.relative_angular_velocity = omega_i - omega_j;              // eq. 109
     k.tangential_velocity =
       k.relative_velocity - k.normal_velocity * k.normal; // eq. 24
   }

@@ -5,6 +5,7 @@
 #include <demfe/dem/contact_kinematics.h>
 #include <demfe/dem/contact_law_input.h>
 #include <demfe/dem/contact_side.h>
+#include <demfe/dem/laws/rolling_resistance.h>
 #include <demfe/dem/material.h>
 
 #include <algorithm>
@@ -28,16 +29,22 @@ namespace demfe::dem
 
   /**
    * @brief A contact law composed of a normal elastic slot, a normal damping
-   * slot and a tangential slot (DESIGN.md section 4). The contact loop is a
-   * template over this type: no virtual call and no branch on the law per
-   * contact, and a slot that keeps no history stores nothing.
+   * slot, a tangential slot and a rolling/twisting moment slot (DESIGN.md
+   * section 4). The contact loop is a template over this type: no virtual call
+   * and no branch on the law per contact, and a slot that keeps no history
+   * stores nothing.
    */
-  template <int dim, typename Normal, typename Damping, typename Tangential>
+  template <int dim,
+            typename Normal,
+            typename Damping,
+            typename Tangential,
+            typename Rolling>
   struct ContactLaw
   {
     using NormalSlot     = Normal;
     using DampingSlot    = Damping;
     using TangentialSlot = Tangential;
+    using RollingSlot    = Rolling;
 
     /// Per material pair, computed once at set-up.
     struct Parameters
@@ -45,6 +52,7 @@ namespace demfe::dem
       typename Normal::Parameters     normal;
       typename Damping::Parameters    damping;
       typename Tangential::Parameters tangential;
+      typename Rolling::Parameters    rolling;
       bool                            clip_tension;
     };
 
@@ -53,6 +61,7 @@ namespace demfe::dem
     {
       typename Normal::template History<dim>     normal;
       typename Tangential::template History<dim> tangential;
+      typename Rolling::template History<dim>    rolling;
     };
 
     static Parameters
@@ -63,6 +72,7 @@ namespace demfe::dem
       return {Normal::make (a, b, input),
               Damping::make (a, b, input),
               Tangential::make (a, b, input),
+              Rolling::make (a, b, input),
               input.clip_tension};
     }
 
@@ -85,7 +95,10 @@ namespace demfe::dem
                               elastic.force + damping,
                               history.tangential,
                               dt);
-      return {elastic.force, damping, t.force, t.slipping, t.dissipation};
+      const AngularVector<dim> moment = Rolling::evaluate (
+        k, p.rolling, elastic, elastic.force + damping, history.rolling, dt);
+      return {
+        elastic.force, damping, t.force, t.slipping, t.dissipation, moment};
     }
 
     /// Refuse, before the run, parameters that the normal slot cannot
@@ -127,6 +140,18 @@ namespace demfe::dem
                                       i.inverse_rotational_mass +
                                       j.inverse_rotational_mass;
         dt = std::min (dt, 2. / std::sqrt (k_t * inverse_mass_t));
+      }
+      // Rotational springs of section 5 on the rotation of both sides:
+      // 1/J = (R^2/J) / R^2 (zero for a wall).
+      const double k_r = Rolling::max_stiffness (e, r_star, p.rolling);
+      if (k_r > 0.)
+      {
+        const double inverse_inertia =
+          i.inverse_rotational_mass / (i.radius * i.radius) +
+          (std::isfinite (j.radius)
+             ? j.inverse_rotational_mass / (j.radius * j.radius)
+             : 0.);
+        dt = std::min (dt, 2. / std::sqrt (k_r * inverse_inertia));
       }
       return dt;
     }

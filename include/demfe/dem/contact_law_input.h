@@ -36,6 +36,12 @@ namespace demfe::dem
     mindlin
   };
 
+  enum class RollingResistanceModel
+  {
+    none,
+    elastic_plastic
+  };
+
   /// How the damping of the normal dashpot is given.
   enum class DampingInput
   {
@@ -45,9 +51,10 @@ namespace demfe::dem
 
   struct ContactLawChoice
   {
-    NormalForceModel     normal     = NormalForceModel::linear;
-    NormalDampingModel   damping    = NormalDampingModel::linear;
-    TangentialForceModel tangential = TangentialForceModel::coulomb;
+    NormalForceModel       normal     = NormalForceModel::linear;
+    NormalDampingModel     damping    = NormalDampingModel::linear;
+    TangentialForceModel   tangential = TangentialForceModel::coulomb;
+    RollingResistanceModel rolling    = RollingResistanceModel::none;
   };
 
   /// @brief The contact-law values read from the prm (section "Contact law").
@@ -83,6 +90,12 @@ namespace demfe::dem
     /// sigma_0 from the yield point (sigma_Y / E, sigma_Y).
     double hardening_exponent = 0.;
     double hollomon_constant  = 0.;
+    /// Rolling and twisting resistance (section 5): a_s (eq. 119), a_n
+    /// (eq. 116), and the rotational springs as factors of k_n R*^2.
+    double rolling_resistance_length  = 0.;
+    double twisting_resistance_length = 0.;
+    double rolling_stiffness_factor   = 1.;
+    double twisting_stiffness_factor  = 1.;
     /// Walton-Braun: k_L from eq. 87 instead of k_n, the unloading rule,
     /// the constant k_U and S, B of eqs. 79-80.
     bool                 walton_braun_eq87      = false;

@@ -70,6 +70,16 @@ namespace demfe::dem
   }
 
   template <>
+  inline const std::vector<std::pair<std::string, RollingResistanceModel>> &
+  choices<RollingResistanceModel> ()
+  {
+    static const std::vector<std::pair<std::string, RollingResistanceModel>> c =
+      {{"none", RollingResistanceModel::none},
+       {"elastic_plastic", RollingResistanceModel::elastic_plastic}};
+    return c;
+  }
+
+  template <>
   inline const std::vector<std::pair<std::string, DampingInput>> &
   choices<DampingInput> ()
   {
@@ -177,6 +187,19 @@ namespace demfe::dem
     return f (laws::RegularizedCoulomb{});
   }
 
+  template <typename F>
+  decltype (auto)
+  with_rolling (const RollingResistanceModel m, F &&f)
+  {
+    switch (m)
+    {
+    case RollingResistanceModel::elastic_plastic:
+      return f (laws::RollingResistance{});
+    case RollingResistanceModel::none:
+      break;
+    }
+    return f (laws::NoRollingResistance{});
+  }
 } // namespace demfe::dem
 
 #endif

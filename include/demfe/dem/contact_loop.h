@@ -115,8 +115,8 @@ namespace demfe::dem
           const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
           p.force[i] += f_ij;
           p.force[j] -= f_ij;
-          p.torque[i] += moment_of (k.arm_i, f_ij);
-          p.torque[j] -= moment_of (k.arm_j, f_ij);
+          p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
+          p.torque[j] -= moment_of (k.arm_j, f_ij) + f.moment;
           next_pairs.push_back ({i, j, h});
           note_overlap (k, i, j, false);
           record_if_probed (pair_probe_order, probe_cursor, i, j, f);
@@ -146,7 +146,7 @@ namespace demfe::dem
             k, parameters (p.material[i], walls[w].material), h, dt);
           const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
           p.force[i] += f_ij;
-          p.torque[i] += moment_of (k.arm_i, f_ij);
+          p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
           wall_force[w] -= f_ij;
           next_walls.push_back ({i, w, h});
           note_overlap (k, i, w, true);
