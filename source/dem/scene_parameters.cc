@@ -269,19 +269,48 @@ namespace demfe::dem
       Selection (selection_pattern<TangentialForceModel> ()),
       "Tangential slot: none, coulomb (regularized Coulomb, eqs. 40-43) or "
       "mindlin (Mindlin-Deresiewicz after Tsuji, eqs. 70-75).");
+    prm.declare_entry (
+      "Bonds",
+      "false",
+      Bool (),
+      "Bond particles whose gap at t = 0 is at most Bond gap "
+      "(cohesive elastic-perfectly brittle model, section 4.6).");
+    prm.declare_entry (
+      "Bond gap", "0", Double (), "Largest gap [m] bonded at t = 0, >= 0.");
+    prm.declare_entry (
+      "Bond normal stiffness",
+      "0",
+      Double (),
+      "k_n of eq. 105 [N/m]; 0: eqs. 52-54 from E and alpha, >= 0.");
+    prm.declare_entry ("Bond tangential stiffness ratio",
+                       "1",
+                       Double (),
+                       "k_t / k_n of eq. 106, >= 0.");
+    prm.declare_entry (
+      "Bond normal strength",
+      "0",
+      Double (),
+      "R_n [N] of eq. 107: the bond breaks when F_n > R_n, > 0.");
+    prm.declare_entry (
+      "Bond tangential strength",
+      "0",
+      Double (),
+      "R_t [N] of eq. 108: the bond breaks when |F_t| > R_t, > 0.");
     prm.declare_entry ("Rolling resistance",
                        "none",
                        Selection (selection_pattern<RollingResistanceModel> ()),
                        "Moment slot: none, or elastic_plastic rolling and "
                        "twisting resistance (section 5, eqs. 109-121).");
-    prm.declare_entry ("Rolling resistance length",
-                       "0",
-                       Double (),
-                       "a_s [m]: rolling moment limit a_s |F_n| (eq. 119), >= 0.");
-    prm.declare_entry ("Twisting resistance length",
-                       "0",
-                       Double (),
-                       "a_n [m]: twisting moment limit a_n mu |F_n| (eq. 116), >= 0.");
+    prm.declare_entry (
+      "Rolling resistance length",
+      "0",
+      Double (),
+      "a_s [m]: rolling moment limit a_s |F_n| (eq. 119), >= 0.");
+    prm.declare_entry (
+      "Twisting resistance length",
+      "0",
+      Double (),
+      "a_n [m]: twisting moment limit a_n mu |F_n| (eq. 116), >= 0.");
     prm.declare_entry ("Rolling stiffness factor",
                        "1",
                        Double (),
@@ -545,6 +574,19 @@ namespace demfe::dem
         c.get_double ("Contact yield stress", Range::non_negative ());
       law.yield_stress_factor =
         c.get_double ("Yield stress factor", Range::positive ());
+      law.bonds    = c.get_bool ("Bonds");
+      law.bond_gap = c.get_double ("Bond gap", Range::non_negative ());
+      law.bond_normal_stiffness =
+        c.get_double ("Bond normal stiffness", Range::non_negative ());
+      law.bond_tangential_stiffness_ratio = c.get_double (
+        "Bond tangential stiffness ratio", Range::non_negative ());
+      if (law.bonds)
+      {
+        law.bond_normal_strength =
+          c.get_double ("Bond normal strength", Range::positive ());
+        law.bond_tangential_strength =
+          c.get_double ("Bond tangential strength", Range::positive ());
+      }
       law.choice.rolling = parse_choice<RollingResistanceModel> (
         c.path ("Rolling resistance"), c.get ("Rolling resistance"));
       law.rolling_resistance_length =

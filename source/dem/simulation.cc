@@ -173,7 +173,9 @@ namespace demfe::dem
     const std::string summary_file = s.output_directory + "/summary.json";
     dealii::Timer     timer;
 
-    ContactModel<dim>        &contacts = *this->contacts;
+    ContactModel<dim> &contacts = *this->contacts;
+    if (s.contact_law.bonds)
+      contacts.create_bonds (particles);
     std::vector<unsigned int> probe_ids;
     for (const ContactProbeInput &c : s.probe_contacts)
       probe_ids.push_back (contacts.add_probe (c.first, c.second, c.with_wall));
@@ -412,6 +414,8 @@ namespace demfe::dem
       stepping.wall_time () > 0.
         ? particles.size () * steps / stepping.wall_time ()
         : 0.;
+    summary["bonds"]          = {{"created", contacts.n_bonds ()},
+                                 {"broken", contacts.n_broken_bonds ()}};
     summary["final_contacts"] = {
       {"particle_particle", contacts.n_pair_contacts ()},
       {"particle_wall", contacts.n_wall_contacts ()}};

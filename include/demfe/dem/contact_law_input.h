@@ -92,10 +92,19 @@ namespace demfe::dem
     double hollomon_constant  = 0.;
     /// Rolling and twisting resistance (section 5): a_s (eq. 119), a_n
     /// (eq. 116), and the rotational springs as factors of k_n R*^2.
-    double rolling_resistance_length  = 0.;
-    double twisting_resistance_length = 0.;
-    double rolling_stiffness_factor   = 1.;
-    double twisting_stiffness_factor  = 1.;
+    /// Cohesive bonds (section 4.6): created at t = 0 between particles
+    /// whose gap is at most bond_gap; stiffness (0: eqs. 52-54), k_t / k_n,
+    /// strengths R_n (eq. 107) and R_t (eq. 108).
+    bool   bonds                           = false;
+    double bond_gap                        = 0.;
+    double bond_normal_stiffness           = 0.;
+    double bond_tangential_stiffness_ratio = 1.;
+    double bond_normal_strength            = 0.;
+    double bond_tangential_strength        = 0.;
+    double rolling_resistance_length       = 0.;
+    double twisting_resistance_length      = 0.;
+    double rolling_stiffness_factor        = 1.;
+    double twisting_stiffness_factor       = 1.;
     /// Walton-Braun: k_L from eq. 87 instead of k_n, the unloading rule,
     /// the constant k_U and S, B of eqs. 79-80.
     bool                 walton_braun_eq87      = false;

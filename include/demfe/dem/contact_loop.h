@@ -5,6 +5,7 @@
 #include <demfe/dem/contact_law.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/critical_time_step.h>
+#include <demfe/dem/laws/brittle_bond.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/walls.h>
 
@@ -38,10 +39,15 @@ namespace demfe::dem
     ContactLoop (const std::vector<Material> &materials,
                  const ContactLawInput       &input)
         : n_materials (materials.size ())
+        , bond_gap (input.bond_gap)
     {
       for (const Material &a : materials)
         for (const Material &b : materials)
+        {
           table.push_back (Law::make_parameters (a, b, input));
+          if (input.bonds)
+            bond_table.push_back (laws::BrittleBond::make (a, b, input));
+        }
     }
 
     const Parameters &
@@ -90,13 +96,18 @@ namespace demfe::dem
 
       next_pairs.clear ();
       std::size_t        old          = 0;
+      std::size_t        bond_cursor  = 0;
       unsigned int       probe_cursor = 0;
       const unsigned int n            = p.size ();
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int j = i + 1; j < n; ++j)
         {
           const double reach = p.radius[i] + p.radius[j];
-          if ((p.position[j] - p.position[i]).norm_square () >= reach * reach)
+          const bool   overlapping =
+            (p.position[j] - p.position[i]).norm_square () < reach * reach;
+          laws::BrittleBond::State<dim> *bond =
+            bonds.empty () ? nullptr : intact_bond (bond_cursor, i, j);
+          if (!overlapping && bond == nullptr)
             continue;
           const ContactKinematics<dim> k =
             particle_kinematics (p.position[i],
@@ -109,14 +120,27 @@ namespace demfe::dem
                                  p.angular_velocity[j],
                                  p.radius[j],
                                  p.mass[j]);
+          if (bond != nullptr)
+          {
+            const ContactForce<dim> f = laws::BrittleBond::evaluate (
+              k,
+              bond_table[p.material[i] * n_materials + p.material[j]],
+              *bond,
+              dt);
+            if (bond->intact)
+            {
+              apply (p, k, i, j, f);
+              record_if_probed (pair_probe_order, probe_cursor, i, j, f);
+              continue;
+            }
+            ++n_broken; // the cohesionless law takes over from this step
+            if (!overlapping)
+              continue;
+          }
           History                 h = carried_history (pairs, old, i, j);
           const ContactForce<dim> f =
             Law::evaluate (k, parameters (p.material[i], p.material[j]), h, dt);
-          const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
-          p.force[i] += f_ij;
-          p.force[j] -= f_ij;
-          p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
-          p.torque[j] -= moment_of (k.arm_j, f_ij) + f.moment;
+          apply (p, k, i, j, f);
           next_pairs.push_back ({i, j, h});
           note_overlap (k, i, j, false);
           record_if_probed (pair_probe_order, probe_cursor, i, j, f);
@@ -153,6 +177,31 @@ namespace demfe::dem
           record_if_probed (wall_probe_order, probe_cursor, i, w, f);
         }
       wall_contacts.swap (next_walls);
+    }
+
+    void
+    create_bonds (const Particles<dim> &p) override
+    {
+      AssertThrow (!bond_table.empty (),
+                   dealii::ExcMessage ("internal: bonds were not enabled"));
+      for (unsigned int i = 0; i < p.size (); ++i)
+        for (unsigned int j = i + 1; j < p.size (); ++j)
+          if ((p.position[j] - p.position[i]).norm () - p.radius[i] -
+                p.radius[j] <=
+              bond_gap)
+            bonds.push_back ({i, j, true, dealii::Tensor<1, dim> ()});
+    }
+
+    std::size_t
+    n_bonds () const override
+    {
+      return bonds.size ();
+    }
+
+    std::size_t
+    n_broken_bonds () const override
+    {
+      return n_broken;
     }
 
     std::size_t
@@ -241,6 +290,38 @@ namespace demfe::dem
       }
     }
 
+    /// Add the force of a contact between particles i and j (Newton's
+    /// third law, eq. 7 for the moments).
+    static void
+    apply (Particles<dim>               &p,
+           const ContactKinematics<dim> &k,
+           const unsigned int            i,
+           const unsigned int            j,
+           const ContactForce<dim>      &f)
+    {
+      const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+      p.force[i] += f_ij;
+      p.force[j] -= f_ij;
+      p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
+      p.torque[j] -= moment_of (k.arm_j, f_ij) + f.moment;
+    }
+
+    /// The intact bond of (i, j) in the sorted bond list, or nullptr;
+    /// advances @p cursor.
+    laws::BrittleBond::State<dim> *
+    intact_bond (std::size_t       &cursor,
+                 const unsigned int i,
+                 const unsigned int j)
+    {
+      while (cursor < bonds.size () &&
+             std::tie (bonds[cursor].i, bonds[cursor].j) < std::tie (i, j))
+        ++cursor;
+      return (cursor < bonds.size () && bonds[cursor].i == i &&
+              bonds[cursor].j == j && bonds[cursor].intact)
+               ? &bonds[cursor]
+               : nullptr;
+    }
+
     /// History of contact (i, j) in the sorted list @p old_contacts,
     /// advancing @p cursor; an empty history for a new contact.
     static History
@@ -291,6 +372,10 @@ namespace demfe::dem
 
     std::size_t                                  n_materials;
     std::vector<Parameters>                      table;
+    double                                       bond_gap;
+    std::vector<laws::BrittleBond::Parameters>   bond_table;
+    std::vector<laws::BrittleBond::State<dim>>   bonds;
+    std::size_t                                  n_broken = 0;
     std::vector<Contact>                         pairs;
     std::vector<Contact>                         next_pairs;
     std::vector<Contact>                         wall_contacts;

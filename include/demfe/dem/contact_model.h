@@ -53,6 +53,18 @@ namespace demfe::dem
              const std::vector<PlaneWall<dim>> &walls,
              const double                       dt) = 0;
 
+    /// Bond every pair of particles whose gap is at most the prm's bond gap
+    /// (section 4.6); call once before the first step.
+    virtual void
+    create_bonds (const Particles<dim> &p) = 0;
+
+    /// Bonds created, and bonds broken so far.
+    virtual std::size_t
+    n_bonds () const = 0;
+
+    virtual std::size_t
+    n_broken_bonds () const = 0;
+
     virtual std::size_t
     n_pair_contacts () const = 0;
 
