@@ -126,13 +126,13 @@ namespace demfe::dem
                         const Parameters  &p,
                         const double       impact_velocity)
     {
-      const double         m_star = 1. / (i.inverse_mass + j.inverse_mass);
+      const double         m_star = effective_mass (i, j);
       const ContactExtreme e =
         Normal::extreme (i, j, p.normal, impact_velocity);
       const double zeta    = Damping::damping_ratio (p.damping);
       const double omega_n = std::sqrt (e.normal_stiffness / m_star);
       double       dt = 2. / omega_n * (std::sqrt (1. + zeta * zeta) - zeta);
-      const double r_star = 1. / (1. / i.radius + 1. / j.radius);
+      const double r_star = effective_radius (i, j);
       const double k_t    = Tangential::max_stiffness (e, r_star, p.tangential);
       if (k_t > 0.)
       {

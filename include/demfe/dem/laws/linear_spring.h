@@ -69,8 +69,7 @@ namespace demfe::dem::laws
              const double       v)
     {
       const double k_n = stiffness (i.radius, j.radius, p);
-      return {v * std::sqrt (1. / ((i.inverse_mass + j.inverse_mass) * k_n)),
-              k_n};
+      return {v * std::sqrt (effective_mass (i, j) / k_n), k_n};
     }
   };
 } // namespace demfe::dem::laws

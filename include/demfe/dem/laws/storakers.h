@@ -133,8 +133,8 @@ namespace demfe::dem::laws
               const Parameters  &p,
               const double       v)
     {
-      const double r_star = 1. / (1. / i.radius + 1. / j.radius);
-      const double m_star = 1. / (i.inverse_mass + j.inverse_mass);
+      const double r_star = effective_radius (i, j);
+      const double m_star = effective_mass (i, j);
       const double h =
         v > 0. ? hertz_impact_overlap (m_star, p.effective_modulus, r_star, v)
                : 0.01 * r_star;
@@ -164,8 +164,8 @@ namespace demfe::dem::laws
              const Parameters  &p,
              const double       v)
     {
-      const double r_star = 1. / (1. / i.radius + 1. / j.radius);
-      const double m_star = 1. / (i.inverse_mass + j.inverse_mass);
+      const double r_star = effective_radius (i, j);
+      const double m_star = effective_mass (i, j);
       const double h      = v > 0.
                               ? std::max (hertz_impact_overlap (
                                        m_star, p.effective_modulus, r_star, v),

@@ -116,8 +116,8 @@ namespace demfe::dem::laws
              const Parameters  &p,
              const double       v)
     {
-      const double r_star = 1. / (1. / i.radius + 1. / j.radius);
-      const double m_star = 1. / (i.inverse_mass + j.inverse_mass);
+      const double r_star = effective_radius (i, j);
+      const double m_star = effective_mass (i, j);
       double       h      = 0.01 * r_star;
       if (v > 0.)
         h = std::max (

@@ -116,10 +116,9 @@ namespace demfe::dem::laws
              const Parameters  &p,
              const double       v)
     {
-      const double r_star = 1. / (1. / i.radius + 1. / j.radius);
+      const double r_star = effective_radius (i, j);
       const double k_l    = loading_stiffness (i.radius, j.radius, r_star, p);
-      const double h =
-        v * std::sqrt (1. / ((i.inverse_mass + j.inverse_mass) * k_l));
+      const double h      = v * std::sqrt (effective_mass (i, j) / k_l);
       return {h, std::max (k_l, unloading_stiffness (k_l, h, p))};
     }
   };
