@@ -206,6 +206,12 @@ namespace demfe::dem
       Integer (0),
       "Write a VTU particle snapshot every this many steps; 0: none.");
     prm.declare_entry (
+      "Energy balance",
+      "true",
+      Bool (),
+      "Track kinetic, stored and dissipated energy and the work of external "
+      "loads (summary.json, history.csv); false: nothing is computed for it.");
+    prm.declare_entry (
       "Progress interval",
       "5",
       Double (0),
@@ -524,6 +530,7 @@ namespace demfe::dem
       s.history_interval  = o.get_integer ("History interval");
       s.snapshot_interval = o.get_integer ("Snapshot interval");
       s.progress_interval = o.get_double ("Progress interval");
+      s.energy_balance    = o.get_bool ("Energy balance");
       s.probe_particles =
         parse_indices (o, "Probe particles", counts.n_particles);
       s.probe_contacts = parse_contact_probes (o, "Probe contacts", counts);

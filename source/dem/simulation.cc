@@ -11,6 +11,7 @@
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/contact_monitor.h>
+#include <demfe/dem/energy_balance.h>
 #include <demfe/dem/simulation.h>
 
 #include <cmath>
@@ -64,6 +65,9 @@ namespace demfe::dem
         c.push_back (p + "ft");
         c.push_back (p + "slip");
       }
+      if (s.energy_balance)
+        for (const std::string &e : EnergyBalance<dim>::columns ())
+          c.push_back (e);
       return c;
     }
   } // namespace
@@ -209,6 +213,10 @@ namespace demfe::dem
                                    particles.torque[i]);
     };
 
+    EnergyBalance<dim> energy;
+    ForceSplit<dim>    split;
+    if (s.energy_balance)
+      contacts.track_energy ();
     const auto compute_forces = [&] (const double t)
     {
       for (unsigned int i = 0; i < particles.size (); ++i)
@@ -217,7 +225,17 @@ namespace demfe::dem
         particles.torque[i] = 0;
       }
       loads.apply (t, particles);
+      if (s.energy_balance)
+      {
+        split.load_force  = particles.force;
+        split.load_torque = particles.torque;
+      }
       contacts.compute (particles, s.walls, dt);
+      if (s.energy_balance)
+      {
+        split.undamped_force  = particles.force;
+        split.undamped_torque = particles.torque;
+      }
       loads.apply_background_damping (particles);
     };
 
@@ -250,8 +268,27 @@ namespace demfe::dem
 
     std::vector<ContactKinematics<dim>> probe_kinematics (
       s.probe_contacts.size ());
+    std::vector<dealii::Tensor<1, dim>> synchronized_v;
+    std::vector<AngularVector<dim>>     synchronized_omega;
     const auto observe = [&] (const unsigned long step, const double t)
     {
+      if (s.energy_balance)
+      {
+        synchronized_v.resize (particles.size ());
+        synchronized_omega.resize (particles.size ());
+        for (unsigned int i = 0; i < particles.size (); ++i)
+        {
+          synchronized_v[i]     = synchronized_velocity (i);
+          synchronized_omega[i] = synchronized_angular_velocity (i);
+        }
+        energy.update (t,
+                       particles,
+                       synchronized_v,
+                       synchronized_omega,
+                       split,
+                       prescribed,
+                       contacts);
+      }
       for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
       {
         const ContactProbeInput &c = s.probe_contacts[k];
@@ -319,6 +356,9 @@ namespace demfe::dem
           row.push_back (f.tangential.norm ());
           row.push_back (f.slipping ? 1. : 0.);
         }
+        if (s.energy_balance)
+          for (const double e : energy.row ())
+            row.push_back (e);
         history.write_row (row);
       }
       if (snapshots && (step % s.snapshot_interval == 0 || step == steps))
@@ -392,6 +432,8 @@ namespace demfe::dem
       summary["failed_at_time"] = t;
       summary["steps"]          = step;
       summary["wall_time"]      = timer.wall_time ();
+      if (s.energy_balance)
+        summary["energy"] = energy.summary ();
       try
       {
         throw;
@@ -414,6 +456,8 @@ namespace demfe::dem
       stepping.wall_time () > 0.
         ? particles.size () * steps / stepping.wall_time ()
         : 0.;
+    if (s.energy_balance)
+      summary["energy"] = energy.summary ();
     summary["bonds"]          = {{"created", contacts.n_bonds ()},
                                  {"broken", contacts.n_broken_bonds ()}};
     summary["final_contacts"] = {

@@ -1,6 +1,7 @@
 #ifndef demfe_dem_contact_law_h
 #define demfe_dem_contact_law_h
 
+#include <demfe/dem/contact_energy.h>
 #include <demfe/dem/contact_force.h>
 #include <demfe/dem/contact_kinematics.h>
 #include <demfe/dem/contact_law_input.h>
@@ -99,6 +100,23 @@ namespace demfe::dem
         k, p.rolling, elastic, elastic.force + damping, history.rolling, dt);
       return {
         elastic.force, damping, t.force, t.slipping, t.dissipation, moment};
+    }
+
+    /// Elastic energy the contact stores in its current state (@p history
+    /// as evaluate() left it).
+    static StoredEnergy
+    stored_energy (const ContactKinematics<dim> &k,
+                   const Parameters             &p,
+                   const History                &history)
+    {
+      typename Normal::template History<dim> normal = history.normal;
+      const NormalElasticResult              elastic =
+        Normal::evaluate (k, p.normal, normal);
+      return {Normal::stored_energy (k, p.normal, normal, elastic),
+              Tangential::stored_energy (
+                k, p.tangential, elastic, history.tangential),
+              Rolling::stored_energy (k, p.rolling, elastic, history.rolling),
+              0.};
     }
 
     /// Refuse, before the run, parameters that the normal slot cannot

@@ -93,6 +93,12 @@ namespace demfe::dem
         pr.in_contact = false;
       largest_relative_overlap = 0.;
       worst_contact            = {0, 0, false};
+      if (tracking_energy)
+      {
+        energy_records.clear ();
+        stored         = StoredEnergy ();
+        slip_work_step = 0.;
+      }
 
       next_pairs.clear ();
       std::size_t        old          = 0;
@@ -130,6 +136,14 @@ namespace demfe::dem
             if (bond->intact)
             {
               apply (p, k, i, j, f);
+              if (tracking_energy)
+              {
+                record_energy (k, i, j, false, true, f);
+                stored.bond += laws::BrittleBond::stored_energy (
+                  k,
+                  bond_table[p.material[i] * n_materials + p.material[j]],
+                  *bond);
+              }
               record_if_probed (pair_probe_order, probe_cursor, i, j, f);
               continue;
             }
@@ -137,10 +151,15 @@ namespace demfe::dem
             if (!overlapping)
               continue;
           }
-          History                 h = carried_history (pairs, old, i, j);
-          const ContactForce<dim> f =
-            Law::evaluate (k, parameters (p.material[i], p.material[j]), h, dt);
+          History           h       = carried_history (pairs, old, i, j);
+          const Parameters &law     = parameters (p.material[i], p.material[j]);
+          const ContactForce<dim> f = Law::evaluate (k, law, h, dt);
           apply (p, k, i, j, f);
+          if (tracking_energy)
+          {
+            record_energy (k, i, j, false, false, f);
+            stored += Law::stored_energy (k, law, h);
+          }
           next_pairs.push_back ({i, j, h});
           note_overlap (k, i, j, false);
           record_if_probed (pair_probe_order, probe_cursor, i, j, f);
@@ -165,9 +184,14 @@ namespace demfe::dem
                               walls[w].point,
                               walls[w].normal,
                               dealii::Tensor<1, dim> ());
-          History h = carried_history (wall_contacts, old, i, w);
-          const ContactForce<dim> f = Law::evaluate (
-            k, parameters (p.material[i], walls[w].material), h, dt);
+          History           h   = carried_history (wall_contacts, old, i, w);
+          const Parameters &law = parameters (p.material[i], walls[w].material);
+          const ContactForce<dim> f = Law::evaluate (k, law, h, dt);
+          if (tracking_energy)
+          {
+            record_energy (k, i, w, true, false, f);
+            stored += Law::stored_energy (k, law, h);
+          }
           const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
           p.force[i] += f_ij;
           p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
@@ -229,6 +253,56 @@ namespace demfe::dem
       return worst_contact;
     }
 
+    void
+    track_energy () override
+    {
+      tracking_energy = true;
+    }
+
+    ContactPower
+    contact_power (const std::vector<dealii::Tensor<1, dim>> &v,
+                   const std::vector<AngularVector<dim>> &omega) const override
+    {
+      AssertThrow (tracking_energy,
+                   dealii::ExcMessage ("internal: energy is not tracked"));
+      ContactPower power;
+      for (const EnergyRecord &r : energy_records)
+      {
+        // v_r at the contact point (eq. 25), the wall at rest.
+        dealii::Tensor<1, dim> v_r =
+          -(v[r.i] + rotational_velocity (omega[r.i], r.arm_i));
+        AngularVector<dim> omega_r = omega[r.i];
+        if (!r.wall)
+        {
+          v_r += v[r.j] + rotational_velocity (omega[r.j], r.arm_j);
+          omega_r -= omega[r.j];
+        }
+        const double v_n = v_r * r.normal;
+        if (r.bond)
+          power.bond += r.force.normal () * v_n + r.force.tangential * v_r;
+        else
+        {
+          power.normal_elastic += r.force.normal_elastic * v_n;
+          power.normal_damping += r.force.normal_damping * v_n;
+          power.tangential += r.force.tangential * v_r;
+          power.rolling -= r.force.moment * omega_r;
+        }
+      }
+      return power;
+    }
+
+    const StoredEnergy &
+    stored_energy () const override
+    {
+      return stored;
+    }
+
+    double
+    slip_dissipation () const override
+    {
+      return slip_work_step;
+    }
+
     /// Force the particles exert on wall @p w in this step.
     const dealii::Tensor<1, dim> &
     force_on_wall (const unsigned int w) const override
@@ -275,6 +349,32 @@ namespace demfe::dem
       unsigned int j;
       History      history;
     };
+
+    /// What contact_power() needs of a contact evaluated this step.
+    struct EnergyRecord
+    {
+      unsigned int           i;
+      unsigned int           j;
+      bool                   wall;
+      bool                   bond;
+      dealii::Tensor<1, dim> normal;
+      dealii::Tensor<1, dim> arm_i;
+      dealii::Tensor<1, dim> arm_j;
+      ContactForce<dim>      force;
+    };
+
+    void
+    record_energy (const ContactKinematics<dim> &k,
+                   const unsigned int            i,
+                   const unsigned int            j,
+                   const bool                    wall,
+                   const bool                    bond,
+                   const ContactForce<dim>      &f)
+    {
+      energy_records.push_back (
+        {i, j, wall, bond, k.normal, k.arm_i, k.arm_j, f});
+      slip_work_step += f.slip_dissipation;
+    }
 
     void
     note_overlap (const ContactKinematics<dim> &k,
@@ -386,6 +486,10 @@ namespace demfe::dem
     std::vector<unsigned int>                    wall_probe_order;
     double                                       largest_relative_overlap = 0.;
     std::tuple<unsigned int, unsigned int, bool> worst_contact;
+    bool                                         tracking_energy = false;
+    std::vector<EnergyRecord>                    energy_records;
+    StoredEnergy                                 stored;
+    double                                       slip_work_step = 0.;
   };
 } // namespace demfe::dem
 

@@ -1,6 +1,7 @@
 #ifndef demfe_dem_contact_model_h
 #define demfe_dem_contact_model_h
 
+#include <demfe/dem/contact_energy.h>
 #include <demfe/dem/contact_force.h>
 #include <demfe/dem/contact_law_input.h>
 #include <demfe/dem/contact_side.h>
@@ -77,6 +78,26 @@ namespace demfe::dem
 
     virtual std::tuple<unsigned int, unsigned int, bool>
     most_overlapping_contact () const = 0;
+
+    /// From now on, keep what contact_power() and stored_energy() need
+    /// (nothing is kept or computed for energy otherwise).
+    virtual void
+    track_energy () = 0;
+
+    /// Power the contacts of this step absorb at the particle velocities
+    /// @p v and @p omega (synchronized with the forces); needs track_energy().
+    virtual ContactPower
+    contact_power (const std::vector<dealii::Tensor<1, dim>> &v,
+                   const std::vector<AngularVector<dim>>     &omega) const = 0;
+
+    /// Elastic energy stored by the contacts of this step.
+    virtual const StoredEnergy &
+    stored_energy () const = 0;
+
+    /// Slip work of this step as the tangential slots' return mapping
+    /// reports it (eqs. 41-43).
+    virtual double
+    slip_dissipation () const = 0;
 
     /// Force the particles exert on wall @p w in this step.
     virtual const dealii::Tensor<1, dim> &

@@ -88,6 +88,7 @@ namespace demfe::dem
     unsigned int                   history_interval;
     unsigned int                   snapshot_interval;
     double                         progress_interval;
+    bool                           energy_balance;
     std::vector<unsigned int>      probe_particles;
     std::vector<ContactProbeInput> probe_contacts;
 

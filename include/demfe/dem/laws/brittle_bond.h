@@ -71,6 +71,20 @@ namespace demfe::dem::laws
       }
       return {f_n, 0., f_t, false, 0., AngularVector<dim> ()};
     }
+
+    /// Energy of an intact bond's springs, F_n^2 / (2 k_n) + |F_t|^2 / (2 k_t).
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &k,
+                   const Parameters             &p,
+                   const State<dim>             &s)
+    {
+      const double k_n =
+        LinearSpring::stiffness (k.radius_i, k.radius_j, p.stiffness);
+      return 0.5 * k_n *
+             (k.gap * k.gap +
+              p.tangential_ratio * s.displacement.norm_square ());
+    }
   };
 } // namespace demfe::dem::laws
 

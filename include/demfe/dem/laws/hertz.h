@@ -66,6 +66,17 @@ namespace demfe::dem::laws
       return {-K * k.overlap * root_h, 1.5 * K * root_h, K}; // eq. 64
     }
 
+    /// Elastic energy stored: the integral of eq. 64, (2/5) |F| h.
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &k,
+                   const Parameters &,
+                   const History<dim> &,
+                   const NormalElasticResult &elastic)
+    {
+      return 0.4 * std::abs (elastic.force) * k.overlap;
+    }
+
     /// Stiffest tangent: at the overlap of an impact at @p v; without a
     /// speed to go by, at an overlap of 1 % of R*.
     static ContactExtreme

@@ -60,6 +60,17 @@ namespace demfe::dem::laws
       return {k_n * k.gap, k_n, k_n}; // eq. 38
     }
 
+    /// Elastic energy stored: F^2 / (2 k_n).
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &,
+                   const Parameters &,
+                   const History<dim> &,
+                   const NormalElasticResult &elastic)
+    {
+      return 0.5 * elastic.force * elastic.force / elastic.law_stiffness;
+    }
+
     /// Largest overlap of an undamped impact at @p v: h = v sqrt(m*/k_n);
     /// the stiffness is constant.
     static ContactExtreme

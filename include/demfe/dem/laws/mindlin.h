@@ -80,6 +80,19 @@ namespace demfe::dem::laws
       return {scale * trial, true, limit * (1. - scale) * u.norm ()};
     }
 
+    /// Energy of the tangential spring, k_t |u_rt|^2 / 2 (eqs. 70-71).
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &k,
+                   const Parameters             &p,
+                   const NormalElasticResult &,
+                   const History<dim> &history)
+    {
+      return 0.5 * p.stiffness_coefficient *
+             std::sqrt (k.effective_radius * k.overlap) *
+             history.displacement.norm_square ();
+    }
+
     static double
     max_stiffness (const ContactExtreme &e,
                    const double          effective_radius,

@@ -39,6 +39,16 @@ namespace demfe::dem::laws
       return {dealii::Tensor<1, dim> (), false, 0.};
     }
 
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &,
+                   const Parameters &,
+                   const NormalElasticResult &,
+                   const History<dim> &)
+    {
+      return 0.;
+    }
+
     static double
     max_stiffness (const ContactExtreme &, const double, const Parameters &)
     {
@@ -119,6 +129,19 @@ namespace demfe::dem::laws
       }
       history.force = r.force;
       return r;
+    }
+
+    /// Energy of the tangential spring, |F_t|^2 / (2 k_t) with the current
+    /// k_t (which follows the normal tangent, so it can change without work).
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &,
+                   const Parameters          &p,
+                   const NormalElasticResult &elastic,
+                   const History<dim>        &history)
+    {
+      const double k_t = p.stiffness_ratio * elastic.stiffness;
+      return k_t > 0. ? 0.5 * history.force.norm_square () / k_t : 0.;
     }
 
     static double

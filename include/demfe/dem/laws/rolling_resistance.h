@@ -40,6 +40,16 @@ namespace demfe::dem::laws
       return AngularVector<dim> ();
     }
 
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &,
+                   const Parameters &,
+                   const NormalElasticResult &,
+                   const History<dim> &)
+    {
+      return 0.;
+    }
+
     static double
     max_stiffness (const ContactExtreme &, const double, const Parameters &)
     {
@@ -132,6 +142,25 @@ namespace demfe::dem::laws
                               p.twisting_length * p.friction * fn); // eq. 116
         return h.rolling + h.twisting * n;                          // eq. 113
       }
+    }
+
+    /// Energy of the rolling and twisting springs, |T|^2 / (2 k^rot).
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &k,
+                   const Parameters             &p,
+                   const NormalElasticResult    &elastic,
+                   const History<dim>           &h)
+    {
+      const double k_base =
+        elastic.stiffness * k.effective_radius * k.effective_radius;
+      // A spring of zero stiffness carries no moment and stores nothing.
+      const auto spring = [k_base] (const double factor, const double moment2)
+      { return factor * k_base > 0. ? 0.5 * moment2 / (factor * k_base) : 0.; };
+      double energy = spring (p.rolling_factor, h.rolling.norm_square ());
+      if constexpr (dim == 3)
+        energy += spring (p.twisting_factor, h.twisting * h.twisting);
+      return energy;
     }
 
     /// The stiffer rotational spring.

@@ -156,6 +156,18 @@ namespace demfe::dem::laws
           "small enough that the crossover lies below the expected overlap"));
     }
 
+    /// Elastic energy stored: what unloading along eq. 88 gives back,
+    /// (2/5) |F| (h - h_p); the rest of the loading work is plastic.
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &k,
+                   const Parameters &,
+                   const History<dim>        &h,
+                   const NormalElasticResult &elastic)
+    {
+      return 0.4 * std::abs (elastic.force) * (k.overlap - h.residual_overlap);
+    }
+
     /// Stiffest tangent: the Hertz unloading tangent at the impact overlap
     /// (the plastic loading is softer than Hertz beyond the crossover).
     static ContactExtreme

@@ -106,6 +106,18 @@ namespace demfe::dem::laws
         -K_p * d * std::sqrt (d), 1.5 * K_p * std::sqrt (d), K_p}; // eq. 103
     }
 
+    /// Elastic energy stored: what unloading along eq. 103 gives back,
+    /// (2/5) |F| (h - h_p); the rest of the loading work is plastic.
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &k,
+                   const Parameters &,
+                   const History<dim>        &h,
+                   const NormalElasticResult &elastic)
+    {
+      return 0.4 * std::abs (elastic.force) * (k.overlap - h.residual_overlap);
+    }
+
     /// Stiffest tangent: the unloading tangent 2 E* sqrt(R* h_max) (equal
     /// contact area, eq. 102) at a bound of the impact overlap at @p v:
     /// the elastic one, or h_y + v sqrt(m* / (pi sigma_y R*)) since the

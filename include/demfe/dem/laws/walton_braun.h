@@ -109,6 +109,20 @@ namespace demfe::dem::laws
       return {0., 0., h.unloading_stiffness}; // h <= h0: apart
     }
 
+    /// Elastic energy stored: what unloading along k_U would give back,
+    /// F^2 / (2 k_U); the rest of the loading work is plastic dissipation.
+    template <int dim>
+    static double
+    stored_energy (const ContactKinematics<dim> &,
+                   const Parameters &,
+                   const History<dim>        &h,
+                   const NormalElasticResult &elastic)
+    {
+      return elastic.force == 0.
+               ? 0.
+               : 0.5 * elastic.force * elastic.force / h.unloading_stiffness;
+    }
+
     /// Stiffest tangent: k_U after an undamped loading at @p v.
     static ContactExtreme
     extreme (const ContactSide &i,

@@ -1,0 +1,48 @@
+#ifndef demfe_dem_contact_energy_h
+#define demfe_dem_contact_energy_h
+
+namespace demfe::dem
+{
+  /// Elastic energy the contacts store now, per slot.
+  struct StoredEnergy
+  {
+    double normal     = 0.;
+    double tangential = 0.;
+    double rolling    = 0.;
+    double bond       = 0.;
+
+    StoredEnergy &
+    operator+= (const StoredEnergy &o)
+    {
+      normal += o.normal;
+      tangential += o.tangential;
+      rolling += o.rolling;
+      bond += o.bond;
+      return *this;
+    }
+
+    double
+    total () const
+    {
+      return normal + tangential + rolling + bond;
+    }
+  };
+
+  /**
+   * Power the contacts absorb from the particles, per force component:
+   * F_n^e v_rn, F_n^d v_rn, F_t . v_rt and -T . omega_r with the force and
+   * moment on i (eqs. 25-26, 109), and the bonds' F . v_r. It is minus the
+   * power the contact delivers to its two sides. Integrated over time, a
+   * component's work minus what it stores is what it dissipated.
+   */
+  struct ContactPower
+  {
+    double normal_elastic = 0.;
+    double normal_damping = 0.;
+    double tangential     = 0.;
+    double rolling        = 0.;
+    double bond           = 0.;
+  };
+} // namespace demfe::dem
+
+#endif

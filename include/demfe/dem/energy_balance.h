@@ -1,0 +1,109 @@
+#ifndef demfe_dem_energy_balance_h
+#define demfe_dem_energy_balance_h
+
+#include <deal.II/base/tensor.h>
+
+#include <demfe/dem/contact_energy.h>
+#include <demfe/dem/contact_model.h>
+#include <demfe/dem/external_loads.h>
+#include <demfe/dem/particles.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace demfe::dem
+{
+  /// The forces of one step, split by origin, for the energy balance.
+  template <int dim> struct ForceSplit
+  {
+    /// Gravity and prescribed loads (ExternalLoads::apply).
+    std::vector<dealii::Tensor<1, dim>> load_force;
+    std::vector<AngularVector<dim>>     load_torque;
+    /// Loads plus contacts, before background damping.
+    std::vector<dealii::Tensor<1, dim>> undamped_force;
+    std::vector<AngularVector<dim>>     undamped_torque;
+  };
+
+  /**
+   * @brief Energy bookkeeping of a run: kinetic energy, the elastic energy
+   * the contacts store, the energy each mechanism dissipated (normal
+   * damping, friction, plasticity, rolling resistance, bond breakage,
+   * background damping) and the work of the external loads and prescribed
+   * motions. Powers are evaluated at the integer steps with the velocities
+   * synchronized with the forces, u'^n = u'^{n-1/2} + dt/2 F^n/m, and
+   * integrated by the trapezoidal rule, so the balance
+   *   E_kin + E_stored + E_dissipated = E_kin^0 + E_stored^0 + W_external
+   * holds to the second order of the step. A component's dissipation is its
+   * work minus the change of what it stores; the friction return mapping's
+   * own slip work is summed beside it as a check.
+   */
+  template <int dim> class EnergyBalance
+  {
+  public:
+    /// Account for the step at @p time whose forces @p p holds.
+    void
+    update (const double                               time,
+            const Particles<dim>                      &p,
+            const std::vector<dealii::Tensor<1, dim>> &v,
+            const std::vector<AngularVector<dim>>     &omega,
+            const ForceSplit<dim>                     &split,
+            const PrescribedMotions<dim>              &prescribed,
+            const ContactModel<dim>                   &contacts);
+
+    /// Column names and values of the history.csv row.
+    static std::vector<std::string>
+    columns ();
+
+    std::vector<double>
+    row () const;
+
+    /// (E_kin + E_stored + E_dissipated) - (E^0 + W_external).
+    double
+    balance_error () const;
+
+    /// |balance_error()| over the largest energy in play so far.
+    double
+    relative_balance_error () const;
+
+    nlohmann::json
+    summary () const;
+
+  private:
+    /// Powers of one step (W).
+    struct Powers
+    {
+      ContactPower contact;
+      double       external   = 0.;
+      double       background = 0.;
+    };
+
+    struct Totals
+    {
+      double normal_elastic = 0.;
+      double normal_damping = 0.;
+      double tangential     = 0.;
+      double rolling        = 0.;
+      double bond           = 0.;
+      double external       = 0.;
+      double background     = 0.;
+    };
+
+    double
+    dissipated () const;
+
+    bool         started = false;
+    double       previous_time;
+    Powers       previous;
+    Totals       work;
+    double       slip_work = 0.;
+    double       kinetic   = 0.;
+    double       kinetic_0 = 0.;
+    StoredEnergy stored;
+    StoredEnergy stored_0;
+    double       largest_energy = 0.;
+  };
+} // namespace demfe::dem
+
+#endif

@@ -1,0 +1,157 @@
+#include <demfe/dem/energy_balance.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace demfe::dem
+{
+  template <int dim>
+  void
+  EnergyBalance<dim>::update (const double                               time,
+                              const Particles<dim>                      &p,
+                              const std::vector<dealii::Tensor<1, dim>> &v,
+                              const std::vector<AngularVector<dim>>     &omega,
+                              const ForceSplit<dim>                     &split,
+                              const PrescribedMotions<dim> &prescribed,
+                              const ContactModel<dim>      &contacts)
+  {
+    Powers now;
+    now.contact = contacts.contact_power (v, omega);
+    kinetic     = 0.;
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      if (p.inverse_inertia[i] > 0.)
+      {
+        kinetic += 0.5 * omega[i].norm_square () / p.inverse_inertia[i];
+        now.external += split.load_torque[i] * omega[i];
+        now.background -= (p.torque[i] - split.undamped_torque[i]) * omega[i];
+      }
+      if (prescribed.is_driven (i))
+      {
+        // The driver moves the particle against what the others exert on
+        // it; its own inertia and loads are the driver's business.
+        now.external -= (split.undamped_force[i] - split.load_force[i]) * v[i];
+        continue;
+      }
+      if (p.inverse_mass[i] > 0.)
+        kinetic += 0.5 * v[i].norm_square () / p.inverse_mass[i];
+      now.external += split.load_force[i] * v[i];
+      now.background -= (p.force[i] - split.undamped_force[i]) * v[i];
+    }
+    stored = contacts.stored_energy ();
+    if (!started)
+    {
+      kinetic_0 = kinetic;
+      stored_0  = stored;
+      started   = true;
+    }
+    else
+    {
+      // Trapezoidal rule over [previous_time, time].
+      const double half_dt = 0.5 * (time - previous_time);
+      const auto   add     = [half_dt] (double &total, double a, double b)
+      { total += half_dt * (a + b); };
+      add (work.normal_elastic,
+           previous.contact.normal_elastic,
+           now.contact.normal_elastic);
+      add (work.normal_damping,
+           previous.contact.normal_damping,
+           now.contact.normal_damping);
+      add (
+        work.tangential, previous.contact.tangential, now.contact.tangential);
+      add (work.rolling, previous.contact.rolling, now.contact.rolling);
+      add (work.bond, previous.contact.bond, now.contact.bond);
+      add (work.external, previous.external, now.external);
+      add (work.background, previous.background, now.background);
+    }
+    slip_work += contacts.slip_dissipation ();
+    previous      = now;
+    previous_time = time;
+    largest_energy =
+      std::max ({largest_energy,
+                 kinetic + stored.total (),
+                 kinetic_0 + stored_0.total () + std::abs (work.external)});
+  }
+
+  template <int dim>
+  double
+  EnergyBalance<dim>::dissipated () const
+  {
+    return work.normal_damping + work.background +
+           (work.normal_elastic - (stored.normal - stored_0.normal)) +
+           (work.tangential - (stored.tangential - stored_0.tangential)) +
+           (work.rolling - (stored.rolling - stored_0.rolling)) +
+           (work.bond - (stored.bond - stored_0.bond));
+  }
+
+  template <int dim>
+  double
+  EnergyBalance<dim>::balance_error () const
+  {
+    return kinetic + stored.total () + dissipated () -
+           (kinetic_0 + stored_0.total () + work.external);
+  }
+
+  template <int dim>
+  double
+  EnergyBalance<dim>::relative_balance_error () const
+  {
+    return largest_energy > 0. ? std::abs (balance_error ()) / largest_energy
+                               : 0.;
+  }
+
+  template <int dim>
+  std::vector<std::string>
+  EnergyBalance<dim>::columns ()
+  {
+    return {"energy_kinetic",
+            "energy_stored",
+            "dissipated_damping",
+            "dissipated_friction",
+            "dissipated_plastic",
+            "dissipated_rolling",
+            "dissipated_bond_breakage",
+            "dissipated_background",
+            "work_external",
+            "energy_balance_error"};
+  }
+
+  template <int dim>
+  std::vector<double>
+  EnergyBalance<dim>::row () const
+  {
+    return {kinetic,
+            stored.total (),
+            work.normal_damping,
+            work.tangential - (stored.tangential - stored_0.tangential),
+            work.normal_elastic - (stored.normal - stored_0.normal),
+            work.rolling - (stored.rolling - stored_0.rolling),
+            work.bond - (stored.bond - stored_0.bond),
+            work.background,
+            work.external,
+            balance_error ()};
+  }
+
+  template <int dim>
+  nlohmann::json
+  EnergyBalance<dim>::summary () const
+  {
+    const std::vector<std::string> names  = columns ();
+    const std::vector<double>      values = row ();
+    nlohmann::json                 j;
+    for (unsigned int c = 0; c < names.size (); ++c)
+      j[names[c]] = values[c];
+    j["energy_kinetic_initial"]        = kinetic_0;
+    j["energy_stored_initial"]         = stored_0.total ();
+    j["energy_stored_normal"]          = stored.normal;
+    j["energy_stored_tangential"]      = stored.tangential;
+    j["energy_stored_rolling"]         = stored.rolling;
+    j["energy_stored_bond"]            = stored.bond;
+    j["slip_work_of_return_mapping"]   = slip_work;
+    j["relative_energy_balance_error"] = relative_balance_error ();
+    return j;
+  }
+
+  template class EnergyBalance<2>;
+  template class EnergyBalance<3>;
+} // namespace demfe::dem
