@@ -56,7 +56,7 @@ set_tests_properties(unit.bad_prm.missing_file PROPERTIES LABELS unit)
 foreach(name linear_collision linear_static_loads sliding_friction linear_time_step_sweep
              hertz_collision walton_braun_collision thornton_collision
              storakers_compression rolling_resistance bond_breakage
-             law_time_step_sweeps energy_balance)
+             law_time_step_sweeps energy_balance law_walls_and_2d)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)
@@ -72,3 +72,5 @@ add_test(NAME stability.step_above_critical
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm)
 set_tests_properties(stability.step_above_critical PROPERTIES LABELS stability)
+target_compile_definitions(test_law_walls_and_2d PRIVATE
+  DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")

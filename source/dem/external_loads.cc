@@ -103,14 +103,14 @@ namespace demfe::dem
 
   template <int dim>
   PrescribedMotions<dim>::PrescribedMotions (const SceneParameters<dim> &scene)
-      : driven (scene.particles.size (), false)
+      : motion_of_particle (scene.particles.size (), -1)
   {
     for (unsigned int i = 0; i < scene.particles.size (); ++i)
     {
       const ParticleInput<dim> &in = scene.particles[i];
       if (in.motion == PrescribedMotion::free)
         continue;
-      driven[i] = true;
+      motion_of_particle[i] = motions.size ();
       motions.push_back (
         {i,
          in.motion == PrescribedMotion::displacement,
@@ -152,10 +152,27 @@ namespace demfe::dem
   }
 
   template <int dim>
+  dealii::Tensor<1, dim>
+  PrescribedMotions<dim>::velocity (const unsigned int i,
+                                    const double       time,
+                                    const double       dt) const
+  {
+    Assert (is_driven (i), dealii::ExcInternalError ());
+    const Motion          &m = motions[motion_of_particle[i]];
+    dealii::Tensor<1, dim> v;
+    for (unsigned int d = 0; d < dim; ++d)
+      v[d] = m.displacement ? (m.function->value (time + dt, d) -
+                               m.function->value (time - dt, d)) /
+                                (2. * dt)
+                            : m.function->value (time, d);
+    return v;
+  }
+
+  template <int dim>
   bool
   PrescribedMotions<dim>::is_driven (const unsigned int i) const
   {
-    return driven[i];
+    return motion_of_particle[i] >= 0;
   }
 
   template <int dim>

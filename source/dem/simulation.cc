@@ -194,11 +194,15 @@ namespace demfe::dem
     core::ProgressReporter progress (steps * dt, s.progress_interval);
     unsigned int           n_snapshots = 0;
 
-    bool first_step = true;
-    // u'^n from the staggered u'^{n-1/2} and F^n (u'^0 before the first step).
+    bool   first_step = true;
+    double now        = 0.;
+    // u'^n from the staggered u'^{n-1/2} and F^n (u'^0 before the first
+    // step); a driven particle's from its prescribed motion.
     const auto synchronized_velocity = [&] (const unsigned int i)
     {
-      if (first_step || prescribed.is_driven (i))
+      if (prescribed.is_driven (i))
+        return prescribed.velocity (i, now, dt);
+      if (first_step)
         return particles.velocity[i];
       return dealii::Tensor<1, dim> (particles.velocity[i] +
                                      0.5 * dt * particles.inverse_mass[i] *
@@ -272,6 +276,7 @@ namespace demfe::dem
     std::vector<AngularVector<dim>>     synchronized_omega;
     const auto observe = [&] (const unsigned long step, const double t)
     {
+      now = t;
       if (s.energy_balance)
       {
         synchronized_v.resize (particles.size ());

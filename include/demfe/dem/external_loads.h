@@ -71,6 +71,11 @@ namespace demfe::dem
                     const double    dt,
                     Particles<dim> &p) const;
 
+    /// The velocity of driven particle @p i at the step time @p time:
+    /// v(t), or the central difference (u(t + dt) - u(t - dt)) / (2 dt).
+    dealii::Tensor<1, dim>
+    velocity (const unsigned int i, const double time, const double dt) const;
+
     bool
     is_driven (const unsigned int i) const;
 
@@ -84,7 +89,7 @@ namespace demfe::dem
     };
 
     std::vector<Motion> motions;
-    std::vector<bool>   driven;
+    std::vector<int>    motion_of_particle;
   };
 
   /**
