@@ -86,7 +86,8 @@ namespace demfe::dem
       if (damping == BackgroundDamping::viscous)
       {
         p.force[i] -= c * p.mass[i] * p.velocity[i];
-        p.torque[i] -= c / p.inverse_inertia[i] * p.angular_velocity[i];
+        if (p.inverse_inertia[i] > 0.)
+          p.torque[i] -= c / p.inverse_inertia[i] * p.angular_velocity[i];
       }
       else
       {

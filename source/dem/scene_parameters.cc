@@ -477,6 +477,11 @@ namespace demfe::dem
         zero_function,
         Anything (),
         "Velocity [m/s] or displacement from Position [m] as functions of t.");
+      prm.declare_entry ("Rotation",
+                         "free",
+                         Selection ("free|fixed"),
+                         "free (eqs. 11-12), or fixed: the angular velocity "
+                         "keeps its initial value whatever the moments.");
       prm.leave_subsection ();
     }
     prm.leave_subsection ();
@@ -675,6 +680,7 @@ namespace demfe::dem
                                    : motion == "velocity" ? PrescribedMotion::velocity
                                                           : PrescribedMotion::displacement;
         in.prescribed            = p.get ("Prescribed motion");
+        in.fixed_rotation        = p.get ("Rotation") == "fixed";
         // Parse the expressions now so that errors stop the run before it
         // starts.
         core::TimeFunction (p.path ("Force"), in.force, dim);

@@ -86,6 +86,9 @@ namespace demfe::dem
                      in.material,
                      in.velocity,
                      in.angular_velocity);
+    for (unsigned int i = 0; i < p.particles.size (); ++i)
+      if (p.particles[i].fixed_rotation)
+        particles.inverse_inertia[i] = 0.; // J = infinity
     prescribed.initialize (particles);
 
     impact_velocity = p.impact_velocity;
@@ -179,7 +182,7 @@ namespace demfe::dem
 
     ContactModel<dim> &contacts = *this->contacts;
     if (s.contact_law.bonds)
-      contacts.create_bonds (particles);
+      contacts.create_bonds (particles, s.walls);
     std::vector<unsigned int> probe_ids;
     for (const ContactProbeInput &c : s.probe_contacts)
       probe_ids.push_back (contacts.add_probe (c.first, c.second, c.with_wall));

@@ -2,8 +2,9 @@
 // tensile force reaches R_n (eq. 107), and sheared when |F_t| reaches R_t
 // (eq. 108); afterwards the pair transmits no tensile force. The force
 // grows by k v dt per step, so its largest value lies in (R - k v dt, R].
-// Tension runs through the engine (bond_linear.prm), shear at the
-// single-contact level.
+// Tension and shear run through the engine (bond_linear.prm; for shear
+// with fixed rotations), a ball bonded to a wall is pulled off it, and
+// shear is also checked at the single-contact level.
 #include <demfe/dem/laws/brittle_bond.h>
 
 #include "../test_tools.h"
@@ -23,11 +24,14 @@ main (int argc, char **argv)
       const double      r_n = 1000., r_t = 500.;
 
       const auto run =
-        [&] (const std::string &name, const std::string &velocity)
+        [&] (const std::string                               &name,
+             const std::string                               &velocity,
+             std::vector<std::pair<std::string, std::string>> overrides = {})
       {
-        const std::string    dir = out + "/" + name;
-        const nlohmann::json s   = testing::run_scene<3> (
-          scene, dir, {{"Particles/Particle 1/Prescribed motion", velocity}});
+        const std::string dir = out + "/" + name;
+        overrides.emplace_back ("Particles/Particle 1/Prescribed motion",
+                                velocity);
+        const nlohmann::json s = testing::run_scene<3> (scene, dir, overrides);
         return std::make_pair (s, testing::read_history (dir + "/history.csv"));
       };
 
@@ -48,6 +52,64 @@ main (int argc, char **argv)
                        r_n - k_n * v * dt,
                        max_fn);
         check.absolute ("tension: no force after breaking", fn_after, 0., 0.);
+      }
+      {
+        // Shear through the engine: ball 0 held, ball 1 driven sideways,
+        // both with fixed rotation (free balls would roll on each other and
+        // take up the shear). The gap stays within (v t)^2 / (4 R).
+        const auto [s, h]   = run ("shear",
+                                 "0; 0.01; 0",
+                                 {{"Particles/Particle 0/Rotation", "fixed"},
+                                    {"Particles/Particle 1/Rotation", "fixed"},
+                                    {"Time/End time", "1e-3"}});
+        const double dt     = s["time_step"].get<double> ();
+        double       max_ft = 0., ft_after = 0., t_break = 0.;
+        for (std::size_t r = 0; r < h.at ("time").size (); ++r)
+        {
+          const double ft = h.at ("c0_1_ft")[r];
+          if (ft > max_ft)
+          {
+            max_ft  = ft;
+            t_break = h.at ("time")[r];
+          }
+          if (h.at ("time")[r] > t_break + 2. * dt && max_ft > 0.9 * r_t)
+            ft_after = std::max (ft_after, ft);
+        }
+        check.is_true ("shear (engine): one bond created, one broken",
+                       s["bonds"]["created"] == 1 && s["bonds"]["broken"] == 1);
+        check.at_most ("shear (engine): largest |F_t| <= R_t", max_ft, r_t);
+        check.at_most ("shear (engine): largest |F_t| > R_t - k_t v dt",
+                       r_t - k_n * v * dt,
+                       max_ft);
+        check.absolute (
+          "shear (engine): no force after breaking", ft_after, 0., 0.);
+        check.relative ("shear (engine): energy released R_t^2 / (2 k_t)",
+                        s["energy"]["dissipated_bond_breakage"].get<double> (),
+                        r_t * r_t / (2. * k_n),
+                        2. * k_n * v * dt / r_t);
+      }
+      {
+        // Ball bonded to a wall (the wall adds no compliance: k = 2 k_n)
+        // and pulled off it.
+        const std::string    dir = out + "/wall";
+        const nlohmann::json s =
+          testing::run_scene<3> (prm + "/bond_wall_linear.prm", dir, {});
+        const auto   h      = testing::read_history (dir + "/history.csv");
+        const double dt     = s["time_step"].get<double> ();
+        const double k_wall = 2. * k_n;
+        double       max_fn = 0.;
+        for (std::size_t r = 0; r < h.at ("time").size (); ++r)
+          max_fn = std::max (max_fn, h.at ("c0_w0_fn")[r]);
+        check.is_true ("wall: one bond created, one broken",
+                       s["bonds"]["created"] == 1 && s["bonds"]["broken"] == 1);
+        check.at_most ("wall: largest tensile force <= R_n", max_fn, r_n);
+        check.at_most ("wall: largest tensile force > R_n - k v dt",
+                       r_n - k_wall * v * dt,
+                       max_fn);
+        check.relative ("wall: energy released R_n^2 / (2 k)",
+                        s["energy"]["dissipated_bond_breakage"].get<double> (),
+                        r_n * r_n / (2. * k_wall),
+                        2. * k_wall * v * dt / r_n);
       }
       {
         // Shear at the single-contact level: in the two-body scene the free

@@ -112,7 +112,7 @@ namespace demfe::dem
           const bool   overlapping =
             (p.position[j] - p.position[i]).norm_square () < reach * reach;
           laws::BrittleBond::State<dim> *bond =
-            bonds.empty () ? nullptr : intact_bond (bond_cursor, i, j);
+            bonds.empty () ? nullptr : intact_bond (bonds, bond_cursor, i, j);
           if (!overlapping && bond == nullptr)
             continue;
           const ContactKinematics<dim> k =
@@ -169,11 +169,17 @@ namespace demfe::dem
       next_walls.clear ();
       old          = 0;
       probe_cursor = 0;
+      bond_cursor  = 0;
       wall_force.assign (walls.size (), dealii::Tensor<1, dim> ());
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
-          if ((p.position[i] - walls[w].point) * walls[w].normal >= p.radius[i])
+          const bool overlapping =
+            (p.position[i] - walls[w].point) * walls[w].normal < p.radius[i];
+          laws::BrittleBond::State<dim> *bond =
+            wall_bonds.empty () ? nullptr
+                                : intact_bond (wall_bonds, bond_cursor, i, w);
+          if (!overlapping && bond == nullptr)
             continue;
           const ContactKinematics<dim> k =
             plane_kinematics (p.position[i],
@@ -184,6 +190,27 @@ namespace demfe::dem
                               walls[w].point,
                               walls[w].normal,
                               dealii::Tensor<1, dim> ());
+          if (bond != nullptr)
+          {
+            const laws::BrittleBond::Parameters &bp =
+              bond_table[p.material[i] * n_materials + walls[w].material];
+            const ContactForce<dim> f =
+              laws::BrittleBond::evaluate (k, bp, *bond, dt);
+            if (bond->intact)
+            {
+              apply_to_wall (p, k, i, w, f);
+              if (tracking_energy)
+              {
+                record_energy (k, i, w, true, true, f);
+                stored.bond += laws::BrittleBond::stored_energy (k, bp, *bond);
+              }
+              record_if_probed (wall_probe_order, probe_cursor, i, w, f);
+              continue;
+            }
+            ++n_broken;
+            if (!overlapping)
+              continue;
+          }
           History           h   = carried_history (wall_contacts, old, i, w);
           const Parameters &law = parameters (p.material[i], walls[w].material);
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt);
@@ -192,10 +219,7 @@ namespace demfe::dem
             record_energy (k, i, w, true, false, f);
             stored += Law::stored_energy (k, law, h);
           }
-          const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
-          p.force[i] += f_ij;
-          p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
-          wall_force[w] -= f_ij;
+          apply_to_wall (p, k, i, w, f);
           next_walls.push_back ({i, w, h});
           note_overlap (k, i, w, true);
           record_if_probed (wall_probe_order, probe_cursor, i, w, f);
@@ -204,7 +228,8 @@ namespace demfe::dem
     }
 
     void
-    create_bonds (const Particles<dim> &p) override
+    create_bonds (const Particles<dim>              &p,
+                  const std::vector<PlaneWall<dim>> &walls) override
     {
       AssertThrow (!bond_table.empty (),
                    dealii::ExcMessage ("internal: bonds were not enabled"));
@@ -214,12 +239,20 @@ namespace demfe::dem
                 p.radius[j] <=
               bond_gap)
             bonds.push_back ({i, j, true, dealii::Tensor<1, dim> ()});
+      for (unsigned int i = 0; i < p.size (); ++i)
+        for (unsigned int w = 0; w < walls.size (); ++w)
+        {
+          const double distance =
+            (p.position[i] - walls[w].point) * walls[w].normal;
+          if (distance > 0. && distance - p.radius[i] <= bond_gap)
+            wall_bonds.push_back ({i, w, true, dealii::Tensor<1, dim> ()});
+        }
     }
 
     std::size_t
     n_bonds () const override
     {
-      return bonds.size ();
+      return bonds.size () + wall_bonds.size ();
     }
 
     std::size_t
@@ -406,12 +439,27 @@ namespace demfe::dem
       p.torque[j] -= moment_of (k.arm_j, f_ij) + f.moment;
     }
 
-    /// The intact bond of (i, j) in the sorted bond list, or nullptr;
-    /// advances @p cursor.
-    laws::BrittleBond::State<dim> *
-    intact_bond (std::size_t       &cursor,
-                 const unsigned int i,
-                 const unsigned int j)
+    /// Add the force of the contact of particle i with wall w.
+    void
+    apply_to_wall (Particles<dim>               &p,
+                   const ContactKinematics<dim> &k,
+                   const unsigned int            i,
+                   const unsigned int            w,
+                   const ContactForce<dim>      &f)
+    {
+      const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+      p.force[i] += f_ij;
+      p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
+      wall_force[w] -= f_ij;
+    }
+
+    /// The intact bond of (i, j) in the (i, j)-sorted list @p bonds, or
+    /// nullptr; advances @p cursor.
+    static laws::BrittleBond::State<dim> *
+    intact_bond (std::vector<laws::BrittleBond::State<dim>> &bonds,
+                 std::size_t                                &cursor,
+                 const unsigned int                          i,
+                 const unsigned int                          j)
     {
       while (cursor < bonds.size () &&
              std::tie (bonds[cursor].i, bonds[cursor].j) < std::tie (i, j))
@@ -475,6 +523,7 @@ namespace demfe::dem
     double                                       bond_gap;
     std::vector<laws::BrittleBond::Parameters>   bond_table;
     std::vector<laws::BrittleBond::State<dim>>   bonds;
+    std::vector<laws::BrittleBond::State<dim>>   wall_bonds;
     std::size_t                                  n_broken = 0;
     std::vector<Contact>                         pairs;
     std::vector<Contact>                         next_pairs;

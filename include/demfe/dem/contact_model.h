@@ -54,10 +54,12 @@ namespace demfe::dem
              const std::vector<PlaneWall<dim>> &walls,
              const double                       dt) = 0;
 
-    /// Bond every pair of particles whose gap is at most the prm's bond gap
-    /// (section 4.6); call once before the first step.
+    /// Bond every pair of particles, and every particle and wall, whose gap
+    /// is at most the prm's bond gap (section 4.6); call once before the
+    /// first step.
     virtual void
-    create_bonds (const Particles<dim> &p) = 0;
+    create_bonds (const Particles<dim>              &p,
+                  const std::vector<PlaneWall<dim>> &walls) = 0;
 
     /// Bonds created, and bonds broken so far.
     virtual std::size_t

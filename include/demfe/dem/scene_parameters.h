@@ -57,6 +57,7 @@ namespace demfe::dem
     std::string      moment;
     PrescribedMotion motion;
     std::string      prescribed;
+    bool             fixed_rotation;
   };
 
   /// A contact to probe: particle @p first with particle @p second, or with
