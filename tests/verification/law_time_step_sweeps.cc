@@ -1,8 +1,9 @@
 // Error against run time for the collision case of each nonlinear law:
 // Hertz (COR 1, contact duration against the exact Hertz integral), the
 // Tsuji dashpot (COR 0.5 against the requested one, eq. 69), Walton-Braun
-// (v0 = 10 m/s, COR against eq. 81) and Thornton (v0 = 0.5 m/s, COR against
-// the closed form), for dt / dt_cr = 0.2 ... 5e-4. Prints the table, writes
+// (v0 = 10 m/s, COR against eq. 81), Thornton (v0 = 0.5 m/s, COR against
+// the closed form) and Storakers (v0 = 5 m/s, m = 0.2, COR from the energy
+// returned by eq. 88), for dt / dt_cr = 0.2 ... 5e-4. Prints the table, writes
 // it as CSV and checks each error is below 1e-3 at the smallest step and at
 // least 10x below its largest value in the sweep.
 #include <demfe/core/csv_writer.h>
@@ -51,6 +52,21 @@ main (int argc, char **argv)
         std::sqrt (6. * std::sqrt (3.) / 5.) * std::sqrt (1. - x * x / 6.) *
         std::pow (x / (x + 2. * std::sqrt (1.2 - 0.2 * x * x)), 0.25);
 
+      // Storakers, v0 = 5 m/s, m = 0.2, sigma_0 from the chapter's rule:
+      // the loading work of eq. 84 is m* v^2 / 2, eq. 88 returns
+      // (2/5) F_max^(5/3) K^(-2/3).
+      const double m_h = 0.2, p_h = 1. + m_h / 2.;
+      const double c_h =
+        std::pow (2., 1. - m_h / 2.) * std::pow (3., 1. - m_h) * M_PI *
+        std::pow (1.43 * std::exp (-0.97 * m_h), p_h) * 200e6 *
+        std::pow (E / 200e6, m_h) * std::pow (r_star, 1. - m_h / 2.);
+      const double e_kin_st = 0.5 * m_star * 100.;
+      const double f_st =
+        c_h * std::pow ((p_h + 1.) * e_kin_st / c_h, p_h / (p_h + 1.));
+      const double k_hz = 4. / 3. * e_star * std::sqrt (r_star);
+      const double e_st = std::sqrt (0.4 * std::pow (f_st, 5. / 3.) *
+                                     std::pow (k_hz, -2. / 3.) / e_kin_st);
+
       struct Case
       {
         std::string        name;
@@ -80,7 +96,12 @@ main (int argc, char **argv)
          "collision_thornton.prm",
          {},
          "coefficient_of_restitution",
-         e_th}};
+         e_th},
+        {"Storakers v0 5: COR",
+         "collision_storakers.prm",
+         {},
+         "coefficient_of_restitution",
+         e_st}};
 
       std::cout << "case                       dt/dt_cr     dt [s]       rel. "
                    "error  wall time [s]\n";
