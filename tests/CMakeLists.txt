@@ -56,7 +56,7 @@ set_tests_properties(unit.bad_prm.missing_file PROPERTIES LABELS unit)
 foreach(name linear_collision linear_static_loads sliding_friction linear_time_step_sweep
              hertz_collision walton_braun_collision thornton_collision
              storakers_compression rolling_resistance bond_breakage
-             law_time_step_sweeps energy_balance law_walls_and_2d)
+             law_time_step_sweeps energy_balance law_walls_and_2d thermal)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)

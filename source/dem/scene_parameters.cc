@@ -232,6 +232,65 @@ namespace demfe::dem
       "particle i and wall k, comma separated.");
     prm.leave_subsection ();
 
+    prm.enter_subsection ("Thermal");
+    prm.declare_entry ("Enabled",
+                       "false",
+                       Bool (),
+                       "Particle temperatures (section 6); false: nothing "
+                       "thermal is allocated or computed.");
+    prm.declare_entry ("Conductance input",
+                       "given",
+                       Selection ("given|area"),
+                       "given: H of eq. 127; area: H = h_cont beta R*^2 "
+                       "(eqs. 125-126).");
+    prm.declare_entry (
+      "Contact conductance", "0", Double (), "H [W/K] of eq. 127, >= 0.");
+    prm.declare_entry ("Contact conductance coefficient",
+                       "0",
+                       Double (),
+                       "h_cont [W/(m^2 K)] of eq. 125, >= 0.");
+    prm.declare_entry (
+      "Contact area factor", "1", Double (), "beta of eq. 126, > 0.");
+    prm.declare_entry (
+      "Friction heat fraction", "0", Double (), "chi of eq. 134, in [0, 1].");
+    prm.declare_entry ("Ambient temperature",
+                       "293.15",
+                       Double (),
+                       "theta_inf for convection and radiation [K].");
+    prm.declare_entry ("Convection coefficient",
+                       "0",
+                       Double (),
+                       "h [W/(m^2 K)] of Q^conv = -h A (theta - theta_inf); "
+                       "0: off.");
+    prm.declare_entry ("Emissivity",
+                       "0",
+                       Double (),
+                       "epsilon of Q^rad = -epsilon sigma A (theta^4 - "
+                       "theta_inf^4), in [0, 1]; 0: off.");
+    prm.declare_entry ("Thermal expansion",
+                       "false",
+                       Bool (),
+                       "Radii follow R = R_0 (1 + alpha (theta - theta_0)), "
+                       "mass conserved.");
+    prm.declare_entry ("Update interval",
+                       "0",
+                       Integer (0),
+                       "Mechanical steps per thermal update (forward Euler, "
+                       "eq. 128); 0: the largest within Safety factor of the "
+                       "thermal critical step.");
+    prm.declare_entry (
+      "Safety factor",
+      "0.5",
+      Double (),
+      "Thermal step over the thermal critical step, in (0, 1].");
+    prm.declare_entry ("Allow time step above critical",
+                       "false",
+                       Bool (),
+                       "Run even when the thermal step exceeds its critical "
+                       "step (the run then stops when temperatures oscillate "
+                       "with growing amplitude).");
+    prm.leave_subsection ();
+
     prm.enter_subsection ("Physics");
     prm.declare_entry (
       "Gravity",
@@ -427,6 +486,23 @@ namespace demfe::dem
                          "0.04",
                          Double (),
                          "alpha of eq. 46, in (0, 1].");
+      prm.declare_entry ("Specific heat",
+                         "500",
+                         Double (),
+                         "c [J/(kg K)], > 0 (thermal physics, eq. 122).");
+      prm.declare_entry ("Thermal conductivity",
+                         "50",
+                         Double (),
+                         "lambda [W/(m K)], > 0: effusivity (eq. 138) and "
+                         "the continuum step estimate (eq. 130).");
+      prm.declare_entry ("Thermal expansion coefficient",
+                         "0",
+                         Double (),
+                         "Linear expansion coefficient [1/K], >= 0.");
+      prm.declare_entry ("Heat generation",
+                         "0",
+                         Double (),
+                         "Internal heat generation Q^gen per volume [W/m^3].");
       prm.leave_subsection ();
     }
     prm.leave_subsection ();
@@ -482,6 +558,12 @@ namespace demfe::dem
                          Selection ("free|fixed"),
                          "free (eqs. 11-12), or fixed: the angular velocity "
                          "keeps its initial value whatever the moments.");
+      prm.declare_entry (
+        "Temperature", "293.15", Double (), "Initial temperature [K].");
+      prm.declare_entry ("Heat source",
+                         "0",
+                         Anything (),
+                         "External heat source Q^ext [W] as a function of t.");
       prm.leave_subsection ();
     }
     prm.leave_subsection ();
@@ -501,6 +583,15 @@ namespace demfe::dem
         "Normal pointing to the particles' side (normalized on input).");
       prm.declare_entry (
         "Material", "0", Integer (0), "Index of its material.");
+      prm.declare_entry ("Thermal boundary",
+                         "adiabatic",
+                         Selection ("adiabatic|temperature"),
+                         "adiabatic, or conducting at the prescribed "
+                         "Temperature (thermal physics).");
+      prm.declare_entry ("Temperature",
+                         "293.15",
+                         Anything (),
+                         "Wall temperature [K] as a function of t.");
       prm.leave_subsection ();
     }
     prm.leave_subsection ();
@@ -539,6 +630,31 @@ namespace demfe::dem
       s.probe_particles =
         parse_indices (o, "Probe particles", counts.n_particles);
       s.probe_contacts = parse_contact_probes (o, "Probe contacts", counts);
+    }
+    {
+      PrmScope      th (prm, "Thermal");
+      ThermalInput &t         = s.thermal;
+      t.enabled               = th.get_bool ("Enabled");
+      t.conductance_from_area = th.get ("Conductance input") == "area";
+      t.contact_conductance =
+        th.get_double ("Contact conductance", Range::non_negative ());
+      t.conductance_coefficient = th.get_double (
+        "Contact conductance coefficient", Range::non_negative ());
+      t.contact_area_factor =
+        th.get_double ("Contact area factor", Range::positive ());
+      t.friction_heat_fraction =
+        th.get_double ("Friction heat fraction", Range::closed (0., 1.));
+      t.ambient_temperature =
+        th.get_double ("Ambient temperature", Range::positive ());
+      t.convection_coefficient =
+        th.get_double ("Convection coefficient", Range::non_negative ());
+      t.emissivity = th.get_double ("Emissivity", Range::closed (0., 1.));
+      t.thermal_expansion = th.get_bool ("Thermal expansion");
+      t.update_interval   = th.get_integer ("Update interval");
+      t.safety_factor =
+        th.get_double ("Safety factor", Range::left_open (0., 1.));
+      t.allow_step_above_critical =
+        th.get_bool ("Allow time step above critical");
     }
     {
       PrmScope p (prm, "Physics");
@@ -647,6 +763,13 @@ namespace demfe::dem
           ps.get_double ("Poisson ratio", Range::open (-1., 0.5));
         mat.stiffness_area_fraction =
           ps.get_double ("Stiffness area fraction", Range::left_open (0., 1.));
+        mat.specific_heat = ps.get_double ("Specific heat", Range::positive ());
+        mat.thermal_conductivity =
+          ps.get_double ("Thermal conductivity", Range::positive ());
+        mat.thermal_expansion = ps.get_double ("Thermal expansion coefficient",
+                                               Range::non_negative ());
+        mat.heat_generation =
+          ps.get_double ("Heat generation", Range{-1e300, 1e300, true, true});
         s.materials.push_back (mat);
       }
     }
@@ -681,6 +804,9 @@ namespace demfe::dem
                                                           : PrescribedMotion::displacement;
         in.prescribed            = p.get ("Prescribed motion");
         in.fixed_rotation        = p.get ("Rotation") == "fixed";
+        in.temperature = p.get_double ("Temperature", Range::positive ());
+        in.heat_source = p.get ("Heat source");
+        core::TimeFunction (p.path ("Heat source"), in.heat_source, 1);
         // Parse the expressions now so that errors stop the run before it
         // starts.
         core::TimeFunction (p.path ("Force"), in.force, dim);
@@ -703,6 +829,10 @@ namespace demfe::dem
         wall.normal   = n / n.norm ();
         wall.material = check_material (p);
         s.walls.push_back (wall);
+        WallThermalInput thermal{p.get ("Thermal boundary") == "adiabatic",
+                                 p.get ("Temperature")};
+        core::TimeFunction (p.path ("Temperature"), thermal.temperature, 1);
+        s.wall_thermal.push_back (thermal);
       }
     }
     return s;

@@ -53,6 +53,8 @@ namespace demfe::dem
             c.push_back (p + q + axis[d]);
         for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
           c.push_back (p + "w" + (dim == 2 ? "z" : axis[d]));
+        if (s.thermal.enabled)
+          c.push_back (p + "T");
       }
       for (const ContactProbeInput &probe : s.probe_contacts)
       {
@@ -67,6 +69,9 @@ namespace demfe::dem
       }
       if (s.energy_balance)
         for (const std::string &e : EnergyBalance<dim>::columns ())
+          c.push_back (e);
+      if (s.thermal.enabled)
+        for (const std::string &e : ThermalModel<dim>::columns ())
           c.push_back (e);
       return c;
     }
@@ -124,6 +129,44 @@ namespace demfe::dem
           "run anyway"));
     }
     steps = static_cast<unsigned long> (std::ceil (p.end_time / dt - 1e-9));
+
+    if (p.thermal.enabled)
+    {
+      thermal = std::make_unique<ThermalModel<dim>> (p, particles);
+      contacts->track_heat ();
+      unsigned int worst = 0;
+      thermal_critical   = thermal->critical_time_step (
+        particles, thermal->initial_contacts (particles), worst);
+      thermal_continuum = thermal->continuum_time_step (particles);
+      // Sub-cycling beyond this gains little and delays the response to
+      // contacts that form later (they are re-checked at every update).
+      constexpr unsigned int max_interval = 1000;
+      const double allowed = p.thermal.safety_factor * thermal_critical / dt;
+      if (p.thermal.update_interval == 0)
+        thermal_interval = static_cast<unsigned int> (std::clamp (
+          std::floor (allowed), 1., static_cast<double> (max_interval)));
+      else
+        thermal_interval = p.thermal.update_interval;
+      AssertThrow (
+        thermal_interval * dt <= thermal_critical ||
+          p.thermal.allow_step_above_critical,
+        dealii::ExcMessage (
+          (p.thermal.update_interval == 0
+             ? std::string ("the mechanical time step ") +
+                 core::format_number (dt) + " s"
+             : "parameter 'Thermal/Update interval' = " +
+                 std::to_string (thermal_interval) + " (thermal step " +
+                 core::format_number (thermal_interval * dt) + " s)") +
+          " exceeds the thermal critical step " +
+          core::format_number (thermal_critical) + " s of particle " +
+          std::to_string (worst) +
+          " (forward Euler, eq. 128); allowed "
+          "range of the interval: [1, " +
+          std::to_string (
+            static_cast<unsigned long> (std::floor (thermal_critical / dt))) +
+          "]; set 'Thermal/Allow time step above critical = true' to run "
+          "anyway"));
+    }
   }
 
   template <int dim>
@@ -238,6 +281,8 @@ namespace demfe::dem
         split.load_torque = particles.torque;
       }
       contacts.compute (particles, s.walls, dt);
+      if (thermal)
+        thermal->collect_friction (contacts.heat_records ());
       if (s.energy_balance)
       {
         split.undamped_force  = particles.force;
@@ -347,6 +392,8 @@ namespace demfe::dem
           const auto w = synchronized_angular_velocity (i);
           for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
             row.push_back (w[d]);
+          if (thermal)
+            row.push_back (thermal->temperature (i));
         }
         for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
         {
@@ -366,6 +413,9 @@ namespace demfe::dem
         }
         if (s.energy_balance)
           for (const double e : energy.row ())
+            row.push_back (e);
+        if (thermal)
+          for (const double e : thermal->row ())
             row.push_back (e);
         history.write_row (row);
       }
@@ -395,6 +445,8 @@ namespace demfe::dem
         snapshots->add_vector ("velocity", dim, velocity);
         snapshots->add_vector ("angular_velocity", rotation_dim<dim>, omega);
         snapshots->add_vector ("force", dim, force);
+        if (thermal)
+          snapshots->add_scalar ("temperature", thermal->temperatures ());
         snapshots->write (t, n_snapshots++);
       }
       progress.update (t, step);
@@ -415,6 +467,20 @@ namespace demfe::dem
     summary["critical_time_step"]                     = dt_critical;
     summary["impact_velocity_for_critical_time_step"] = impact_velocity;
     summary["time_step_to_critical"]                  = dt / dt_critical;
+    if (thermal)
+      summary["thermal"] = {{"critical_time_step", thermal_critical},
+                            {"continuum_time_step_estimate", thermal_continuum},
+                            {"update_interval", thermal_interval},
+                            {"thermal_time_step", thermal_interval * dt}};
+    // Forward Euler (eq. 128) from t_n over the next interval, on the
+    // configuration and contacts of step n (section 6.5).
+    const auto update_temperatures =
+      [&] (const unsigned long step, const double t)
+    {
+      if (thermal && step % thermal_interval == 0 && step < steps)
+        thermal->update (
+          t, thermal_interval * dt, particles, contacts.heat_records ());
+    };
 
     double        t    = 0.;
     unsigned long step = 0;
@@ -424,6 +490,7 @@ namespace demfe::dem
       compute_forces (t);
       check_state (t);
       observe (step, t);
+      update_temperatures (step, t);
       first_step = false;
       for (step = 1; step <= steps; ++step)
       {
@@ -432,6 +499,7 @@ namespace demfe::dem
         compute_forces (t);
         check_state (t);
         observe (step, t);
+        update_temperatures (step, t);
       }
     }
     catch (...)
@@ -442,6 +510,8 @@ namespace demfe::dem
       summary["wall_time"]      = timer.wall_time ();
       if (s.energy_balance)
         summary["energy"] = energy.summary ();
+      if (thermal)
+        summary["thermal"].update (thermal->summary ());
       try
       {
         throw;
@@ -454,6 +524,8 @@ namespace demfe::dem
       throw;
     }
     stepping.stop ();
+    if (thermal)
+      thermal->flush_friction ();
 
     summary["status"]             = "completed";
     summary["end_time"]           = t;
@@ -466,6 +538,8 @@ namespace demfe::dem
         : 0.;
     if (s.energy_balance)
       summary["energy"] = energy.summary ();
+    if (thermal)
+      summary["thermal"].update (thermal->summary ());
     summary["bonds"]          = {{"created", contacts.n_bonds ()},
                                  {"broken", contacts.n_broken_bonds ()}};
     summary["final_contacts"] = {
@@ -511,7 +585,12 @@ namespace demfe::dem
         {"position", to_json<dim> (particles.position[i])},
         {"velocity", to_json<dim> (synchronized_velocity (i))},
         {"angular_velocity",
-         to_json<rotation_dim<dim>> (synchronized_angular_velocity (i))}};
+         to_json<rotation_dim<dim>> (synchronized_angular_velocity (i))},
+        {"radius", particles.radius[i]}};
+    if (thermal)
+      for (const unsigned int i : s.probe_particles)
+        final_state[std::to_string (i)]["temperature"] =
+          thermal->temperature (i);
     summary["particles"] = final_state;
     nlohmann::json walls = nlohmann::json::object ();
     for (unsigned int w = 0; w < s.walls.size (); ++w)

@@ -35,6 +35,19 @@ namespace demfe::dem
    * power the contact delivers to its two sides. Integrated over time, a
    * component's work minus what it stores is what it dissipated.
    */
+  /// What the thermal model needs of a contact evaluated this step.
+  struct HeatRecord
+  {
+    unsigned int i;
+    /// Partner particle, or wall index when @p wall.
+    unsigned int j;
+    bool         wall;
+    /// R* (eq. 56), for A_cont of eq. 126.
+    double effective_radius;
+    /// Slip work of this step (eqs. 41-43), the source of eq. 134.
+    double slip_work;
+  };
+
   struct ContactPower
   {
     double normal_elastic = 0.;

@@ -93,6 +93,8 @@ namespace demfe::dem
         pr.in_contact = false;
       largest_relative_overlap = 0.;
       worst_contact            = {0, 0, false};
+      if (tracking_heat)
+        heat.clear ();
       if (tracking_energy)
       {
         energy_records.clear ();
@@ -136,6 +138,8 @@ namespace demfe::dem
             if (bond->intact)
             {
               apply (p, k, i, j, f);
+              if (tracking_heat)
+                heat.push_back ({i, j, false, k.effective_radius, 0.});
               if (tracking_energy)
               {
                 record_energy (k, i, j, false, true, f);
@@ -155,6 +159,9 @@ namespace demfe::dem
           const Parameters &law     = parameters (p.material[i], p.material[j]);
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt);
           apply (p, k, i, j, f);
+          if (tracking_heat)
+            heat.push_back (
+              {i, j, false, k.effective_radius, f.slip_dissipation});
           if (tracking_energy)
           {
             record_energy (k, i, j, false, false, f);
@@ -199,6 +206,8 @@ namespace demfe::dem
             if (bond->intact)
             {
               apply_to_wall (p, k, i, w, f);
+              if (tracking_heat)
+                heat.push_back ({i, w, true, k.effective_radius, 0.});
               if (tracking_energy)
               {
                 record_energy (k, i, w, true, true, f);
@@ -220,6 +229,9 @@ namespace demfe::dem
             stored += Law::stored_energy (k, law, h);
           }
           apply_to_wall (p, k, i, w, f);
+          if (tracking_heat)
+            heat.push_back (
+              {i, w, true, k.effective_radius, f.slip_dissipation});
           next_walls.push_back ({i, w, h});
           note_overlap (k, i, w, true);
           record_if_probed (wall_probe_order, probe_cursor, i, w, f);
@@ -322,6 +334,18 @@ namespace demfe::dem
         }
       }
       return power;
+    }
+
+    void
+    track_heat () override
+    {
+      tracking_heat = true;
+    }
+
+    const std::vector<HeatRecord> &
+    heat_records () const override
+    {
+      return heat;
     }
 
     const StoredEnergy &
@@ -536,6 +560,8 @@ namespace demfe::dem
     double                                       largest_relative_overlap = 0.;
     std::tuple<unsigned int, unsigned int, bool> worst_contact;
     bool                                         tracking_energy = false;
+    bool                                         tracking_heat   = false;
+    std::vector<HeatRecord>                      heat;
     std::vector<EnergyRecord>                    energy_records;
     StoredEnergy                                 stored;
     double                                       slip_work_step = 0.;

@@ -92,6 +92,14 @@ namespace demfe::dem
     contact_power (const std::vector<dealii::Tensor<1, dim>> &v,
                    const std::vector<AngularVector<dim>>     &omega) const = 0;
 
+    /// From now on, list every contact of a step for the thermal model.
+    virtual void
+    track_heat () = 0;
+
+    /// The contacts of this step; needs track_heat().
+    virtual const std::vector<HeatRecord> &
+    heat_records () const = 0;
+
     /// Elastic energy stored by the contacts of this step.
     virtual const StoredEnergy &
     stored_energy () const = 0;

@@ -58,6 +58,38 @@ namespace demfe::dem
     PrescribedMotion motion;
     std::string      prescribed;
     bool             fixed_rotation;
+    /// Initial temperature [K] and external heat source [W], a function of t.
+    double      temperature;
+    std::string heat_source;
+  };
+
+  /// Thermal boundary of a wall: adiabatic, or at a temperature [K] given as
+  /// a function of t.
+  struct WallThermalInput
+  {
+    bool        adiabatic;
+    std::string temperature;
+  };
+
+  /// Thermal physics of section 6, off unless enabled.
+  struct ThermalInput
+  {
+    bool enabled = false;
+    /// H = h_cont beta R*^2 (eqs. 125-126) instead of a given H (eq. 127).
+    bool   conductance_from_area   = false;
+    double contact_conductance     = 0.;
+    double conductance_coefficient = 0.;
+    double contact_area_factor     = 0.;
+    /// chi of eq. 134.
+    double friction_heat_fraction = 0.;
+    double ambient_temperature    = 0.;
+    double convection_coefficient = 0.;
+    double emissivity             = 0.;
+    bool   thermal_expansion      = false;
+    /// Mechanical steps per thermal update; 0: the largest stable one.
+    unsigned int update_interval           = 0;
+    double       safety_factor             = 0.5;
+    bool         allow_step_above_critical = false;
   };
 
   /// A contact to probe: particle @p first with particle @p second, or with
@@ -103,6 +135,8 @@ namespace demfe::dem
     std::vector<Material>           materials;
     std::vector<ParticleInput<dim>> particles;
     std::vector<PlaneWall<dim>>     walls;
+    std::vector<WallThermalInput>   wall_thermal;
+    ThermalInput                    thermal;
   };
 
   /// Declare every key of the DEM application for the given counts.

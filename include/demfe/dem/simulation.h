@@ -5,6 +5,7 @@
 #include <demfe/dem/external_loads.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
+#include <demfe/dem/thermal_model.h>
 
 #include <nlohmann/json.hpp>
 
@@ -56,6 +57,12 @@ namespace demfe::dem
     double                             dt_critical;
     double                             dt;
     unsigned long                      steps;
+    /// Thermal physics, when the scene enables it: the model, its update
+    /// interval in mechanical steps and the limits it was chosen from.
+    std::unique_ptr<ThermalModel<dim>> thermal;
+    unsigned int                       thermal_interval  = 0;
+    double                             thermal_critical  = 0.;
+    double                             thermal_continuum = 0.;
   };
 } // namespace demfe::dem
 

@@ -1,0 +1,135 @@
+#ifndef demfe_dem_thermal_model_h
+#define demfe_dem_thermal_model_h
+
+#include <demfe/core/time_function.h>
+#include <demfe/dem/contact_energy.h>
+#include <demfe/dem/particles.h>
+#include <demfe/dem/scene_parameters.h>
+
+#include <nlohmann/json.hpp>
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace demfe::dem
+{
+  /**
+   * @brief Lumped-capacitance temperatures of the particles (section 6):
+   * m_i c_i dtheta_i/dt = Q_i (eq. 122) with the sources of eq. 123
+   * (external, internal generation, contact conduction eqs. 125-127,
+   * convection, radiation) and frictional heat (eqs. 134-139), integrated
+   * by forward Euler (eq. 128) every N mechanical steps on the configuration
+   * of the mechanical step (staggered scheme of section 6.5). Thermal
+   * expansion updates the radii, mass conserved. Exists only when the scene
+   * enables thermal physics.
+   */
+  template <int dim> class ThermalModel
+  {
+  public:
+    ThermalModel (const SceneParameters<dim> &scene, const Particles<dim> &p);
+
+    /**
+     * Critical step of forward Euler for the contacts @p contacts, 2 /
+     * lambda_max of C^-1 K bounded by Gershgorin's circles:
+     * min_i 2 m_i c_i / (2 sum_j H_ij + sum_walls H_iw + h A_i +
+     * 4 eps sigma A_i theta_i^3), which is min_i m_i c_i / sum_j H_ij for a
+     * network of particles alone. Infinite when nothing conducts.
+     */
+    double
+    critical_time_step (const Particles<dim>          &p,
+                        const std::vector<HeatRecord> &contacts,
+                        unsigned int                  &particle) const;
+
+    /// The continuum estimate l_min^2 / (2 a) (eq. 129 corrected, eq. 130),
+    /// with l_min = 2 R_min.
+    double
+    continuum_time_step (const Particles<dim> &p) const;
+
+    /// The contacts that touch at the initial positions (before any step).
+    std::vector<HeatRecord>
+    initial_contacts (const Particles<dim> &p) const;
+
+    /// Keep this step's frictional heat, chi times the slip work, split by
+    /// effusivity (eqs. 134-139).
+    void
+    collect_friction (const std::vector<HeatRecord> &contacts);
+
+    /// Give the particles the frictional heat collected since the last
+    /// update (at the end of a run; no expansion follows).
+    void
+    flush_friction ();
+
+    /// Advance the temperatures from @p time by @p dt (eq. 128) with the
+    /// contacts of this step; then expand the particles.
+    void
+    update (const double                   time,
+            const double                   dt,
+            Particles<dim>                &p,
+            const std::vector<HeatRecord> &contacts);
+
+    double
+    temperature (const unsigned int i) const
+    {
+      return theta[i];
+    }
+
+    const std::vector<double> &
+    temperatures () const
+    {
+      return theta;
+    }
+
+    static std::vector<std::string>
+    columns ();
+
+    std::vector<double>
+    row () const;
+
+    nlohmann::json
+    summary () const;
+
+  private:
+    double
+    conductance (const HeatRecord &c) const;
+
+    double
+    surface_area (const double radius) const;
+
+    double
+    wall_temperature (const unsigned int w, const double time) const;
+
+    ThermalInput                                     input;
+    double                                           cylinder_length;
+    std::vector<double>                              theta;
+    std::vector<double>                              theta_0;
+    std::vector<double>                              capacity;
+    std::vector<double>                              radius_0;
+    std::vector<double>                              expansion;
+    std::vector<double>                              effusivity;
+    std::vector<double>                              diffusivity;
+    std::vector<double>                              generation;
+    std::vector<double>                              friction_heat;
+    std::vector<double>                              last_change;
+    std::vector<unsigned int>                        growing_oscillations;
+    std::vector<std::unique_ptr<core::TimeFunction>> source;
+    std::vector<std::unique_ptr<core::TimeFunction>> wall_theta;
+    std::vector<double>                              wall_effusivity;
+    std::vector<PlaneWall<dim>>                      walls;
+
+    /// Heat balance [J].
+    double        heat_sources        = 0.;
+    double        heat_from_walls     = 0.;
+    double        heat_convected      = 0.;
+    double        heat_radiated       = 0.;
+    double        friction_particles  = 0.;
+    double        friction_walls      = 0.;
+    double        friction_heat_walls = 0.;
+    double        smallest_critical = std::numeric_limits<double>::infinity ();
+    double        time_step_used    = 0.;
+    unsigned long n_updates         = 0;
+  };
+} // namespace demfe::dem
+
+#endif

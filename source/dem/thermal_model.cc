@@ -1,0 +1,360 @@
+#include <deal.II/base/exceptions.h>
+
+#include <demfe/core/parameter_checks.h>
+#include <demfe/dem/thermal_model.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace demfe::dem
+{
+  namespace
+  {
+    /// Stefan-Boltzmann constant [W/(m^2 K^4)].
+    constexpr double stefan_boltzmann = 5.670374419e-8;
+
+    /// Consecutive updates of growing, sign-alternating temperature change
+    /// that mark an unstable thermal step.
+    constexpr unsigned int oscillation_limit = 8;
+  } // namespace
+
+  template <int dim>
+  ThermalModel<dim>::ThermalModel (const SceneParameters<dim> &scene,
+                                   const Particles<dim>       &p)
+      : input (scene.thermal)
+      , cylinder_length (scene.cylinder_length)
+      , walls (scene.walls)
+  {
+    const unsigned int n = p.size ();
+    friction_heat.assign (n, 0.);
+    last_change.assign (n, 0.);
+    growing_oscillations.assign (n, 0);
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      const ParticleInput<dim> &in  = scene.particles[i];
+      const Material           &mat = scene.materials[in.material];
+      theta.push_back (in.temperature);
+      theta_0.push_back (in.temperature);
+      capacity.push_back (p.mass[i] * mat.specific_heat);
+      radius_0.push_back (p.radius[i]);
+      expansion.push_back (input.thermal_expansion ? mat.thermal_expansion
+                                                   : 0.);
+      effusivity.push_back (mat.effusivity ());
+      diffusivity.push_back (mat.thermal_conductivity /
+                             (mat.density * mat.specific_heat)); // eq. 130
+      generation.push_back (mat.heat_generation * p.mass[i] / mat.density);
+      auto f = std::make_unique<core::TimeFunction> (
+        "Particles/Particle " + std::to_string (i) + "/Heat source",
+        in.heat_source,
+        1);
+      source.push_back (f->is_zero () ? nullptr : std::move (f));
+    }
+    for (unsigned int w = 0; w < scene.walls.size (); ++w)
+    {
+      const WallThermalInput &t = scene.wall_thermal[w];
+      wall_theta.push_back (
+        t.adiabatic ? nullptr
+                    : std::make_unique<core::TimeFunction> (
+                        "Walls/Wall " + std::to_string (w) + "/Temperature",
+                        t.temperature,
+                        1));
+      wall_effusivity.push_back (
+        scene.materials[scene.walls[w].material].effusivity ());
+    }
+  }
+
+  template <int dim>
+  double
+  ThermalModel<dim>::conductance (const HeatRecord &c) const
+  {
+    if (c.wall && !wall_theta[c.j])
+      return 0.; // adiabatic wall
+    return input.conductance_from_area
+             ? input.conductance_coefficient * input.contact_area_factor *
+                 c.effective_radius * c.effective_radius // eqs. 125-126
+             : input.contact_conductance;                // eq. 127
+  }
+
+  template <int dim>
+  double
+  ThermalModel<dim>::surface_area (const double radius) const
+  {
+    // Sphere, or the lateral surface of the cylinder in 2D.
+    return dim == 3 ? 4. * M_PI * radius * radius
+                    : 2. * M_PI * radius * cylinder_length;
+  }
+
+  template <int dim>
+  double
+  ThermalModel<dim>::wall_temperature (const unsigned int w,
+                                       const double       time) const
+  {
+    return wall_theta[w]->value (time, 0);
+  }
+
+  template <int dim>
+  std::vector<HeatRecord>
+  ThermalModel<dim>::initial_contacts (const Particles<dim> &p) const
+  {
+    std::vector<HeatRecord> c;
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      for (unsigned int j = i + 1; j < p.size (); ++j)
+        if ((p.position[j] - p.position[i]).norm () < p.radius[i] + p.radius[j])
+          c.push_back ({i,
+                        j,
+                        false,
+                        p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
+                        0.});
+      for (unsigned int w = 0; w < walls.size (); ++w)
+        if ((p.position[i] - walls[w].point) * walls[w].normal < p.radius[i])
+          c.push_back ({i, w, true, p.radius[i], 0.});
+    }
+    return c;
+  }
+
+  template <int dim>
+  double
+  ThermalModel<dim>::critical_time_step (
+    const Particles<dim>          &p,
+    const std::vector<HeatRecord> &contacts,
+    unsigned int                  &particle) const
+  {
+    std::vector<double> row (p.size (), 0.);
+    for (const HeatRecord &c : contacts)
+    {
+      const double h = conductance (c);
+      if (c.wall)
+        row[c.i] += h;
+      else
+      {
+        row[c.i] += 2. * h;
+        row[c.j] += 2. * h;
+      }
+    }
+    double limit = std::numeric_limits<double>::infinity ();
+    particle     = 0;
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      const double a = surface_area (p.radius[i]);
+      row[i] += input.convection_coefficient * a + 4. * input.emissivity *
+                                                     stefan_boltzmann * a *
+                                                     std::pow (theta[i], 3);
+      if (row[i] > 0. && 2. * capacity[i] / row[i] < limit)
+      {
+        limit    = 2. * capacity[i] / row[i];
+        particle = i;
+      }
+    }
+    return limit;
+  }
+
+  template <int dim>
+  double
+  ThermalModel<dim>::continuum_time_step (const Particles<dim> &p) const
+  {
+    double step = std::numeric_limits<double>::infinity ();
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      // a = lambda / (rho c) (eq. 130); rho c = m c / V.
+      const double l = 2. * p.radius[i];
+      step           = std::min (step, l * l / (2. * diffusivity[i]));
+    }
+    return step;
+  }
+
+  template <int dim>
+  void
+  ThermalModel<dim>::collect_friction (const std::vector<HeatRecord> &contacts)
+  {
+    if (input.friction_heat_fraction == 0.)
+      return;
+    for (const HeatRecord &c : contacts)
+    {
+      if (c.slip_work == 0.)
+        continue;
+      const double q   = input.friction_heat_fraction * c.slip_work; // eq. 134
+      const double e_j = c.wall ? wall_effusivity[c.j] : effusivity[c.j];
+      const double alpha = effusivity[c.i] / (effusivity[c.i] + e_j); // eq. 139
+      friction_heat[c.i] += alpha * q;                                // eq. 137
+      if (c.wall)
+        friction_heat_walls += (1. - alpha) * q;
+      else
+        friction_heat[c.j] += (1. - alpha) * q;
+    }
+  }
+
+  template <int dim>
+  void
+  ThermalModel<dim>::update (const double                   time,
+                             const double                   dt,
+                             Particles<dim>                &p,
+                             const std::vector<HeatRecord> &contacts)
+  {
+    unsigned int worst = 0;
+    const double limit = critical_time_step (p, contacts, worst);
+    smallest_critical  = std::min (smallest_critical, limit);
+    time_step_used     = dt;
+    AssertThrow (
+      input.allow_step_above_critical || dt <= limit,
+      dealii::ExcMessage (
+        "at t = " + core::format_number (time) + " s the thermal step " +
+        core::format_number (dt) + " s exceeds the thermal critical step " +
+        core::format_number (limit) + " s of particle " +
+        std::to_string (worst) +
+        " (its contacts conduct more than when the run started); lower "
+        "'Thermal/Update interval' or the time step, or set 'Thermal/Allow "
+        "time step above critical'"));
+
+    const unsigned int  n = p.size ();
+    std::vector<double> q (n, 0.);
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      double s = generation[i];
+      if (source[i])
+        s += source[i]->value (time, 0);
+      q[i] += s;
+      heat_sources += s * dt;
+      const double a = surface_area (p.radius[i]);
+      if (input.convection_coefficient > 0.)
+      {
+        const double c = -input.convection_coefficient * a *
+                         (theta[i] - input.ambient_temperature);
+        q[i] += c;
+        heat_convected -= c * dt;
+      }
+      if (input.emissivity > 0.)
+      {
+        const double r =
+          -input.emissivity * stefan_boltzmann * a *
+          (std::pow (theta[i], 4) - std::pow (input.ambient_temperature, 4));
+        q[i] += r;
+        heat_radiated -= r * dt;
+      }
+    }
+    for (const HeatRecord &c : contacts)
+    {
+      const double h = conductance (c);
+      if (h == 0.)
+        continue;
+      if (c.wall)
+      {
+        const double flow =
+          -h * (theta[c.i] - wall_temperature (c.j, time)); // eq. 127
+        q[c.i] += flow;
+        heat_from_walls += flow * dt;
+      }
+      else
+      {
+        const double flow = -h * (theta[c.i] - theta[c.j]); // eq. 127
+        q[c.i] += flow;
+        q[c.j] -= flow;
+      }
+    }
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      const double change =
+        (q[i] * dt + friction_heat[i]) / capacity[i]; // eq. 128
+      friction_particles += friction_heat[i];
+      friction_heat[i] = 0.;
+      theta[i] += change;
+      AssertThrow (std::isfinite (theta[i]),
+                   dealii::ExcMessage (
+                     "at t = " + core::format_number (time) +
+                     " s the temperature of particle " + std::to_string (i) +
+                     " is not finite: the thermal step " +
+                     core::format_number (dt) + " s is unstable"));
+      if (change * last_change[i] < 0. &&
+          std::abs (change) > std::abs (last_change[i]))
+        ++growing_oscillations[i];
+      else
+        growing_oscillations[i] = 0;
+      last_change[i] = change;
+      AssertThrow (growing_oscillations[i] < oscillation_limit,
+                   dealii::ExcMessage (
+                     "at t = " + core::format_number (time) +
+                     " s the temperature of particle " + std::to_string (i) +
+                     " has oscillated with growing amplitude over " +
+                     std::to_string (oscillation_limit) +
+                     " thermal updates: the thermal step " +
+                     core::format_number (dt) +
+                     " s is above the forward-Euler limit " +
+                     core::format_number (limit) + " s (eq. 128)"));
+      if (expansion[i] != 0.)
+      {
+        p.radius[i] =
+          radius_0[i] * (1. + expansion[i] * (theta[i] - theta_0[i]));
+        if (p.inverse_inertia[i] > 0.) // mass conserved, J follows R^2
+          p.inverse_inertia[i] =
+            1. / (inertia_factor<dim> * p.mass[i] * p.radius[i] * p.radius[i]);
+      }
+    }
+    friction_walls += friction_heat_walls;
+    friction_heat_walls = 0.;
+    ++n_updates;
+  }
+
+  template <int dim>
+  void
+  ThermalModel<dim>::flush_friction ()
+  {
+    for (unsigned int i = 0; i < theta.size (); ++i)
+    {
+      theta[i] += friction_heat[i] / capacity[i];
+      friction_particles += friction_heat[i];
+      friction_heat[i] = 0.;
+    }
+    friction_walls += friction_heat_walls;
+    friction_heat_walls = 0.;
+  }
+
+  template <int dim>
+  std::vector<std::string>
+  ThermalModel<dim>::columns ()
+  {
+    return {"heat_stored",
+            "heat_sources",
+            "heat_from_walls",
+            "heat_convected",
+            "heat_radiated",
+            "heat_friction_particles",
+            "heat_friction_walls",
+            "heat_balance_error"};
+  }
+
+  template <int dim>
+  std::vector<double>
+  ThermalModel<dim>::row () const
+  {
+    double stored = 0.;
+    for (unsigned int i = 0; i < theta.size (); ++i)
+      stored += capacity[i] * (theta[i] - theta_0[i]);
+    return {stored,
+            heat_sources,
+            heat_from_walls,
+            heat_convected,
+            heat_radiated,
+            friction_particles,
+            friction_walls,
+            stored - (heat_sources + heat_from_walls - heat_convected -
+                      heat_radiated + friction_particles)};
+  }
+
+  template <int dim>
+  nlohmann::json
+  ThermalModel<dim>::summary () const
+  {
+    nlohmann::json                 j;
+    const std::vector<std::string> names  = columns ();
+    const std::vector<double>      values = row ();
+    for (unsigned int c = 0; c < names.size (); ++c)
+      j[names[c]] = values[c];
+    j["updates"]                = n_updates;
+    j["thermal_time_step"]      = time_step_used;
+    j["smallest_critical_step"] = smallest_critical;
+    return j;
+  }
+
+  template class ThermalModel<2>;
+  template class ThermalModel<3>;
+} // namespace demfe::dem
