@@ -31,6 +31,8 @@ demfe_add_library(core)
 target_link_libraries(demfe_core nlohmann_json::nlohmann_json)
 demfe_add_library(dem)
 target_link_libraries(demfe_dem demfe_core)
+demfe_add_library(fem)
+target_link_libraries(demfe_fem demfe_core)
 
 add_subdirectory(applications)
 

@@ -72,3 +72,37 @@ add_test(NAME stability.step_above_critical
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm)
 set_tests_properties(stability.step_above_critical PROPERTIES LABELS stability)
+
+# The fem module (issue 5): one test program, linked against the library,
+# one ctest entry per case; the mpi label runs the same case on 2 ranks and
+# compares with the serial run.
+set(DEMFE_MPIEXEC mpirun --allow-run-as-root --oversubscribe CACHE STRING
+    "MPI launcher of the mpi tests (CI runs as root)")
+set(DEMFE_MPI_RANKS 2 CACHE STRING "Ranks of the mpi tests")
+add_executable(test_fem fem/fem_verification.cc)
+deal_ii_setup_target(test_fem)
+target_link_libraries(test_fem demfe_fem)
+foreach(name elasticity_mms heat_mms cantilever dynamic_relaxation bar_vibration
+             heat_slab gmsh_mesh)
+  add_test(NAME verification.fem.${name}
+    COMMAND test_fem ${name} ${PRM_DIR} ${TEST_OUTPUT}/fem/${name})
+  set_tests_properties(verification.fem.${name} PROPERTIES LABELS verification)
+  add_test(NAME mpi.fem.${name}
+    COMMAND ${DEMFE_MPIEXEC} -np ${DEMFE_MPI_RANKS} $<TARGET_FILE:test_fem> ${name}
+            ${PRM_DIR} ${TEST_OUTPUT}/fem_mpi/${name} --compare-serial)
+  set_tests_properties(mpi.fem.${name} PROPERTIES LABELS mpi PROCESSORS ${DEMFE_MPI_RANKS})
+endforeach()
+
+# Bad input to demfe-fem: exit code 1, key, value and range named, no output.
+function(demfe_fem_bad_prm name)
+  add_test(NAME unit.bad_prm.fem_${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-fem>
+            ${CMAKE_CURRENT_SOURCE_DIR}/fem/bad_prm/${name}.prm ${ARGN})
+  set_tests_properties(unit.bad_prm.fem_${name} PROPERTIES LABELS unit)
+endfunction()
+demfe_fem_bad_prm(poisson_ratio "Material/Poisson ratio' = 0.5" "\\(-1, 0.5\\)")
+demfe_fem_bad_prm(degree "Finite element/Degree' = 0" "\\[1, 4\\]")
+demfe_fem_bad_prm(bad_function "Loads/Body force' = 'sin\\(x; 0'" "expression")
+demfe_fem_bad_prm(components "Boundary condition 0/Function' = '0'" "2 muParser")
+demfe_fem_bad_prm(time_step_above_critical "Time/Time step' = 1" "critical")
+demfe_fem_bad_prm(unknown_key "Colour")

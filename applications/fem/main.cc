@@ -1,0 +1,14 @@
+// demfe-fem: the continuum application (see demfe::fem::run_application).
+#include <deal.II/base/mpi.h>
+
+#include <demfe/core/error_handling.h>
+#include <demfe/fem/application.h>
+
+int
+main (int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi (argc, argv, 1);
+  const std::vector<std::string>           arguments (argv + 1, argv + argc);
+  return demfe::core::run_guarded (
+    "demfe-fem", [&] () { demfe::fem::run_application (arguments); });
+}

@@ -1,0 +1,89 @@
+#ifndef demfe_fem_dirichlet_nodes_h
+#define demfe_fem_dirichlet_nodes_h
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/point.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <demfe/fem/fem_parameters.h>
+
+#include <memory>
+#include <vector>
+
+namespace demfe::fem
+{
+  /**
+   * @brief The degrees of freedom prescribed by the Dirichlet conditions,
+   * with their support point and component, on the locally relevant set
+   * (faces of owned and ghost cells), so that the same list serves the
+   * constraints of an implicit solve and the explicit schemes. A node on two
+   * Dirichlet boundaries belongs to the lower slot.
+   */
+  template <int dim> class DirichletNodes
+  {
+  public:
+    struct Node
+    {
+      dealii::types::global_dof_index dof;
+      unsigned int                    condition;
+      unsigned int                    component;
+      dealii::Point<dim>              point;
+      bool                            owned;
+    };
+
+    DirichletNodes (const dealii::DoFHandler<dim>        &dof_handler,
+                    const std::vector<BoundaryCondition> &conditions);
+
+    /// Constraints u_i = g(x_i, t) (u_i = 0 if @p homogeneous) on the
+    /// locally relevant dofs.
+    void
+    make_constraints (const double                       time,
+                      const dealii::IndexSet            &locally_relevant,
+                      dealii::AffineConstraints<double> &constraints,
+                      const bool homogeneous = false) const;
+
+    /// Overwrite the owned prescribed entries of @p u with g(x_i, t).
+    void
+    apply (const double time, dealii::TrilinosWrappers::MPI::Vector &u) const;
+
+    /// Zero the owned prescribed entries of @p v.
+    void
+    set_zero (dealii::TrilinosWrappers::MPI::Vector &v) const;
+
+    /**
+     * Sum of the owned entries of @p r over the nodes of each condition,
+     * per component, summed over all ranks: [condition][component]. With r
+     * = f_int - f_ext this is the reaction exerted through the boundary.
+     */
+    std::vector<std::vector<double>>
+    sum_per_condition (const dealii::TrilinosWrappers::MPI::Vector &r,
+                       const unsigned int n_components) const;
+
+    const std::vector<Node> &
+    nodes () const;
+
+  private:
+    std::vector<Node>                                         list;
+    std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> functions;
+    MPI_Comm                                                  comm;
+  };
+
+  /**
+   * @brief Largest eigenvalue of K phi = lambda M phi for one element with
+   * the diagonal (lumped) M: an upper bound of the mesh's largest one, hence
+   * a safe base for the critical step of an explicit scheme.
+   */
+  double
+  largest_element_eigenvalue (const dealii::FullMatrix<double> &stiffness,
+                              const std::vector<double>        &lumped_mass);
+
+  /// True when @p expression names the variable t.
+  bool
+  depends_on_time (const std::string &expression);
+} // namespace demfe::fem
+
+#endif

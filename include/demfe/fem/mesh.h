@@ -1,0 +1,22 @@
+#ifndef demfe_fem_mesh_h
+#define demfe_fem_mesh_h
+
+#include <deal.II/distributed/tria.h>
+
+#include <demfe/fem/fem_parameters.h>
+
+namespace demfe::fem
+{
+  /**
+   * @brief Build the coarse mesh named in @p mesh (GridGenerator shape or
+   * Gmsh file) into @p triangulation and refine it globally. Boundary ids:
+   * box 0/1 x min/max, 2/3 y min/max, 4/5 z min/max; cylinder 0 hull,
+   * 1 and 2 the end faces; disc 0.
+   */
+  template <int dim>
+  void
+  make_mesh (const MeshParameters                              &mesh,
+             dealii::parallel::distributed::Triangulation<dim> &triangulation);
+} // namespace demfe::fem
+
+#endif

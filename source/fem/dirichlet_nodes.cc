@@ -1,0 +1,179 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+
+#include <demfe/fem/dirichlet_nodes.h>
+#include <demfe/fem/function_parsing.h>
+
+#include <cctype>
+#include <cmath>
+#include <map>
+
+namespace demfe::fem
+{
+  template <int dim>
+  DirichletNodes<dim>::DirichletNodes (
+    const dealii::DoFHandler<dim>        &dof_handler,
+    const std::vector<BoundaryCondition> &conditions)
+      : comm (dof_handler.get_communicator ())
+  {
+    const dealii::FiniteElement<dim> &fe = dof_handler.get_fe ();
+    std::map<dealii::types::boundary_id, unsigned int> condition_of;
+    for (unsigned int c = 0; c < conditions.size (); ++c)
+    {
+      functions.push_back (parse_function<dim> ("Boundary condition/Function",
+                                                conditions[c].expression,
+                                                fe.n_components ()));
+      if (conditions[c].type == BoundaryType::dirichlet)
+        condition_of.emplace (conditions[c].boundary_id, c);
+    }
+    const dealii::Quadrature<dim - 1> support (
+      fe.get_unit_face_support_points ());
+    dealii::FEFaceValues<dim> face_values (
+      fe, support, dealii::update_quadrature_points);
+    std::vector<dealii::types::global_dof_index> dofs (fe.n_dofs_per_face ());
+    const dealii::IndexSet owned = dof_handler.locally_owned_dofs ();
+    std::map<dealii::types::global_dof_index, Node> found;
+    for (const auto &cell : dof_handler.active_cell_iterators ())
+      if (!cell->is_artificial ())
+        for (const unsigned int f : cell->face_indices ())
+          if (cell->face (f)->at_boundary () &&
+              condition_of.count (cell->face (f)->boundary_id ()) > 0)
+          {
+            const unsigned int c = condition_of[cell->face (f)->boundary_id ()];
+            face_values.reinit (cell, f);
+            cell->face (f)->get_dof_indices (dofs);
+            for (unsigned int i = 0; i < dofs.size (); ++i)
+            {
+              const unsigned int component =
+                fe.face_system_to_component_index (i).first;
+              if (!conditions[c].components[component])
+                continue;
+              auto it = found.find (dofs[i]);
+              if (it == found.end () || it->second.condition > c)
+                found[dofs[i]] = Node{dofs[i],
+                                      c,
+                                      component,
+                                      face_values.quadrature_point (i),
+                                      owned.is_element (dofs[i])};
+            }
+          }
+    for (const auto &[dof, node] : found)
+      list.push_back (node);
+  }
+
+  template <int dim>
+  void
+  DirichletNodes<dim>::make_constraints (
+    const double                       time,
+    const dealii::IndexSet            &locally_relevant,
+    dealii::AffineConstraints<double> &constraints,
+    const bool                         homogeneous) const
+  {
+    constraints.clear ();
+    constraints.reinit (locally_relevant);
+    for (const auto &f : functions)
+      f->set_time (time);
+    for (const Node &node : list)
+    {
+      constraints.add_line (node.dof);
+      if (!homogeneous)
+        constraints.set_inhomogeneity (
+          node.dof,
+          functions[node.condition]->value (node.point, node.component));
+    }
+    constraints.close ();
+  }
+
+  template <int dim>
+  void
+  DirichletNodes<dim>::apply (const double                           time,
+                              dealii::TrilinosWrappers::MPI::Vector &u) const
+  {
+    for (const auto &f : functions)
+      f->set_time (time);
+    for (const Node &node : list)
+      if (node.owned)
+        u[node.dof] =
+          functions[node.condition]->value (node.point, node.component);
+    u.compress (dealii::VectorOperation::insert);
+  }
+
+  template <int dim>
+  void
+  DirichletNodes<dim>::set_zero (dealii::TrilinosWrappers::MPI::Vector &v) const
+  {
+    for (const Node &node : list)
+      if (node.owned)
+        v[node.dof] = 0;
+    v.compress (dealii::VectorOperation::insert);
+  }
+
+  template <int dim>
+  std::vector<std::vector<double>>
+  DirichletNodes<dim>::sum_per_condition (
+    const dealii::TrilinosWrappers::MPI::Vector &r,
+    const unsigned int                           n_components) const
+  {
+    std::vector<double> local (functions.size () * n_components, 0.0);
+    for (const Node &node : list)
+      if (node.owned)
+        local[node.condition * n_components + node.component] += r[node.dof];
+    std::vector<double> global (local.size ());
+    dealii::Utilities::MPI::sum (local, comm, global);
+    std::vector<std::vector<double>> sums (functions.size ());
+    for (unsigned int c = 0; c < functions.size (); ++c)
+      sums[c].assign (global.begin () + c * n_components,
+                      global.begin () + (c + 1) * n_components);
+    return sums;
+  }
+
+  template <int dim>
+  const std::vector<typename DirichletNodes<dim>::Node> &
+  DirichletNodes<dim>::nodes () const
+  {
+    return list;
+  }
+
+  double
+  largest_element_eigenvalue (const dealii::FullMatrix<double> &stiffness,
+                              const std::vector<double>        &lumped_mass)
+  {
+    const unsigned int               n = stiffness.m ();
+    dealii::LAPACKFullMatrix<double> a (n, n);
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        a (i, j) =
+          stiffness (i, j) / std::sqrt (lumped_mass[i] * lumped_mass[j]);
+    dealii::FullMatrix<double> vectors;
+    dealii::Vector<double>     values;
+    a.compute_eigenvalues_symmetric (-1e300, 1e300, 0.0, values, vectors);
+    double largest = 0;
+    for (const double v : values)
+      largest = std::max (largest, v);
+    return largest;
+  }
+
+  bool
+  depends_on_time (const std::string &expression)
+  {
+    for (std::size_t i = 0; i < expression.size ();)
+      if (std::isalpha (expression[i]) || expression[i] == '_')
+      {
+        std::size_t j = i;
+        while (j < expression.size () &&
+               (std::isalnum (expression[j]) || expression[j] == '_'))
+          ++j;
+        if (expression.substr (i, j - i) == "t")
+          return true;
+        i = j;
+      }
+      else
+        ++i;
+    return false;
+  }
+
+  template class DirichletNodes<2>;
+  template class DirichletNodes<3>;
+} // namespace demfe::fem

@@ -1,0 +1,431 @@
+// Verification of the fem module against analytic values:
+//   test_fem <case> <parameter_files dir> <output dir> [--compare-serial]
+// With --compare-serial (the mpi label) the case runs on all ranks, then
+// again on each rank alone, and the measured quantities must agree to the
+// stated tolerance besides passing the analytic checks.
+#include <deal.II/base/mpi.h>
+
+#include <demfe/core/csv_writer.h>
+#include <demfe/core/json_output.h>
+#include <demfe/fem/application.h>
+#include <demfe/fem/elasticity.h>
+#include <demfe/fem/elastodynamics.h>
+#include <demfe/fem/heat_conduction.h>
+#include <demfe/fem/point_evaluation.h>
+
+#include "../checker.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+using namespace demfe;
+using testing::Checker;
+
+namespace
+{
+  using Overrides = std::vector<std::pair<std::string, std::string>>;
+
+  /// Named results, compared between the parallel and the serial run with
+  /// a relative tolerance each.
+  struct Measured
+  {
+    std::vector<std::tuple<std::string, double, double>> values;
+    void
+    add (const std::string &name, const double value, const double tolerance)
+    {
+      values.emplace_back (name, value, tolerance);
+    }
+  };
+
+  struct Context
+  {
+    std::string prm_dir;
+    std::string output;
+    MPI_Comm    comm;
+    Checker    &check;
+  };
+
+  fem::FemParameters
+  parameters (const Context &c, const std::string &prm, Overrides overrides)
+  {
+    // The case's own overrides come last, so a case may redirect its output.
+    overrides.insert (overrides.begin (), {"Output/Directory", c.output});
+    return fem::read_fem_parameters (c.prm_dir + "/" + prm, overrides);
+  }
+
+  double
+  order (const double e_coarse, const double e_fine)
+  {
+    return std::log2 (e_coarse / e_fine);
+  }
+
+  /// L2 and H1 errors and orders for Q1 and Q2 on three refinements.
+  void
+  mms_orders (const Context &c, const std::string &prm, Measured &m)
+  {
+    // The refinement sweep for doc/ (error against h and run time).
+    std::unique_ptr<core::CsvWriter> table;
+    if (dealii::Utilities::MPI::this_mpi_process (c.comm) == 0)
+    {
+      std::filesystem::create_directories (c.output);
+      table = std::make_unique<core::CsvWriter> (
+        c.output + "/convergence.csv",
+        std::vector<std::string>{
+          "degree", "h", "dofs", "l2_error", "h1_error", "wall_time"});
+    }
+    for (const unsigned int degree : {1u, 2u})
+    {
+      std::vector<double> l2, h1;
+      std::cout << "  " << prm << ", Q" << degree
+                << ":\n    h        dofs     L2 error      H1 error      "
+                   "wall time [s]"
+                << std::endl;
+      for (const unsigned int refinement : {1u, 2u, 3u})
+      {
+        const auto summary = fem::run_problem (
+          parameters (c,
+                      prm,
+                      {{"Finite element/Degree", std::to_string (degree)},
+                       {"Mesh/Global refinements", std::to_string (refinement)},
+                       {"Output/VTU", refinement == 3 ? "true" : "false"}}),
+          c.comm);
+        l2.push_back (summary["l2_error"]);
+        h1.push_back (summary["h1_error"]);
+        if (table)
+          table->write_row ({double (degree),
+                             1.0 / (4 << refinement),
+                             summary["dofs"].get<double> (),
+                             l2.back (),
+                             h1.back (),
+                             summary["wall_time"].get<double> ()});
+        std::cout << "    1/" << (4 << refinement) << "  " << summary["dofs"]
+                  << "  " << l2.back () << "  " << h1.back () << "  "
+                  << summary["wall_time"] << std::endl;
+        const std::string level =
+          "Q" + std::to_string (degree) + " r" + std::to_string (refinement);
+        // Errors are differences of the solution; the solvers stop at 1e-12
+        // relative residual, far below the errors.
+        m.add (level + " L2 error", l2.back (), 1e-6);
+        m.add (level + " H1 error", h1.back (), 1e-6);
+      }
+      for (unsigned int k = 1; k < 3; ++k)
+        std::cout << "    orders " << k << ": L2 " << order (l2[k - 1], l2[k])
+                  << ", H1 " << order (h1[k - 1], h1[k]) << std::endl;
+      const std::string q = "Q" + std::to_string (degree);
+      c.check.absolute (q + " L2 order (h = 1/16 -> 1/32)",
+                        order (l2[1], l2[2]),
+                        degree + 1,
+                        0.1);
+      c.check.absolute (
+        q + " H1 order (h = 1/16 -> 1/32)", order (h1[1], h1[2]), degree, 0.1);
+    }
+  }
+
+  Measured
+  elasticity_mms (const Context &c)
+  {
+    Measured m;
+    mms_orders (c, "fem_elasticity_mms.prm", m);
+    return m;
+  }
+
+  Measured
+  heat_mms (const Context &c)
+  {
+    Measured m;
+    mms_orders (c, "fem_heat_mms.prm", m);
+    return m;
+  }
+
+  // Timoshenko: P L^3 / (3 E I) + P L / (kappa G A), see fem_cantilever.prm.
+  constexpr double cantilever_timoshenko = 32.0 + 0.048;
+
+  Measured
+  cantilever (const Context &c)
+  {
+    Measured           m;
+    const auto         prm = parameters (c, "fem_cantilever.prm", {});
+    fem::Elasticity<2> beam (prm, c.comm);
+    beam.setup ();
+    const nlohmann::json summary = beam.run_static ();
+    const double tip = -beam.point_value (beam.solution (), {20, 0.5}) (1);
+    std::cout << "  " << summary["dofs"] << " dofs, "
+              << summary["cg_iterations"] << " CG iterations, "
+              << summary["wall_time"] << " s" << std::endl;
+    c.check.relative ("tip deflection vs Timoshenko (Euler-Bernoulli 32.0)",
+                      tip,
+                      cantilever_timoshenko,
+                      0.01);
+    // Equilibrium: the clamp carries the end load.
+    const auto reaction = summary["boundary_forces"]["0"];
+    c.check.absolute ("clamp reaction y = P", reaction[1], 1.0, 1e-8);
+    c.check.absolute ("clamp reaction x = 0", reaction[0], 0.0, 1e-8);
+    c.check.absolute (
+      "applied end force y", summary["boundary_forces"]["1"][1], -1.0, 1e-12);
+    c.check.is_true ("solution.pvd written",
+                     std::filesystem::exists (c.output + "/solution.pvd"));
+    m.add ("tip deflection", tip, 1e-8);
+    return m;
+  }
+
+  Measured
+  dynamic_relaxation (const Context &c)
+  {
+    Measured   m;
+    const auto prm =
+      parameters (c, "fem_cantilever.prm", {{"Problem", "dynamic_relaxation"}});
+    fem::Elasticity<2> beam (prm, c.comm);
+    beam.setup ();
+    beam.solve_static (prm.end_time);
+    const fem::VectorType direct  = beam.solution ();
+    const nlohmann::json  summary = fem::run_dynamic_relaxation (beam);
+    fem::VectorType       difference (beam.solution ());
+    difference -= direct;
+    const double relative = difference.l2_norm () / direct.l2_norm ();
+    const double tip      = -beam.point_value (beam.solution (), {20, 0.5}) (1);
+    std::cout << "  dynamic relaxation (" << summary["damping"]
+              << " damping): " << summary["iterations"] << " iterations, dt "
+              << summary["time_step"] << ", " << summary["wall_time"] << " s"
+              << std::endl;
+    c.check.at_most ("|u_DR - u_direct| / |u_direct|", relative, 1e-3);
+    c.check.relative (
+      "DR tip deflection vs Timoshenko", tip, cantilever_timoshenko, 0.01);
+    // Converged to 1e-7 relative residual: solutions agree to ~1e-6.
+    m.add ("DR tip deflection", tip, 1e-5);
+    return m;
+  }
+
+  /// Times where @p u changes sign, linearly interpolated.
+  std::vector<double>
+  zero_crossings (const std::vector<double> &t, const std::vector<double> &u)
+  {
+    std::vector<double> crossings;
+    for (unsigned int i = 1; i < t.size (); ++i)
+      if ((u[i - 1] > 0) != (u[i] > 0))
+        crossings.push_back (t[i - 1] +
+                             (t[i] - t[i - 1]) * u[i - 1] / (u[i - 1] - u[i]));
+    return crossings;
+  }
+
+  Measured
+  bar_vibration (const Context &c)
+  {
+    Measured m;
+    {
+      const auto         prm = parameters (c, "fem_bar_vibration.prm", {});
+      fem::Elasticity<2> bar (prm, c.comm);
+      bar.setup ();
+      const nlohmann::json summary = fem::run_elastodynamics (bar);
+      MPI_Barrier (c.comm);
+      auto       history = testing::read_history (c.output + "/history.csv");
+      const auto crossings =
+        zero_crossings (history["time"], history["probe_x"]);
+      std::cout << "  " << summary["steps"] << " steps of "
+                << summary["time_step"] << " s (critical "
+                << summary["critical_time_step"] << ", wave-speed estimate "
+                << summary["wave_speed_time_step"] << "), "
+                << summary["wall_time"] << " s" << std::endl;
+      c.check.is_true ("three zero crossings of the tip",
+                       crossings.size () >= 3);
+      const double period =
+        crossings.size () >= 3 ? crossings[2] - crossings[0] : 0;
+      c.check.relative (
+        "first longitudinal period vs 4 L / c", period, 4.0, 0.01);
+      // Central difference conserves a shadow energy; the energy itself
+      // oscillates by O((omega dt)^2), here below 1e-3 of the total.
+      c.check.at_most ("max |E(t) - E(0)| / E(0), undamped",
+                       summary["relative_energy_drift"],
+                       1e-3);
+      m.add ("period", period, 1e-10);
+      m.add ("energy drift", summary["relative_energy_drift"], 1e-6);
+    }
+    {
+      // Mass-proportional damping C = alpha M: the amplitude of every mode
+      // decays as exp(-alpha t / 2).
+      const double alpha = 0.05;
+      const auto   prm   = parameters (
+        c,
+        "fem_bar_vibration.prm",
+        {{"Material/Rayleigh mass coefficient", std::to_string (alpha)},
+             {"Output/Directory", c.output + "/damped"},
+             {"Output/VTU", "false"}});
+      fem::Elasticity<2> bar (prm, c.comm);
+      bar.setup ();
+      fem::run_elastodynamics (bar);
+      MPI_Barrier (c.comm);
+      auto history  = testing::read_history (c.output + "/damped/history.csv");
+      const auto &t = history["time"], &u = history["probe_x"];
+      double      peak = 0, peak_time = 0;
+      for (unsigned int i = 0; i < t.size (); ++i)
+        if (t[i] > 3 && t[i] < 5 && u[i] > peak)
+        {
+          peak      = u[i];
+          peak_time = t[i];
+        }
+      c.check.relative ("damped amplitude after one period vs exp(-alpha t/2)",
+                        peak / u[0],
+                        std::exp (-alpha * peak_time / 2),
+                        0.01);
+      m.add ("damped peak", peak, 1e-10);
+    }
+    return m;
+  }
+
+  double
+  slab_series (const double x, const double t)
+  {
+    double sum = 0;
+    for (unsigned int n = 0; n < 400; ++n)
+    {
+      const double k = (2 * n + 1) * dealii::numbers::PI / 2;
+      sum += 2 / k * std::sin (k * x) * std::exp (-k * k * t);
+    }
+    return 1 - sum;
+  }
+
+  Measured
+  heat_slab (const Context &c)
+  {
+    Measured m;
+    struct Variant
+    {
+      std::string name;
+      Overrides   overrides;
+      double      tolerance;
+    };
+    // Implicit Euler's error at dt = 2.5e-4 is about 4e-4 (modes n <= 2);
+    // the explicit Q1 run has a smaller step and a lumped-capacity error of
+    // O(h^2).
+    const std::vector<Variant> variants = {
+      {"implicit Euler, Q2", {}, 1e-3},
+      {"explicit, lumped Q1",
+       {{"Heat/Scheme", "explicit"},
+        {"Finite element/Degree", "1"},
+        {"Mesh/Subdivisions", "40, 1"},
+        {"Time/Time step", "0"},
+        {"Output/Directory", c.output + "/explicit"}},
+       1e-3}};
+    for (const Variant &v : variants)
+    {
+      const auto prm = parameters (c, "fem_heat_slab.prm", v.overrides);
+      fem::HeatConduction<2> slab (prm, c.comm);
+      slab.setup ();
+      const nlohmann::json summary = slab.run ();
+      double               error   = 0;
+      for (unsigned int i = 1; i <= 10; ++i)
+      {
+        const double x = 0.1 * i;
+        const double T = fem::evaluate_at_point (
+          slab.dof_handler (), slab.solution (), {x, 0.025}) (0);
+        error = std::max (error, std::abs (T - slab_series (x, prm.end_time)));
+      }
+      std::cout << "  " << v.name << ": " << summary["steps"] << " steps of "
+                << summary["time_step"] << " s, " << summary["wall_time"]
+                << " s" << std::endl;
+      c.check.absolute ("slab " + v.name +
+                          ": max |T - series| at x = 0.1 ... 1, t = 0.1",
+                        error,
+                        0,
+                        v.tolerance);
+      m.add (v.name + " error", error, 1e-6);
+    }
+    {
+      // Steady: linear profile, heat flow k H (T0 - T1) / L through x = 0.
+      const auto prm =
+        parameters (c,
+                    "fem_heat_slab.prm",
+                    {{"Heat/Scheme", "steady"},
+                     {"Boundary condition 1/Boundary id", "1"},
+                     {"Boundary condition 1/Function", "0"},
+                     {"Output/Directory", c.output + "/steady"}});
+      fem::HeatConduction<2> slab (prm, c.comm);
+      slab.setup ();
+      const nlohmann::json summary = slab.run ();
+      c.check.absolute ("steady heat flow in at x = 0",
+                        summary["heat_flows"]["0"],
+                        0.05,
+                        1e-10);
+      c.check.absolute ("steady heat flow in at x = L",
+                        summary["heat_flows"]["1"],
+                        -0.05,
+                        1e-10);
+      m.add ("steady flow", summary["heat_flows"]["0"], 1e-8);
+    }
+    return m;
+  }
+
+  Measured
+  gmsh_mesh (const Context &c)
+  {
+    // The unit-thickness strip 0 < x < 2, 0 < y < 1 of meshes/strip.msh:
+    // physical line 10 at x = 0 (T = 1), 11 at x = 2 (T = 0), steady: heat
+    // flow k H (T0 - T1) / L = 0.5.
+    Measured   m;
+    const auto summary =
+      fem::run_problem (parameters (c, "fem_heat_gmsh.prm", {}), c.comm);
+    c.check.absolute ("cells after 2 refinements", summary["cells"], 32, 0);
+    c.check.absolute ("Gmsh strip: heat flow in at id 10",
+                      summary["heat_flows"]["10"],
+                      0.5,
+                      1e-10);
+    c.check.absolute ("Gmsh strip: heat flow in at id 11",
+                      summary["heat_flows"]["11"],
+                      -0.5,
+                      1e-10);
+    m.add ("flow", summary["heat_flows"]["10"], 1e-8);
+    return m;
+  }
+
+  const std::map<std::string, std::function<Measured (const Context &)>> cases =
+    {{"elasticity_mms", elasticity_mms},
+     {"heat_mms", heat_mms},
+     {"cantilever", cantilever},
+     {"dynamic_relaxation", dynamic_relaxation},
+     {"bar_vibration", bar_vibration},
+     {"heat_slab", heat_slab},
+     {"gmsh_mesh", gmsh_mesh}};
+} // namespace
+
+int
+main (int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi (argc, argv, 1);
+  const unsigned int                       rank =
+    dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD);
+  if (rank != 0)
+    std::cout.rdbuf (nullptr); // one report, from rank 0
+  return testing::guarded_main (
+    [&] ()
+    {
+      AssertThrow (
+        (argc == 4 || argc == 5) && cases.count (argv[1]) > 0,
+        dealii::ExcMessage (
+          std::string ("usage: ") + argv[0] +
+          " <case> <parameter_files dir> <output dir> [--compare-serial]"));
+      const bool compare =
+        argc == 5 && std::string (argv[4]) == "--compare-serial";
+      Checker        check;
+      const Measured parallel =
+        cases.at (argv[1]) ({argv[2], argv[3], MPI_COMM_WORLD, check});
+      if (compare)
+      {
+        std::cout << "  the same case on one rank:" << std::endl;
+        Checker         unused;
+        std::streambuf *buffer = std::cout.rdbuf (nullptr);
+        const Measured  serial = cases.at (argv[1]) (
+          {argv[2],
+            std::string (argv[3]) + "/serial_" + std::to_string (rank),
+            MPI_COMM_SELF,
+            unused});
+        std::cout.rdbuf (buffer);
+        for (unsigned int i = 0; i < parallel.values.size (); ++i)
+          check.relative ("2 ranks vs 1 rank: " +
+                            std::get<0> (parallel.values[i]),
+                          std::get<1> (parallel.values[i]),
+                          std::get<1> (serial.values[i]),
+                          std::get<2> (parallel.values[i]));
+      }
+      return check.exit_code ();
+    });
+}
