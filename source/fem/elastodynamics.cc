@@ -329,6 +329,9 @@ namespace demfe::fem
     divide (r, mass, a);
     VectorType v_half (a);
     v_half *= dt / 2;
+    VectorType free (f_ext);
+    free = 1;
+    dirichlet.set_zero (free);
     double       residual = 1, kinetic_old = 0, c = 0;
     unsigned int iteration = 0, next_report = 1;
     double       next_decade = 0.1;
@@ -340,8 +343,27 @@ namespace demfe::fem
       r = f_ext;
       r -= f_int;
       dirichlet.set_zero (r);
-      residual             = r.l2_norm () / reference;
-      const double kinetic = 0.5 * mass_product (v_half, mass);
+      // One reduction per iteration: |r|^2, u.K u and u.M u on the free
+      // dofs (r and free are zero on the prescribed ones), v.M v.
+      double sums[4] = {0, 0, 0, 0};
+      {
+        const double *ri = r.begin (), *fi = f_int.begin (),
+                     *mi = mass.begin (), *vi = v_half.begin (),
+                     *ei = free.begin ();
+        for (const double *ui = u.begin (); ui != u.end ();
+             ++ui, ++ri, ++fi, ++mi, ++vi, ++ei)
+        {
+          sums[0] += *ri * *ri;
+          sums[1] += *ei * *ui * *fi;
+          sums[2] += *ei * *mi * *ui * *ui;
+          sums[3] += *mi * *vi * *vi;
+        }
+        dealii::Utilities::MPI::sum (dealii::ArrayView<const double> (sums, 4),
+                                     elasticity.communicator (),
+                                     dealii::ArrayView<double> (sums, 4));
+      }
+      residual             = std::sqrt (sums[0]) / reference;
+      const double kinetic = 0.5 * sums[3];
       if (iteration % prm.history_interval == 0 ||
           residual < prm.relaxation_tolerance)
         output.history_row ({double (iteration), residual, kinetic, c});
@@ -364,13 +386,7 @@ namespace demfe::fem
       if (viscous)
       {
         // Underwood: c = 2 omega_1 with omega_1^2 the Rayleigh quotient of u.
-        VectorType ku = elasticity.make_vector ();
-        K.vmult (ku, u);
-        dirichlet.set_zero (ku);
-        VectorType free_u (u);
-        dirichlet.set_zero (free_u);
-        const double um = mass_product (free_u, mass);
-        c = um > 0 ? 2 * std::sqrt (std::max (0.0, (free_u * ku) / um)) : 0;
+        c = sums[2] > 0 ? 2 * std::sqrt (std::max (0.0, sums[1] / sums[2])) : 0;
         v_half.sadd ((2 - c * dt) / (2 + c * dt), 2 * dt / (2 + c * dt), a);
       }
       else if (kinetic < kinetic_old)
