@@ -88,7 +88,7 @@ namespace
                       prm,
                       {{"Finite element/Degree", std::to_string (degree)},
                        {"Mesh/Global refinements", std::to_string (refinement)},
-                       {"Output/VTU", refinement == 3 ? "true" : "false"}}),
+                       {"Output/VTU", "false"}}),
           c.comm);
         l2.push_back (summary["l2_error"]);
         h1.push_back (summary["h1_error"]);
