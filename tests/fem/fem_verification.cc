@@ -8,6 +8,7 @@
 #include <demfe/core/csv_writer.h>
 #include <demfe/core/json_output.h>
 #include <demfe/fem/application.h>
+#include <demfe/fem/boundary_weights.h>
 #include <demfe/fem/elasticity.h>
 #include <demfe/fem/elastodynamics.h>
 #include <demfe/fem/heat_conduction.h>
@@ -377,6 +378,120 @@ namespace
     return m;
   }
 
+  Measured
+  three_d (const Context &c)
+  {
+    Measured m;
+    {
+      // The cantilever with a square section, Q2, 40 x 2 x 2 cells.
+      const auto prm =
+        parameters (c,
+                    "fem_cantilever_3d.prm",
+                    {{"Output/Directory", c.output + "/cantilever"}});
+      fem::Elasticity<3> beam (prm, c.comm);
+      beam.setup ();
+      const nlohmann::json summary = beam.run_static ();
+      const double         tip =
+        -beam.point_value (beam.solution (), {20, 0.5, 0.5}) (1);
+      std::cout << "  3D cantilever: " << summary["dofs"] << " dofs, "
+                << summary["cg_iterations"] << " CG iterations, "
+                << summary["wall_time"] << " s" << std::endl;
+      c.check.relative (
+        "3D tip deflection vs Timoshenko", tip, cantilever_timoshenko, 0.01);
+      c.check.absolute ("3D clamp reaction y = P",
+                        summary["boundary_forces"]["0"][1].get<double> (),
+                        1.0,
+                        1e-8);
+      m.add ("3D tip deflection", tip, 1e-8);
+    }
+    {
+      // Cylinder, linear temperature along the axis: flow k A_h / L with
+      // A_h the regular n-gon of the n = 4 2^r boundary vertices.
+      const auto prm =
+        parameters (c,
+                    "fem_heat_cylinder.prm",
+                    {{"Mesh/Global refinements", "2"},
+                     {"Output/Directory", c.output + "/cylinder"}});
+      const auto   summary = fem::run_problem (prm, c.comm);
+      const double n       = 16;
+      const double area = n / 2 * 0.25 * std::sin (2 * dealii::numbers::PI / n);
+      c.check.relative ("cylinder: heat flow in at id 1 vs k A_h / L",
+                        summary["heat_flows"]["1"].get<double> (),
+                        area / 2,
+                        1e-10);
+      c.check.relative ("cylinder: heat flow in at id 2 vs -k A_h / L",
+                        summary["heat_flows"]["2"].get<double> (),
+                        -area / 2,
+                        1e-10);
+      m.add ("cylinder flow", summary["heat_flows"]["1"].get<double> (), 1e-8);
+    }
+    return m;
+  }
+
+  /// The coupling hooks: loads given as nodal vectors instead of prm
+  /// Neumann conditions.
+  Measured
+  nodal_loads (const Context &c)
+  {
+    Measured m;
+    {
+      // The cantilever's end load P = 1 as consistent nodal forces on id 1
+      // (weights: integrals of the shape functions over the face).
+      const auto prm = parameters (
+        c,
+        "fem_cantilever.prm",
+        {{"Boundary condition 1/Boundary id", "-1"}, {"Output/VTU", "false"}});
+      fem::Elasticity<2> beam (prm, c.comm);
+      beam.setup ();
+      const auto weights = fem::boundary_weights (beam.dof_handler (), 1, 1);
+      beam.set_nodal_load (
+        [&] (const double, fem::VectorType &load)
+        {
+          for (const auto &[dof, w] : weights)
+            load[dof] += -1.0 * w; // traction -P/H, H = 1
+        });
+      const nlohmann::json summary = beam.run_static ();
+      const double tip = -beam.point_value (beam.solution (), {20, 0.5}) (1);
+      c.check.relative ("nodal-load cantilever: tip deflection vs Timoshenko",
+                        tip,
+                        cantilever_timoshenko,
+                        0.01);
+      c.check.absolute ("nodal-load cantilever: clamp reaction y = P",
+                        summary["boundary_forces"]["0"][1].get<double> (),
+                        1.0,
+                        1e-8);
+      m.add ("nodal-load tip deflection", tip, 1e-8);
+    }
+    {
+      // Steady slab, T = 0 at x = 0, heat q = 2 per area put in at x = L as
+      // nodal heat: T(L) = q L / k, and the heat leaves through x = 0.
+      const auto             prm = parameters (c,
+                                   "fem_heat_slab.prm",
+                                   {{"Heat/Scheme", "steady"},
+                                                {"Boundary condition 0/Function", "0"},
+                                                {"Output/Directory", c.output + "/heat"}});
+      fem::HeatConduction<2> slab (prm, c.comm);
+      slab.setup ();
+      const auto weights = fem::boundary_weights (slab.dof_handler (), 1);
+      slab.set_nodal_heat (
+        [&] (const double, fem::VectorType &heat)
+        {
+          for (const auto &[dof, w] : weights)
+            heat[dof] += 2.0 * w;
+        });
+      const nlohmann::json summary = slab.run ();
+      const double         T_end   = fem::evaluate_at_point (
+        slab.dof_handler (), slab.solution (), {1, 0.025}) (0);
+      c.check.relative ("nodal-heat slab: T(L) vs q L / k", T_end, 2.0, 1e-10);
+      c.check.relative ("nodal-heat slab: heat flow at x = 0 vs -q H",
+                        summary["heat_flows"]["0"].get<double> (),
+                        -0.1,
+                        1e-10);
+      m.add ("nodal-heat T(L)", T_end, 1e-8);
+    }
+    return m;
+  }
+
   const std::map<std::string, std::function<Measured (const Context &)>> cases =
     {{"elasticity_mms", elasticity_mms},
      {"heat_mms", heat_mms},
@@ -384,7 +499,9 @@ namespace
      {"dynamic_relaxation", dynamic_relaxation},
      {"bar_vibration", bar_vibration},
      {"heat_slab", heat_slab},
-     {"gmsh_mesh", gmsh_mesh}};
+     {"gmsh_mesh", gmsh_mesh},
+     {"three_d", three_d},
+     {"nodal_loads", nodal_loads}};
 } // namespace
 
 int
