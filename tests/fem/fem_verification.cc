@@ -194,6 +194,34 @@ namespace
       "DR tip deflection vs Timoshenko", tip, cantilever_timoshenko, 0.01);
     // Converged to 1e-7 relative residual: solutions agree to ~1e-6.
     m.add ("DR tip deflection", tip, 1e-5);
+
+    // Kinetic damping on the bar of fem_bar_vibration.prm pulled by an end
+    // traction t = 0.01: u(L) = t L / E exactly (linear in x), reaction -t H.
+    const auto bar_prm =
+      parameters (c,
+                  "fem_bar_vibration.prm",
+                  {{"Problem", "dynamic_relaxation"},
+                   {"Initial conditions/Displacement", ""},
+                   {"Boundary condition 1/Boundary id", "1"},
+                   {"Boundary condition 1/Type", "neumann"},
+                   {"Boundary condition 1/Function", "0.01; 0"},
+                   {"Dynamic relaxation/Damping", "kinetic"},
+                   {"Dynamic relaxation/Tolerance", "1e-8"},
+                   {"Output/VTU", "false"},
+                   {"Output/History interval", "10"},
+                   {"Output/Directory", c.output + "/kinetic_bar"}});
+    fem::Elasticity<2> bar (bar_prm, c.comm);
+    bar.setup ();
+    const nlohmann::json bar_summary = fem::run_dynamic_relaxation (bar);
+    const double end_u = bar.point_value (bar.solution (), {1, 0.025}) (0);
+    std::cout << "  kinetic damping, bar: " << bar_summary["iterations"]
+              << " iterations" << std::endl;
+    c.check.relative ("kinetic DR bar: u(L) vs t L / E", end_u, 0.01, 1e-6);
+    c.check.relative ("kinetic DR bar: reaction vs -t H",
+                      bar_summary["boundary_forces"]["0"][0].get<double> (),
+                      -0.01 * 0.05,
+                      1e-6);
+    m.add ("kinetic DR u(L)", end_u, 1e-6);
     return m;
   }
 
