@@ -106,3 +106,6 @@ demfe_fem_bad_prm(bad_function "Loads/Body force' = 'sin\\(x; 0'" "expression")
 demfe_fem_bad_prm(components "Boundary condition 0/Function' = '0'" "2 muParser")
 demfe_fem_bad_prm(time_step_above_critical "Time/Time step' = 1" "critical")
 demfe_fem_bad_prm(unknown_key "Colour")
+add_test(NAME unit.fem_print_parameters
+  COMMAND sh -c "$<TARGET_FILE:demfe-fem> --print-parameters | grep -q 'set Problem' && $<TARGET_FILE:demfe-fem> --print-parameters | grep -q 'subsection Boundary condition 7'")
+set_tests_properties(unit.fem_print_parameters PROPERTIES LABELS unit)

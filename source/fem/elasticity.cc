@@ -109,8 +109,8 @@ namespace demfe::fem
           ? parse_function<dim> (
               "Boundary condition/Function", bc.expression, dim)
           : nullptr);
-    applied_tractions.assign (prm.boundary_conditions.size (),
-                              std::vector<double> (dim, 0.0));
+    traction_integrals.assign (prm.boundary_conditions.size (),
+                               std::vector<double> (dim, 0.0));
   }
 
   template <int dim>
@@ -265,7 +265,7 @@ namespace demfe::fem
     dealii::Utilities::MPI::sum (integrals, comm, integrals);
     for (unsigned int b = 0; b < tractions.size (); ++b)
       for (unsigned int d = 0; d < dim; ++d)
-        applied_tractions[b][d] = integrals[b * dim + d];
+        traction_integrals[b][d] = integrals[b * dim + d];
     if (nodal_load)
     {
       VectorType extra (owned, comm);
@@ -351,7 +351,7 @@ namespace demfe::fem
       dirichlet->sum_per_condition (f_int, dim);
     for (unsigned int b = 0; b < forces.size (); ++b)
       if (prm.boundary_conditions[b].type == BoundaryType::neumann)
-        forces[b] = applied_tractions[b];
+        forces[b] = traction_integrals[b];
     return forces;
   }
 
@@ -493,6 +493,13 @@ namespace demfe::fem
     summary["wall_time"] = timer.wall_time ();
     output.write_summary (summary);
     return summary;
+  }
+
+  template <int dim>
+  const std::vector<std::vector<double>> &
+  Elasticity<dim>::applied_tractions () const
+  {
+    return traction_integrals;
   }
 
   template <int dim>

@@ -168,6 +168,8 @@ namespace demfe::fem
                                         "energy_balance"};
     for (unsigned int d = 0; d < dim; ++d)
       columns.push_back (std::string ("probe_") + "xyz"[d]);
+    for (const std::string &c : elasticity.force_columns ())
+      columns.push_back (c);
     output.open_history (columns);
     const auto probe = make_probe (elasticity);
 
@@ -213,6 +215,20 @@ namespace demfe::fem
         time, kinetic, strain, work, dissipation, balance};
       const auto p = probe->values (u);
       row.insert (row.end (), p.begin (), p.end ());
+      // Reactions f_int + C v - f_ext at the prescribed nodes (their own
+      // inertia left out); applied tractions on the Neumann ids.
+      VectorType reaction (f_int);
+      reaction += cv;
+      reaction -= f_ext;
+      const auto reactions = dirichlet.sum_per_condition (reaction, dim);
+      for (unsigned int b = 0; b < reactions.size (); ++b)
+      {
+        const bool neumann =
+          prm.boundary_conditions[b].type == BoundaryType::neumann;
+        for (unsigned int d = 0; d < dim; ++d)
+          row.push_back (neumann ? elasticity.applied_tractions ()[b][d]
+                                 : reactions[b][d]);
+      }
       output.history_row (row);
       return balance;
     };

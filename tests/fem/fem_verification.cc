@@ -298,6 +298,39 @@ namespace
                         0.01);
       m.add ("damped peak", peak, 1e-10);
     }
+    {
+      // The end x = 0 pushed at constant speed v0 (time-dependent
+      // Dirichlet): before the wave reaches x = L (t < L / c) the support
+      // force is the impedance force rho c v0 H.
+      const double v0 = 1e-3;
+      const auto   prm =
+        parameters (c,
+                    "fem_bar_vibration.prm",
+                    {{"Initial conditions/Displacement", ""},
+                     {"Boundary condition 0/Function", "0.001*t; 0"},
+                     {"Time/End time", "0.9"},
+                     {"Output/Directory", c.output + "/pushed"},
+                     {"Output/VTU", "false"}});
+      fem::Elasticity<2> bar (prm, c.comm);
+      bar.setup ();
+      fem::run_elastodynamics (bar);
+      MPI_Barrier (c.comm);
+      auto   history = testing::read_history (c.output + "/pushed/history.csv");
+      double sum     = 0;
+      unsigned int n = 0;
+      for (unsigned int i = 0; i < history["time"].size (); ++i)
+        if (history["time"][i] > 0.2)
+        {
+          sum += history["force_0_x"][i];
+          ++n;
+        }
+      c.check.relative ("pushed bar: mean support force, 0.2 < t < 0.9, vs "
+                        "rho c v0 H",
+                        sum / n,
+                        v0 * 0.05,
+                        0.02);
+      m.add ("pushed bar force", sum / n, 1e-8);
+    }
     return m;
   }
 

@@ -70,6 +70,11 @@ namespace demfe::fem
     std::vector<std::vector<double>>
     boundary_forces (const VectorType &u, const double time);
 
+    /// The integral of each Neumann traction at the last external_force():
+    /// [condition][component] (zero for Dirichlet conditions).
+    const std::vector<std::vector<double>> &
+    applied_tractions () const;
+
     /// L2 and H1-seminorm errors against Verification/Exact solution.
     std::pair<double, double>
     errors (const VectorType &u, const double time) const;
@@ -139,7 +144,7 @@ namespace demfe::fem
     std::unique_ptr<dealii::FunctionParser<dim>>              body_force;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> tractions;
     /// Integral of each Neumann traction at the last external_force().
-    std::vector<std::vector<double>> applied_tractions;
+    std::vector<std::vector<double>> traction_integrals;
     NodalLoad                        nodal_load;
     double                           critical_step = 0;
     double                           wave_step     = 0;
