@@ -109,3 +109,18 @@ demfe_fem_bad_prm(unknown_key "Colour")
 add_test(NAME unit.fem_print_parameters
   COMMAND sh -c "$<TARGET_FILE:demfe-fem> --print-parameters | grep -q 'set Problem' && $<TARGET_FILE:demfe-fem> --print-parameters | grep -q 'subsection Boundary condition 7'")
 set_tests_properties(unit.fem_print_parameters PROPERTIES LABELS unit)
+
+# VTU output of demfe-fem (all pieces, stress and rank fields) against beam
+# theory, on 1 and on 2 ranks.
+file(MAKE_DIRECTORY ${TEST_OUTPUT}/fem/stress_vtu ${TEST_OUTPUT}/fem_mpi/stress_vtu)
+add_test(NAME verification.fem.stress_vtu
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fem/check_stress_vtu.py
+          output/fem_cantilever $<TARGET_FILE:demfe-fem> ${PRM_DIR}/fem_cantilever.prm
+  WORKING_DIRECTORY ${TEST_OUTPUT}/fem/stress_vtu)
+set_tests_properties(verification.fem.stress_vtu PROPERTIES LABELS verification)
+add_test(NAME mpi.fem.stress_vtu
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fem/check_stress_vtu.py
+          output/fem_cantilever ${DEMFE_MPIEXEC} -np ${DEMFE_MPI_RANKS}
+          $<TARGET_FILE:demfe-fem> ${PRM_DIR}/fem_cantilever.prm
+  WORKING_DIRECTORY ${TEST_OUTPUT}/fem_mpi/stress_vtu)
+set_tests_properties(mpi.fem.stress_vtu PROPERTIES LABELS mpi PROCESSORS ${DEMFE_MPI_RANKS})
