@@ -83,7 +83,7 @@ add_executable(test_fem fem/fem_verification.cc)
 deal_ii_setup_target(test_fem)
 target_link_libraries(test_fem demfe_fem)
 foreach(name elasticity_mms heat_mms cantilever dynamic_relaxation bar_vibration
-             heat_slab gmsh_mesh three_d nodal_loads)
+             heat_slab heat_theta gmsh_mesh three_d nodal_loads)
   add_test(NAME verification.fem.${name}
     COMMAND test_fem ${name} ${PRM_DIR} ${TEST_OUTPUT}/fem/${name})
   set_tests_properties(verification.fem.${name} PROPERTIES LABELS verification)

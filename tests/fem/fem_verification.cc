@@ -417,6 +417,40 @@ namespace
     return m;
   }
 
+  /// Temporal orders of the theta scheme on fem_heat_decay.prm.
+  Measured
+  heat_theta (const Context &c)
+  {
+    Measured m;
+    for (const double theta : {1.0, 0.5})
+    {
+      std::vector<double> l2;
+      for (const unsigned int steps : {10u, 20u, 40u})
+      {
+        const auto summary = fem::run_problem (
+          parameters (c,
+                      "fem_heat_decay.prm",
+                      {{"Heat/Theta", std::to_string (theta)},
+                       {"Time/Time step", std::to_string (0.05 / steps)}}),
+          c.comm);
+        l2.push_back (summary["l2_error"].get<double> ());
+        std::cout << "  theta " << theta << ", " << steps
+                  << " steps: L2 error at t = 0.05 " << l2.back () << std::endl;
+        m.add ("theta " + std::to_string (theta) + " steps " +
+                 std::to_string (steps),
+               l2.back (),
+               1e-6);
+      }
+      const double expected = theta == 1.0 ? 1 : 2;
+      c.check.absolute ((theta == 1.0 ? "implicit Euler" : "Crank-Nicolson") +
+                          std::string (" temporal L2 order (20 -> 40 steps)"),
+                        order (l2[1], l2[2]),
+                        expected,
+                        0.1);
+    }
+    return m;
+  }
+
   Measured
   gmsh_mesh (const Context &c)
   {
@@ -561,6 +595,7 @@ namespace
      {"bar_vibration", bar_vibration},
      {"heat_slab", heat_slab},
      {"gmsh_mesh", gmsh_mesh},
+     {"heat_theta", heat_theta},
      {"three_d", three_d},
      {"nodal_loads", nodal_loads}};
 } // namespace
