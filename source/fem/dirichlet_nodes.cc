@@ -17,6 +17,7 @@ namespace demfe::fem
     const dealii::DoFHandler<dim>        &dof_handler,
     const std::vector<BoundaryCondition> &conditions)
       : comm (dof_handler.get_communicator ())
+      , time_dependent (false)
   {
     const dealii::FiniteElement<dim> &fe = dof_handler.get_fe ();
     std::map<dealii::types::boundary_id, unsigned int> condition_of;
@@ -26,7 +27,11 @@ namespace demfe::fem
                                                 conditions[c].expression,
                                                 fe.n_components ()));
       if (conditions[c].type == BoundaryType::dirichlet)
+      {
         condition_of.emplace (conditions[c].boundary_id, c);
+        time_dependent =
+          time_dependent || fem::depends_on_time (conditions[c].expression);
+      }
     }
     const dealii::Quadrature<dim - 1> support (
       fe.get_unit_face_support_points ());
@@ -134,6 +139,13 @@ namespace demfe::fem
   DirichletNodes<dim>::nodes () const
   {
     return list;
+  }
+
+  template <int dim>
+  bool
+  DirichletNodes<dim>::depends_on_time () const
+  {
+    return time_dependent;
   }
 
   double

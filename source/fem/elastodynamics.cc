@@ -93,6 +93,11 @@ namespace demfe::fem
                         const double               dt,
                         VectorType                &v)
     {
+      if (!dirichlet.depends_on_time ())
+      {
+        dirichlet.set_zero (v);
+        return;
+      }
       VectorType next (u);
       dirichlet.apply (next_time, next);
       for (const auto &node : dirichlet.nodes ())

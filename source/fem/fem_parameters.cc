@@ -7,6 +7,8 @@
 #include <demfe/fem/fem_parameters.h>
 #include <demfe/fem/function_parsing.h>
 
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 

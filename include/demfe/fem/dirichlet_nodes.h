@@ -66,10 +66,15 @@ namespace demfe::fem
     const std::vector<Node> &
     nodes () const;
 
+    /// True when a Dirichlet expression names t.
+    bool
+    depends_on_time () const;
+
   private:
     std::vector<Node>                                         list;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> functions;
     MPI_Comm                                                  comm;
+    bool                                                      time_dependent;
   };
 
   /**
