@@ -173,9 +173,14 @@ namespace
   Measured
   dynamic_relaxation (const Context &c)
   {
-    Measured   m;
-    const auto prm =
-      parameters (c, "fem_cantilever.prm", {{"Problem", "dynamic_relaxation"}});
+    Measured           m;
+    const auto         prm = parameters (c,
+                                 "fem_cantilever.prm",
+                                 {{"Problem", "dynamic_relaxation"},
+                                          // 20 x 1 cells: half the iterations of 40 x
+                                          // 2, as omega_max ~ 1 / h.
+                                          {"Mesh/Subdivisions", "20, 1"},
+                                          {"Output/VTU", "false"}});
     fem::Elasticity<2> beam (prm, c.comm);
     beam.setup ();
     beam.solve_static (prm.end_time);
