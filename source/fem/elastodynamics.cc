@@ -41,12 +41,11 @@ namespace demfe::fem
             for (unsigned int i = 0; i < local.size (); ++i)
             {
               const unsigned int c = fe.system_to_component_index (i).first;
-              const double       distance = points[local[i]].distance (at);
-              if (owned.is_element (local[i]) && distance < best[c])
+              const double       d = points[local[i]].distance (at);
+              if (owned.is_element (local[i]) && d < best[c])
               {
-                best[c] = distance;
+                best[c] = d;
                 dof[c]  = local[i];
-                point   = points[local[i]];
               }
             }
           }
@@ -76,12 +75,12 @@ namespace demfe::fem
         return v;
       }
 
+      /// Distance of the recorded node from the requested point.
       double distance;
 
     private:
       MPI_Comm                                     comm;
       std::vector<dealii::types::global_dof_index> dof;
-      dealii::Point<dim>                           point;
     };
 
     /// v_i = (g(t + dt) - u_i) / dt at the prescribed nodes.
