@@ -525,6 +525,33 @@ namespace
                         1e-10);
       m.add ("cylinder flow", summary["heat_flows"]["1"].get<double> (), 1e-8);
     }
+    {
+      // The fixed-free bar of fem_bar_vibration.prm in 3D (40 x 1 x 1 Q1).
+      const auto prm = parameters (
+        c,
+        "fem_bar_vibration.prm",
+        {{"Dimension", "3"},
+         {"Mesh/Lower corner", "0, 0, 0"},
+         {"Mesh/Upper corner", "1, 0.05, 0.05"},
+         {"Mesh/Subdivisions", "40, 1, 1"},
+         {"Initial conditions/Displacement", "0.01*sin(pi*x/2); 0; 0"},
+         {"Boundary condition 0/Function", "0; 0; 0"},
+         {"Output/Probe point", "1, 0, 0"},
+         {"Output/VTU", "false"},
+         {"Output/Directory", c.output + "/bar"}});
+      fem::Elasticity<3> bar (prm, c.comm);
+      bar.setup ();
+      fem::run_elastodynamics (bar);
+      MPI_Barrier (c.comm);
+      auto history = testing::read_history (c.output + "/bar/history.csv");
+      const auto crossings =
+        zero_crossings (history["time"], history["probe_x"]);
+      const double period =
+        crossings.size () >= 3 ? crossings[2] - crossings[0] : 0;
+      c.check.relative (
+        "3D bar: first longitudinal period vs 4 L / c", period, 4.0, 0.01);
+      m.add ("3D bar period", period, 1e-10);
+    }
     return m;
   }
 
