@@ -124,3 +124,4 @@ add_test(NAME mpi.fem.stress_vtu
           $<TARGET_FILE:demfe-fem> ${PRM_DIR}/fem_cantilever.prm
   WORKING_DIRECTORY ${TEST_OUTPUT}/fem_mpi/stress_vtu)
 set_tests_properties(mpi.fem.stress_vtu PROPERTIES LABELS mpi PROCESSORS ${DEMFE_MPI_RANKS})
+demfe_fem_bad_prm(no_dirichlet "Problem' = 'elasticity' needs at least one" "dirichlet")

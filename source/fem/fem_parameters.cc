@@ -476,6 +476,22 @@ namespace demfe::fem
       check_functions<2> (p);
     else
       check_functions<3> (p);
+    {
+      // Without a Dirichlet id K is singular (rigid motions, constant T).
+      bool dirichlet = false;
+      for (const BoundaryCondition &bc : p.boundary_conditions)
+        dirichlet = dirichlet || bc.type == BoundaryType::dirichlet;
+      const bool static_problem =
+        p.problem == Problem::elasticity ||
+        p.problem == Problem::dynamic_relaxation ||
+        (p.problem == Problem::heat && p.heat_scheme == HeatScheme::steady);
+      AssertThrow (dirichlet || !static_problem,
+                   dealii::ExcMessage (
+                     "parameter 'Problem' = '" + problem +
+                     "' needs at least one 'Boundary condition <i>' with 'Type "
+                     "= dirichlet' (without one the static problem is "
+                     "singular)"));
+    }
     return p;
   }
 } // namespace demfe::fem
