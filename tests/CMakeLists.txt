@@ -127,3 +127,14 @@ add_test(NAME mpi.fem.stress_vtu
   WORKING_DIRECTORY ${TEST_OUTPUT}/fem_mpi/stress_vtu)
 set_tests_properties(mpi.fem.stress_vtu PROPERTIES LABELS mpi PROCESSORS ${DEMFE_MPI_RANKS})
 demfe_fem_bad_prm(no_dirichlet "Problem' = 'elasticity' needs at least one" "dirichlet")
+
+# Thermal (section 6): a thermal step above its limit is refused before the
+# run, and with the override the run stops by itself.
+demfe_bad_prm(thermal_interval "Update interval' = 50000" "thermal critical step" "\\[1, 16755\\]")
+add_test(NAME stability.thermal_step_above_critical
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/stability/thermal_step_above_critical.prm
+          "at t = .* the temperature of particle [01] has oscillated with growing amplitude")
+set_tests_properties(stability.thermal_step_above_critical PROPERTIES LABELS stability)
+target_compile_definitions(test_thermal PRIVATE
+  DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")

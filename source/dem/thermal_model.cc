@@ -277,9 +277,9 @@ namespace demfe::dem
                      " has oscillated with growing amplitude over " +
                      std::to_string (oscillation_limit) +
                      " thermal updates: the thermal step " +
-                     core::format_number (dt) +
-                     " s is above the forward-Euler limit " +
-                     core::format_number (limit) + " s (eq. 128)"));
+                     core::format_number (dt) + " s is above the bound " +
+                     core::format_number (limit) +
+                     " s of the forward-Euler limit (eq. 128, Gershgorin)"));
       if (expansion[i] != 0.)
       {
         p.radius[i] =

@@ -9,6 +9,8 @@
 //  - frictional heating of a ball pushed along a wall (eqs. 134-139):
 //    chi mu F_n (slip) split by effusivity, heat balance to round-off;
 //  - thermal expansion of two balls between fixed walls: F = 4/3 k dR.
+#include <demfe/core/csv_writer.h>
+
 #include "../test_tools.h"
 
 using namespace demfe;
@@ -161,6 +163,101 @@ main (int argc, char **argv)
                         s["thermal"]["heat_balance_error"].get<double> (),
                         0.,
                         1e-13 * m * 500. * 293.15);
+      }
+
+      // Convective cooling, 3D and 2D, and radiative cooling (3D).
+      {
+        const double C = m * 500.;
+        for (const int dim : {3, 2})
+        {
+          const double area =
+            dim == 3 ? 4. * M_PI * R * R : 2. * M_PI * R * (4. * R / 3.);
+          const double      tau = C / (1e4 * area);
+          const std::string prm_file =
+            dim == 3 ? prm + "/thermal_cooling.prm"
+                     : std::string (DEMFE_TEST_SCENES) + "/cooling_2d.prm";
+          const nlohmann::json s =
+            dim == 3
+              ? testing::run_scene<3> (prm_file, out + "/cooling_3d", {})
+              : testing::run_scene<2> (prm_file, out + "/cooling_2d", {});
+          const double t = s["end_time"].get<double> ();
+          check.relative (
+            std::to_string (dim) +
+              "D convection: theta - theta_inf = 100 K exp(-t h A / (m c))",
+            s["particles"]["0"]["temperature"].get<double> () - 300.,
+            100. * std::exp (-t / tau),
+            1e-4);
+          check.relative (std::to_string (dim) +
+                            "D convection: heat convected = heat lost",
+                          s["thermal"]["heat_convected"].get<double> (),
+                          -s["thermal"]["heat_stored"].get<double> (),
+                          1e-12);
+        }
+        // Radiation: d theta / dt = -k (theta^4 - theta_inf^4) integrates to
+        // t = F(theta) - F(theta_0), F = (ln((theta + ti) / (theta - ti)) +
+        // 2 atan(theta / ti)) / (4 k ti^3).
+        const double eps = 0.8, ti = 300.,
+                     k         = eps * 5.670374419e-8 * 4. * M_PI * R * R / C;
+        const nlohmann::json s = testing::run_scene<3> (
+          prm + "/thermal_cooling.prm",
+          out + "/radiation",
+          {{"Thermal/Convection coefficient", "0"},
+           {"Thermal/Emissivity", core::format_number (eps)},
+           {"Particles/Particle 0/Temperature", "1000"},
+           {"Time/End time", "10"},
+           {"Time/Time step", "1e-3"}});
+        const auto F = [&] (const double theta)
+        {
+          return (std::log ((theta + ti) / (theta - ti)) +
+                  2. * std::atan (theta / ti)) /
+                 (4. * k * ti * ti * ti);
+        };
+        const double theta = s["particles"]["0"]["temperature"].get<double> ();
+        check.relative ("radiation: time to cool from 1000 K to theta_end",
+                        s["end_time"].get<double> (),
+                        F (theta) - F (1000.),
+                        1e-4);
+      }
+
+      // Error against run time: the pair's temperature difference at t = tau
+      // for thermal steps dt_th = 1e-6 ... 1e-3 s (forward Euler: first order).
+      {
+        const double        c_i = m * 500., c_j = m * 900., H = 1000.;
+        const double        tau = c_i * c_j / (H * (c_i + c_j));
+        core::CsvWriter     table (out + "/thermal_time_step_sweep.csv",
+                               {"thermal_time_step", "error", "wall_time"});
+        std::vector<double> errors;
+        std::cout << "thermal step [s]  rel. error of dtheta(tau)  stepping "
+                     "wall time [s]\n";
+        for (const unsigned int interval :
+             {1000u, 300u, 100u, 30u, 10u, 3u, 1u})
+        {
+          const double        dt_th = interval * 1e-6;
+          const unsigned long n =
+            static_cast<unsigned long> (std::round (tau / dt_th));
+          const nlohmann::json s = testing::run_scene<3> (
+            prm + "/thermal_pair.prm",
+            out + "/sweep",
+            {{"Thermal/Update interval", std::to_string (interval)},
+             {"Time/End time", core::format_number (n * dt_th)},
+             {"Output/History interval", "100000000"},
+             {"Output/Energy balance", "false"}});
+          const double d = s["particles"]["0"]["temperature"].get<double> () -
+                           s["particles"]["1"]["temperature"].get<double> ();
+          const double error =
+            d / (100. * std::exp (-static_cast<double> (n) * dt_th / tau)) - 1.;
+          errors.push_back (std::abs (error));
+          table.write_row (
+            {dt_th, error, s["stepping_wall_time"].get<double> ()});
+          std::cout << std::setw (16) << dt_th << ' ' << std::setw (26) << error
+                    << ' ' << std::setw (12)
+                    << s["stepping_wall_time"].get<double> () << '\n';
+        }
+        // First order: 1000x smaller step, about 1000x smaller error.
+        check.relative ("sweep: error ratio over a 1000x smaller thermal step",
+                        errors.front () / errors.back (),
+                        1000.,
+                        0.1);
       }
 
       // Thermal expansion between fixed walls.
