@@ -10,8 +10,10 @@ namespace demfe::core
 {
   TimeFunction::TimeFunction (const std::string &key,
                               const std::string &expression,
-                              const unsigned int n_components)
+                              const unsigned int n_components,
+                              const std::string &variable)
       : key (key)
+      , variable (variable)
   {
     const std::vector<std::string> components =
       dealii::Utilities::split_string_list (expression, ';');
@@ -27,17 +29,19 @@ namespace demfe::core
     parser = std::make_unique<dealii::FunctionParser<1>> (n_components);
     try
     {
-      // FunctionParser<1> names its space variable; only t is meant to be used.
-      parser->initialize ("unused_x,t", components, {}, true);
+      // FunctionParser<1> names its space variable; only the time-like
+      // argument is meant to be used.
+      parser->initialize ("unused_x," + variable, components, {}, true);
       for (unsigned int c = 0; c < n_components; ++c)
         value (0., c);
     }
     catch (const std::exception &exc)
     {
       AssertThrow (false,
-                   dealii::ExcMessage (
-                     "parameter '" + key + "' = '" + expression +
-                     "' is not a valid function of t: " + message_of (exc)));
+                   dealii::ExcMessage ("parameter '" + key + "' = '" +
+                                       expression +
+                                       "' is not a valid function of " +
+                                       variable + ": " + message_of (exc)));
     }
   }
 
@@ -48,8 +52,8 @@ namespace demfe::core
     const double v = parser->value (dealii::Point<1> (), component);
     AssertThrow (std::isfinite (v),
                  dealii::ExcMessage ("parameter '" + key + "' evaluates to " +
-                                     std::to_string (v) +
-                                     " at t = " + std::to_string (time)));
+                                     std::to_string (v) + " at " + variable +
+                                     " = " + std::to_string (time)));
     return v;
   }
 

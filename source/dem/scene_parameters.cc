@@ -283,6 +283,22 @@ namespace demfe::dem
       "0.5",
       Double (),
       "Thermal step over the thermal critical step, in (0, 1].");
+    prm.declare_entry ("Young modulus factor",
+                       "1",
+                       Anything (),
+                       "Factor on E of both sides as a function of the "
+                       "contact temperature T (mean of the two sides; a "
+                       "particle's own against a wall).");
+    prm.declare_entry ("Friction factor",
+                       "1",
+                       Anything (),
+                       "Factor on mu as a function of the contact "
+                       "temperature T.");
+    prm.declare_entry ("Conductance factor",
+                       "1",
+                       Anything (),
+                       "Factor on H as a function of the contact "
+                       "temperature T.");
     prm.declare_entry ("Allow time step above critical",
                        "false",
                        Bool (),
@@ -655,6 +671,12 @@ namespace demfe::dem
         th.get_double ("Safety factor", Range::left_open (0., 1.));
       t.allow_step_above_critical =
         th.get_bool ("Allow time step above critical");
+      t.youngs_modulus_factor = th.get ("Young modulus factor");
+      t.friction_factor       = th.get ("Friction factor");
+      t.conductance_factor    = th.get ("Conductance factor");
+      for (const std::string key :
+           {"Young modulus factor", "Friction factor", "Conductance factor"})
+        core::TimeFunction (th.path (key), th.get (key), 1, "T");
     }
     {
       PrmScope p (prm, "Physics");

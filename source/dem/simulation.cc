@@ -134,6 +134,11 @@ namespace demfe::dem
     {
       thermal = std::make_unique<ThermalModel<dim>> (p, particles);
       contacts->track_heat ();
+      if (p.thermal.youngs_modulus_factor != "1" ||
+          p.thermal.friction_factor != "1")
+        contacts->make_temperature_dependent (thermal->temperatures (),
+                                              p.thermal.youngs_modulus_factor,
+                                              p.thermal.friction_factor);
       unsigned int worst = 0;
       thermal_critical   = thermal->critical_time_step (
         particles, thermal->initial_contacts (particles), worst);

@@ -25,6 +25,9 @@ namespace demfe::dem
       , cylinder_length (scene.cylinder_length)
       , walls (scene.walls)
   {
+    if (input.conductance_factor != "1")
+      conductance_factor = std::make_unique<core::TimeFunction> (
+        "Thermal/Conductance factor", input.conductance_factor, 1, "T");
     const unsigned int n = p.size ();
     friction_heat.assign (n, 0.);
     last_change.assign (n, 0.);
@@ -69,10 +72,15 @@ namespace demfe::dem
   {
     if (c.wall && !wall_theta[c.j])
       return 0.; // adiabatic wall
-    return input.conductance_from_area
-             ? input.conductance_coefficient * input.contact_area_factor *
-                 c.effective_radius * c.effective_radius // eqs. 125-126
-             : input.contact_conductance;                // eq. 127
+    const double h = input.conductance_from_area
+                       ? input.conductance_coefficient *
+                           input.contact_area_factor * c.effective_radius *
+                           c.effective_radius       // eqs. 125-126
+                       : input.contact_conductance; // eq. 127
+    if (!conductance_factor)
+      return h;
+    const double t_c = c.wall ? theta[c.i] : 0.5 * (theta[c.i] + theta[c.j]);
+    return h * conductance_factor->value (t_c, 0);
   }
 
   template <int dim>

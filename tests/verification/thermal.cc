@@ -165,6 +165,41 @@ main (int argc, char **argv)
                         1e-13 * m * 500. * 293.15);
       }
 
+      // Temperature-dependent contact parameters: a ball at 393.15 K
+      // pushed along the wall with E halved and mu(T) = 0.3 (1 - 0.002
+      // (T - 293.15)) = 0.24; the pair with H doubled decays twice as fast.
+      {
+        const nlohmann::json s = testing::run_scene<3> (
+          prm + "/thermal_friction_wall.prm",
+          out + "/friction_hot",
+          {{"Particles/Particle 0/Temperature", "393.15"},
+           {"Thermal/Young modulus factor", "0.5"},
+           {"Thermal/Friction factor", "1 - 0.002 * (T - 293.15)"}});
+        const double f_n = 0.5 * 0.04 * M_PI * 200e9 * R * 1e-6;
+        const auto  &f   = s["walls"]["0"]["force"];
+        check.relative ("hot ball: normal force with E(T) = E / 2 [N]",
+                        -f[2].get<double> (),
+                        f_n,
+                        1e-9);
+        check.relative ("hot ball: sliding force mu(T) F_n [N]",
+                        f[0].get<double> (),
+                        0.24 * f_n,
+                        1e-5);
+        const double         c_i = m * 500., c_j = m * 900.;
+        const double         tau = c_i * c_j / (1000. * (c_i + c_j));
+        const nlohmann::json p   = testing::run_scene<3> (
+          prm + "/thermal_pair.prm",
+          out + "/pair_h_factor",
+          {{"Thermal/Conductance factor", "2"},
+             {"Time/Time step", "2e-7"},
+             {"Time/End time", core::format_number (tau)}});
+        check.relative ("pair with H(T) = 2 H: theta_i - theta_j at tau [K]",
+                        p["particles"]["0"]["temperature"].get<double> () -
+                          p["particles"]["1"]["temperature"].get<double> (),
+                        100. * std::exp (-2.),
+                        1e-4);
+      }
+
       // Convective cooling, 3D and 2D, and radiative cooling (3D).
       {
         const double C = m * 500.;

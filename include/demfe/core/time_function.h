@@ -16,10 +16,13 @@ namespace demfe::core
   class TimeFunction
   {
   public:
-    /// @p key is used in error messages (syntax errors, wrong component count).
+    /// @p key is used in error messages (syntax errors, wrong component
+    /// count); @p variable names the argument in the expression ("t", or
+    /// "T" for a function of temperature).
     TimeFunction (const std::string &key,
                   const std::string &expression,
-                  const unsigned int n_components);
+                  const unsigned int n_components,
+                  const std::string &variable = "t");
 
     double
     value (const double time, const unsigned int component) const;
@@ -33,6 +36,7 @@ namespace demfe::core
 
   private:
     std::string                                key;
+    std::string                                variable;
     std::unique_ptr<dealii::FunctionParser<1>> parser;
     bool                                       zero;
   };

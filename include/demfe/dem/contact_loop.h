@@ -1,6 +1,7 @@
 #ifndef demfe_dem_contact_loop_h
 #define demfe_dem_contact_loop_h
 
+#include <demfe/core/time_function.h>
 #include <demfe/dem/contact_kinematics.h>
 #include <demfe/dem/contact_law.h>
 #include <demfe/dem/contact_model.h>
@@ -10,6 +11,7 @@
 #include <demfe/dem/walls.h>
 
 #include <algorithm>
+#include <memory>
 #include <tuple>
 #include <vector>
 
@@ -38,7 +40,9 @@ namespace demfe::dem
 
     ContactLoop (const std::vector<Material> &materials,
                  const ContactLawInput       &input)
-        : n_materials (materials.size ())
+        : materials (materials)
+        , input (input)
+        , n_materials (materials.size ())
         , bond_gap (input.bond_gap)
     {
       for (const Material &a : materials)
@@ -155,8 +159,14 @@ namespace demfe::dem
             if (!overlapping)
               continue;
           }
-          History           h       = carried_history (pairs, old, i, j);
-          const Parameters &law     = parameters (p.material[i], p.material[j]);
+          History           h = carried_history (pairs, old, i, j);
+          const Parameters &law =
+            temperature
+              ? at_temperature (p.material[i],
+                                p.material[j],
+                                0.5 * ((*temperature)[i] + (*temperature)[j]),
+                                scaled)
+              : parameters (p.material[i], p.material[j]);
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt);
           apply (p, k, i, j, f);
           if (tracking_heat)
@@ -220,8 +230,12 @@ namespace demfe::dem
             if (!overlapping)
               continue;
           }
-          History           h   = carried_history (wall_contacts, old, i, w);
-          const Parameters &law = parameters (p.material[i], walls[w].material);
+          History           h = carried_history (wall_contacts, old, i, w);
+          const Parameters &law =
+            temperature
+              ? at_temperature (
+                  p.material[i], walls[w].material, (*temperature)[i], scaled)
+              : parameters (p.material[i], walls[w].material);
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt);
           if (tracking_energy)
           {
@@ -337,6 +351,18 @@ namespace demfe::dem
     }
 
     void
+    make_temperature_dependent (const std::vector<double> &theta,
+                                const std::string &youngs_modulus_factor,
+                                const std::string &friction_factor) override
+    {
+      temperature    = &theta;
+      modulus_factor = std::make_unique<core::TimeFunction> (
+        "Thermal/Young modulus factor", youngs_modulus_factor, 1, "T");
+      mu_factor = std::make_unique<core::TimeFunction> (
+        "Thermal/Friction factor", friction_factor, 1, "T");
+    }
+
+    void
     track_heat () override
     {
       tracking_heat = true;
@@ -406,6 +432,24 @@ namespace demfe::dem
       unsigned int j;
       History      history;
     };
+
+    /// The law's parameters at the contact temperature @p theta, kept in
+    /// @p storage.
+    const Parameters &
+    at_temperature (const unsigned int material_i,
+                    const unsigned int material_j,
+                    const double       theta,
+                    Parameters        &storage) const
+    {
+      Material     a = materials[material_i], b = materials[material_j];
+      const double f = modulus_factor->value (theta, 0);
+      a.youngs_modulus *= f;
+      b.youngs_modulus *= f;
+      ContactLawInput in = input;
+      in.friction *= mu_factor->value (theta, 0);
+      storage = Law::make_parameters (a, b, in);
+      return storage;
+    }
 
     /// What contact_power() needs of a contact evaluated this step.
     struct EnergyRecord
@@ -542,6 +586,12 @@ namespace demfe::dem
       }
     }
 
+    std::vector<Material>                        materials;
+    ContactLawInput                              input;
+    const std::vector<double>                   *temperature = nullptr;
+    std::unique_ptr<core::TimeFunction>          modulus_factor;
+    std::unique_ptr<core::TimeFunction>          mu_factor;
+    Parameters                                   scaled;
     std::size_t                                  n_materials;
     std::vector<Parameters>                      table;
     double                                       bond_gap;

@@ -92,6 +92,14 @@ namespace demfe::dem
     contact_power (const std::vector<dealii::Tensor<1, dim>> &v,
                    const std::vector<AngularVector<dim>>     &omega) const = 0;
 
+    /// Evaluate the law at each contact's temperature from now on: E of both
+    /// sides and mu times the factors (functions of T), T the mean of the
+    /// two sides' @p temperature (a particle's own against a wall).
+    virtual void
+    make_temperature_dependent (const std::vector<double> &temperature,
+                                const std::string &youngs_modulus_factor,
+                                const std::string &friction_factor) = 0;
+
     /// From now on, list every contact of a step for the thermal model.
     virtual void
     track_heat () = 0;

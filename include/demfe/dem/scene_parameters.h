@@ -90,6 +90,11 @@ namespace demfe::dem
     unsigned int update_interval           = 0;
     double       safety_factor             = 0.5;
     bool         allow_step_above_critical = false;
+    /// Factors on E, mu and H as muparser functions of the contact's
+    /// temperature T; "1": no temperature dependence.
+    std::string youngs_modulus_factor = "1";
+    std::string friction_factor       = "1";
+    std::string conductance_factor    = "1";
   };
 
   /// A contact to probe: particle @p first with particle @p second, or with

@@ -117,6 +117,7 @@ namespace demfe::dem
     std::vector<std::unique_ptr<core::TimeFunction>> wall_theta;
     std::vector<double>                              wall_effusivity;
     std::vector<PlaneWall<dim>>                      walls;
+    std::unique_ptr<core::TimeFunction>              conductance_factor;
 
     /// Heat balance [J].
     double        heat_sources        = 0.;
