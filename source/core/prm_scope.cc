@@ -130,4 +130,17 @@ namespace demfe::core
   PrmScope::get_tensor<2> (const std::string &) const;
   template dealii::Tensor<1, 3>
   PrmScope::get_tensor<3> (const std::string &) const;
+  void
+  set_by_path (dealii::ParameterHandler &prm,
+               const std::string        &path,
+               const std::string        &value)
+  {
+    const std::vector<std::string> parts =
+      dealii::Utilities::split_string_list (path, '/');
+    for (unsigned int i = 0; i + 1 < parts.size (); ++i)
+      prm.enter_subsection (parts[i]);
+    prm.set (parts.back (), value);
+    for (unsigned int i = 0; i + 1 < parts.size (); ++i)
+      prm.leave_subsection ();
+  }
 } // namespace demfe::core

@@ -95,19 +95,6 @@ namespace demfe::dem
       return result;
     }
 
-    void
-    set_override (ParameterHandler  &prm,
-                  const std::string &path,
-                  const std::string &value)
-    {
-      const std::vector<std::string> parts =
-        dealii::Utilities::split_string_list (path, '/');
-      for (unsigned int i = 0; i + 1 < parts.size (); ++i)
-        prm.enter_subsection (parts[i]);
-      prm.set (parts.back (), value);
-      for (unsigned int i = 0; i + 1 < parts.size (); ++i)
-        prm.leave_subsection ();
-    }
   } // namespace
 
   std::string
@@ -876,7 +863,7 @@ namespace demfe::dem
     declare_scene_parameters (prm, counts);
     core::read_parameter_file (prm, prm_file);
     for (const auto &[path, value] : overrides)
-      set_override (prm, path, value);
+      core::set_by_path (prm, path, value);
     return parse_scene_parameters<dim> (prm, counts, prm_file);
   }
 

@@ -17,6 +17,7 @@
 #include <demfe/fem/mesh.h>
 #include <demfe/fem/point_evaluation.h>
 #include <demfe/fem/run_output.h>
+#include <demfe/fem/solution_errors.h>
 
 #include <iostream>
 
@@ -367,26 +368,7 @@ namespace demfe::fem
     exact->set_time (time);
     VectorType ghosted (owned, relevant, comm);
     ghosted = u;
-    const dealii::QGauss<dim> quadrature (fe.degree + 2);
-    dealii::Vector<float>     cellwise (triangulation.n_active_cells ());
-    dealii::VectorTools::integrate_difference (dofs,
-                                               ghosted,
-                                               *exact,
-                                               cellwise,
-                                               quadrature,
-                                               dealii::VectorTools::L2_norm);
-    const double l2 = dealii::VectorTools::compute_global_error (
-      triangulation, cellwise, dealii::VectorTools::L2_norm);
-    dealii::VectorTools::integrate_difference (
-      dofs,
-      ghosted,
-      *exact,
-      cellwise,
-      quadrature,
-      dealii::VectorTools::H1_seminorm);
-    const double h1 = dealii::VectorTools::compute_global_error (
-      triangulation, cellwise, dealii::VectorTools::H1_seminorm);
-    return {l2, h1};
+    return l2_h1_errors (dofs, ghosted, *exact, fe.degree);
   }
 
   template <int dim>

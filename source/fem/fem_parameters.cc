@@ -23,19 +23,6 @@ namespace demfe::fem
 
   namespace
   {
-    void
-    set_override (ParameterHandler  &prm,
-                  const std::string &path,
-                  const std::string &value)
-    {
-      const std::vector<std::string> parts =
-        dealii::Utilities::split_string_list (path, '/');
-      for (unsigned int i = 0; i + 1 < parts.size (); ++i)
-        prm.enter_subsection (parts[i]);
-      prm.set (parts.back (), value);
-      for (unsigned int i = 0; i + 1 < parts.size (); ++i)
-        prm.leave_subsection ();
-    }
 
     std::vector<double>
     get_list (const core::PrmScope &s,
@@ -288,7 +275,7 @@ namespace demfe::fem
     declare_fem_parameters (prm);
     core::read_parameter_file (prm, prm_file);
     for (const auto &[path, value] : overrides)
-      set_override (prm, path, value);
+      core::set_by_path (prm, path, value);
 
     FemParameters p;
     p.prm_file                = prm_file;

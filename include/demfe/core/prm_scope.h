@@ -66,6 +66,12 @@ namespace demfe::core
   read_parameter_file (dealii::ParameterHandler &prm,
                        const std::string        &filename,
                        const bool                skip_undefined = false);
+  /// Set the entry "Section/Subsection/Key" of @p prm to @p value (an
+  /// override given on top of a parameter file).
+  void
+  set_by_path (dealii::ParameterHandler &prm,
+               const std::string        &path,
+               const std::string        &value);
 } // namespace demfe::core
 
 #endif

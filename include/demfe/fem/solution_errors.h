@@ -1,0 +1,25 @@
+#ifndef demfe_fem_solution_errors_h
+#define demfe_fem_solution_errors_h
+
+#include <deal.II/base/function.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <utility>
+
+namespace demfe::fem
+{
+  /**
+   * L2 norm and H1 seminorm of (u_h - u_exact) over the whole (distributed)
+   * mesh, integrated with a Gauss rule two points above @p degree;
+   * @p ghosted holds the locally relevant entries of u_h.
+   */
+  template <int dim>
+  std::pair<double, double>
+  l2_h1_errors (const dealii::DoFHandler<dim>               &dofs,
+                const dealii::TrilinosWrappers::MPI::Vector &ghosted,
+                const dealii::Function<dim>                 &exact,
+                const unsigned int                           degree);
+} // namespace demfe::fem
+
+#endif
