@@ -112,6 +112,44 @@ main (int argc, char **argv)
                        "largest rel. error",
                        continuous,
                        1e-6);
+
+        // Error against run time: particle 0 at t = 1 / lambda_1 for
+        // thermal steps 1e-7 ... 1e-4 s (mechanical step 1e-7 s).
+        core::CsvWriter     sweep (out + "/chain_time_step_sweep.csv",
+                               {"thermal_time_step", "error", "wall_time"});
+        std::vector<double> chain_errors;
+        for (const unsigned int interval :
+             {1000u, 300u, 100u, 30u, 10u, 3u, 1u})
+        {
+          const double        dt_th = interval * 1e-7;
+          const unsigned long steps =
+            static_cast<unsigned long> (std::round (1. / lambda[1] / dt_th));
+          const double         t = steps * dt_th;
+          const nlohmann::json c = testing::run_scene<3> (
+            prm + "/thermal_chain.prm",
+            out + "/chain_sweep",
+            {{"Time/Time step", "1e-7"},
+             {"Time/End time", core::format_number (t)},
+             {"Thermal/Update interval", std::to_string (interval)},
+             {"Output/History interval", "100000000"},
+             {"Output/Energy balance", "false"}});
+          double exact = steady (1);
+          for (unsigned int k = 1; k <= n; ++k)
+            exact += coefficient[k] * std::sin (k * M_PI / (n + 1.)) *
+                     std::exp (-lambda[k] * t);
+          const double error =
+            c["particles"]["0"]["temperature"].get<double> () / exact - 1.;
+          chain_errors.push_back (std::abs (error));
+          sweep.write_row (
+            {dt_th, error, c["stepping_wall_time"].get<double> ()});
+          std::cout << "chain sweep: dt_th = " << dt_th << " s, rel. error "
+                    << error << ", stepping wall time "
+                    << c["stepping_wall_time"].get<double> () << " s\n";
+        }
+        check.relative ("chain sweep: error ratio over a 1000x smaller step",
+                        chain_errors.front () / chain_errors.back (),
+                        1000.,
+                        0.1);
         const nlohmann::json s = testing::run_scene<3> (
           prm + "/thermal_chain.prm", out + "/chain_steady", {});
         check.is_true ("chain: automatic update interval > 1",
