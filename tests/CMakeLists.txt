@@ -18,6 +18,10 @@ demfe_add_test_program(tangential_history unit/tangential_history.cc)
 add_test(NAME unit.tangential_history COMMAND test_tangential_history)
 set_tests_properties(unit.tangential_history PROPERTIES LABELS unit)
 
+demfe_add_test_program(neighbour_list unit/neighbour_list.cc)
+add_test(NAME unit.neighbour_list COMMAND test_neighbour_list)
+set_tests_properties(unit.neighbour_list PROPERTIES LABELS unit)
+
 demfe_add_test_program(central_difference unit/central_difference.cc)
 add_test(NAME unit.central_difference
   COMMAND test_central_difference ${CMAKE_CURRENT_SOURCE_DIR}/unit/free_flight.prm

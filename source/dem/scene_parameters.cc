@@ -6,7 +6,10 @@
 #include <demfe/core/prm_scope.h>
 #include <demfe/core/time_function.h>
 #include <demfe/dem/contact_law_registry.h>
+#include <demfe/dem/particle_file.h>
 #include <demfe/dem/scene_parameters.h>
+
+#include <filesystem>
 
 #include <limits>
 
@@ -230,6 +233,17 @@ namespace demfe::dem
       "total) and tangential force go to history.csv and whose collision "
       "results go to summary.json: 'i-j' for particles i < j, 'i-wk' for "
       "particle i and wall k, comma separated.");
+    prm.leave_subsection ();
+
+    prm.enter_subsection ("Contact detection");
+    prm.declare_entry (
+      "Skin",
+      "0",
+      Double (),
+      "Verlet skin [m], >= 0: the neighbour list holds the pairs closer than "
+      "the sum of the radii plus the skin and is rebuilt when particles may "
+      "have closed it (displacement plus radius growth); 0: rebuilt whenever "
+      "a particle moved. A tenth to a half of the typical radius is usual.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Thermal");
@@ -518,6 +532,13 @@ namespace demfe::dem
                        "0",
                        Integer (0),
                        "Number of subsections 'Particle k'.");
+    prm.declare_entry (
+      "Particle file",
+      "",
+      Anything (),
+      "CSV file of further particles, one a line: x, y[, z], r[, material]; "
+      "at rest, free, at 293.15 K; a relative path is relative to the prm "
+      "file. Numbered after the 'Particle k' subsections.");
     for (unsigned int p = 0; p < counts.n_particles; ++p)
     {
       prm.enter_subsection (numbered ("Particle", p));
@@ -617,6 +638,10 @@ namespace demfe::dem
         t.get_bool ("Allow time step above critical");
       s.impact_velocity =
         t.get_double ("Impact velocity", Range::non_negative ());
+    }
+    {
+      PrmScope d (prm, "Contact detection");
+      s.neighbour_skin = d.get_double ("Skin", Range::non_negative ());
     }
     {
       PrmScope o (prm, "Output");
@@ -813,6 +838,19 @@ namespace demfe::dem
         core::TimeFunction (p.path ("Moment"), in.moment, rotation_dim<dim>);
         core::TimeFunction (p.path ("Prescribed motion"), in.prescribed, dim);
         s.particles.push_back (in);
+      }
+      const std::string file = ps.get ("Particle file");
+      if (!file.empty ())
+      {
+        std::filesystem::path path (file);
+        if (path.is_relative ())
+          path = std::filesystem::path (prm_file).parent_path () / path;
+        for (const ParticleInput<dim> &in :
+             read_particle_file<dim> (path.string (),
+                                      ps.path ("Particle file"),
+                                      counts.n_materials,
+                                      293.15))
+          s.particles.push_back (in);
       }
     }
     {

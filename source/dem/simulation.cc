@@ -14,6 +14,7 @@
 #include <demfe/dem/energy_balance.h>
 #include <demfe/dem/simulation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -102,6 +103,7 @@ namespace demfe::dem
         impact_velocity = std::max (impact_velocity, 2. * v.norm ());
 
     contacts = make_contact_model<dim> (p.materials, p.contact_law);
+    contacts->set_neighbour_skin (p.neighbour_skin);
     dt_critical =
       contacts->critical_time_step (particles, p.walls, impact_velocity);
 
@@ -540,8 +542,23 @@ namespace demfe::dem
       summary["energy"] = energy.summary ();
     if (thermal)
       summary["thermal"].update (thermal->summary ());
-    summary["bonds"]          = {{"created", contacts.n_bonds ()},
-                                 {"broken", contacts.n_broken_bonds ()}};
+    summary["bonds"] = {{"created", contacts.n_bonds ()},
+                        {"broken", contacts.n_broken_bonds ()}};
+    if (particles.size () > 0)
+    {
+      // Bed height and spread of a packing without per-particle output.
+      dealii::Point<dim> lower = particles.position[0], upper = lower;
+      for (const dealii::Point<dim> &x : particles.position)
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          lower[d] = std::min (lower[d], x[d]);
+          upper[d] = std::max (upper[d], x[d]);
+        }
+      summary["centre_extent"] = {{"lower", to_json<dim> (lower)},
+                                  {"upper", to_json<dim> (upper)}};
+    }
+    summary["neighbour_list"] = {{"skin", s.neighbour_skin},
+                                 {"builds", contacts.n_neighbour_builds ()}};
     summary["final_contacts"] = {
       {"particle_particle", contacts.n_pair_contacts ()},
       {"particle_wall", contacts.n_wall_contacts ()}};

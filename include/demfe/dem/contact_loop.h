@@ -6,6 +6,7 @@
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/laws/brittle_bond.h>
+#include <demfe/dem/neighbour_list.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/walls.h>
 
@@ -23,9 +24,9 @@ namespace demfe::dem
    * merge with the old list, so no map is needed. Each pair is visited once
    * and Newton's third law applied (eq. 7 for the moments).
    *
-   * Candidate pairs are all pairs here (O(N^2), adequate for the chapter's
-   * few-body scenes); the linked-cell / Verlet-list search of the engine
-   * issue feeds the same loop in the same (i, j) order.
+   * Candidate pairs come from a Verlet list built by linked cells
+   * (NeighbourList), row by row in (i, j) order; pairs with an intact bond
+   * are added to it, so a bond acting beyond contact is still visited.
    */
   template <int dim, typename Law>
   class ContactLoop final : public ContactModel<dim>
@@ -107,11 +108,16 @@ namespace demfe::dem
       std::size_t        bond_cursor  = 0;
       unsigned int       probe_cursor = 0;
       const unsigned int n            = p.size ();
+      update_neighbours (p);
+      const std::vector<unsigned int> &candidates = neighbours.neighbours ();
       for (unsigned int i = 0; i < n; ++i)
-        for (unsigned int j = i + 1; j < n; ++j)
+        for (std::size_t c = neighbours.row_begin (i);
+             c < neighbours.row_end (i);
+             ++c)
         {
-          const double reach = p.radius[i] + p.radius[j];
-          const bool   overlapping =
+          const unsigned int j     = candidates[c];
+          const double       reach = p.radius[i] + p.radius[j];
+          const bool         overlapping =
             (p.position[j] - p.position[i]).norm_square () < reach * reach;
           laws::BrittleBond::State<dim> *bond =
             bonds.empty () ? nullptr : intact_bond (bonds, bond_cursor, i, j);
@@ -261,6 +267,18 @@ namespace demfe::dem
         }
     }
 
+    void
+    set_neighbour_skin (const double skin) override
+    {
+      neighbours = NeighbourList<dim> (skin);
+    }
+
+    std::size_t
+    n_neighbour_builds () const override
+    {
+      return neighbours.n_builds ();
+    }
+
     std::size_t
     n_bonds () const override
     {
@@ -400,6 +418,17 @@ namespace demfe::dem
     }
 
   private:
+    /// Rebuild the list if needed, with the intact bonds as extra pairs.
+    void
+    update_neighbours (const Particles<dim> &p)
+    {
+      bonded_pairs.clear ();
+      for (const laws::BrittleBond::State<dim> &b : bonds)
+        if (b.intact)
+          bonded_pairs.emplace_back (b.i, b.j);
+      neighbours.update (p, bonded_pairs);
+    }
+
     struct Contact
     {
       unsigned int i;
@@ -542,21 +571,23 @@ namespace demfe::dem
       }
     }
 
-    std::size_t                                  n_materials;
-    std::vector<Parameters>                      table;
-    double                                       bond_gap;
-    std::vector<laws::BrittleBond::Parameters>   bond_table;
-    std::vector<laws::BrittleBond::State<dim>>   bonds;
-    std::vector<laws::BrittleBond::State<dim>>   wall_bonds;
-    std::size_t                                  n_broken = 0;
-    std::vector<Contact>                         pairs;
-    std::vector<Contact>                         next_pairs;
-    std::vector<Contact>                         wall_contacts;
-    std::vector<Contact>                         next_walls;
-    std::vector<dealii::Tensor<1, dim>>          wall_force;
-    std::vector<Probe>                           probes;
-    std::vector<unsigned int>                    pair_probe_order;
-    std::vector<unsigned int>                    wall_probe_order;
+    std::size_t                                        n_materials;
+    std::vector<Parameters>                            table;
+    double                                             bond_gap;
+    std::vector<laws::BrittleBond::Parameters>         bond_table;
+    std::vector<laws::BrittleBond::State<dim>>         bonds;
+    std::vector<laws::BrittleBond::State<dim>>         wall_bonds;
+    std::size_t                                        n_broken = 0;
+    NeighbourList<dim>                                 neighbours;
+    std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;
+    std::vector<Contact>                               pairs;
+    std::vector<Contact>                               next_pairs;
+    std::vector<Contact>                               wall_contacts;
+    std::vector<Contact>                               next_walls;
+    std::vector<dealii::Tensor<1, dim>>                wall_force;
+    std::vector<Probe>                                 probes;
+    std::vector<unsigned int>                          pair_probe_order;
+    std::vector<unsigned int>                          wall_probe_order;
     double                                       largest_relative_overlap = 0.;
     std::tuple<unsigned int, unsigned int, bool> worst_contact;
     bool                                         tracking_energy = false;

@@ -61,6 +61,15 @@ namespace demfe::dem
     create_bonds (const Particles<dim>              &p,
                   const std::vector<PlaneWall<dim>> &walls) = 0;
 
+    /// Verlet skin of the contact detection [m] (section 9); 0, the default,
+    /// rebuilds the neighbour list whenever a particle moved.
+    virtual void
+    set_neighbour_skin (const double skin) = 0;
+
+    /// Neighbour-list builds so far.
+    virtual std::size_t
+    n_neighbour_builds () const = 0;
+
     /// Bonds created, and bonds broken so far.
     virtual std::size_t
     n_bonds () const = 0;

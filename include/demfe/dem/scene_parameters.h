@@ -125,6 +125,9 @@ namespace demfe::dem
     std::vector<unsigned int>      probe_particles;
     std::vector<ContactProbeInput> probe_contacts;
 
+    /// Verlet skin of the neighbour list [m] (section 9).
+    double neighbour_skin;
+
     dealii::Tensor<1, dim> gravity;
     BackgroundDamping      background_damping;
     double                 background_damping_coefficient;

@@ -1,0 +1,107 @@
+#ifndef demfe_dem_neighbour_list_h
+#define demfe_dem_neighbour_list_h
+
+#include <deal.II/base/point.h>
+
+#include <demfe/dem/particles.h>
+
+#include <utility>
+#include <vector>
+
+namespace demfe::dem
+{
+  /**
+   * @brief Verlet neighbour list built by linked cells (DESIGN.md section 9).
+   *
+   * Row i lists, in increasing order, every j > i with
+   * |x_i - x_j| < r_i + r_j + skin at the last build (CSR: offsets and
+   * neighbours), so a loop over the rows visits each candidate pair once and
+   * in (i, j) order, the order the contact loop's history merge needs.
+   *
+   * The list stays complete while no pair can have closed its gap by more
+   * than the skin: a particle's share is its displacement since the build
+   * plus its radius growth (thermal expansion), and update() rebuilds when
+   * the two largest shares add up to the skin. The cell edge is the largest
+   * diameter plus the skin, so neighbours are in the 3^dim adjacent cells
+   * for any size ratio; small particles then share a cell by the hundreds
+   * at 1:100, correct but slower.
+   */
+  template <int dim> class NeighbourList
+  {
+  public:
+    explicit NeighbourList (const double skin = 0.);
+
+    double
+    skin () const;
+
+    /// Rebuild if a pair may have come into reach since the last build.
+    /// @p extra_pairs, (i, j)-sorted with i < j, are added to the list on a
+    /// rebuild whatever their distance (bonds that act beyond contact).
+    /// Returns true when it rebuilt.
+    bool
+    update (
+      const Particles<dim>                                     &p,
+      const std::vector<std::pair<unsigned int, unsigned int>> &extra_pairs);
+
+    /// Rebuild now.
+    void
+    build (
+      const Particles<dim>                                     &p,
+      const std::vector<std::pair<unsigned int, unsigned int>> &extra_pairs);
+
+    /// First and one-past-last index into neighbours() of row @p i.
+    std::size_t
+    row_begin (const unsigned int i) const
+    {
+      return offsets[i];
+    }
+
+    std::size_t
+    row_end (const unsigned int i) const
+    {
+      return offsets[i + 1];
+    }
+
+    const std::vector<unsigned int> &
+    neighbours () const
+    {
+      return list;
+    }
+
+    std::size_t
+    n_rows () const
+    {
+      return offsets.empty () ? 0 : offsets.size () - 1;
+    }
+
+    std::size_t
+    n_builds () const
+    {
+      return builds;
+    }
+
+  private:
+    bool
+    needs_rebuild (const Particles<dim> &p) const;
+
+    double skin_distance;
+
+    /// State at the last build.
+    std::vector<dealii::Point<dim>> built_position;
+    std::vector<double>             built_radius;
+
+    /// CSR rows of the list.
+    std::vector<std::size_t>  offsets;
+    std::vector<unsigned int> list;
+
+    /// Linked cells, reused between builds: particles sorted by cell, and
+    /// where each cell starts in that order.
+    std::vector<unsigned int> cell_of;
+    std::vector<unsigned int> cell_start;
+    std::vector<unsigned int> by_cell;
+
+    std::size_t builds = 0;
+  };
+} // namespace demfe::dem
+
+#endif

@@ -1,0 +1,198 @@
+#include <deal.II/base/exceptions.h>
+
+#include <demfe/dem/neighbour_list.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace demfe::dem
+{
+  template <int dim>
+  NeighbourList<dim>::NeighbourList (const double skin)
+      : skin_distance (skin)
+  {
+    AssertThrow (skin >= 0. && std::isfinite (skin),
+                 dealii::ExcMessage ("internal: negative neighbour skin"));
+    offsets.push_back (0);
+  }
+
+  template <int dim>
+  double
+  NeighbourList<dim>::skin () const
+  {
+    return skin_distance;
+  }
+
+  template <int dim>
+  bool
+  NeighbourList<dim>::needs_rebuild (const Particles<dim> &p) const
+  {
+    if (p.size () != built_position.size () || builds == 0)
+      return true;
+    // The two largest shares bound what any pair can have closed.
+    double first = 0., second = 0.;
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      const double share = (p.position[i] - built_position[i]).norm () +
+                           std::max (0., p.radius[i] - built_radius[i]);
+      if (share > second)
+      {
+        second = std::min (share, first);
+        first  = std::max (share, first);
+      }
+    }
+    // A relative margin for the round-off of the distances; with a zero
+    // skin any motion rebuilds.
+    return first + second > skin_distance * (1. - 1e-10);
+  }
+
+  template <int dim>
+  bool
+  NeighbourList<dim>::update (
+    const Particles<dim>                                     &p,
+    const std::vector<std::pair<unsigned int, unsigned int>> &extra_pairs)
+  {
+    if (!needs_rebuild (p))
+      return false;
+    build (p, extra_pairs);
+    return true;
+  }
+
+  template <int dim>
+  void
+  NeighbourList<dim>::build (
+    const Particles<dim>                                     &p,
+    const std::vector<std::pair<unsigned int, unsigned int>> &extra_pairs)
+  {
+    ++builds;
+    const unsigned int n = p.size ();
+    built_position       = p.position;
+    built_radius         = p.radius;
+    offsets.assign (n + 1, 0);
+    list.clear ();
+    if (n == 0)
+      return;
+
+    dealii::Point<dim> lower = p.position[0], upper = p.position[0];
+    double             largest_radius = 0.;
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        lower[d] = std::min (lower[d], p.position[i][d]);
+        upper[d] = std::max (upper[d], p.position[i][d]);
+      }
+      largest_radius = std::max (largest_radius, p.radius[i]);
+    }
+    AssertThrow (std::isfinite ((upper - lower).norm ()),
+                 dealii::ExcMessage ("a particle position is not finite"));
+
+    // Any pair in reach is within one cell edge of each other.
+    double edge = 2. * largest_radius + skin_distance;
+    // A few particles far apart would ask for a huge grid: coarser cells
+    // stay correct, only slower.
+    const double            max_cells = std::max (64. * n, 4096.);
+    std::array<double, 3>   extent{};
+    std::array<unsigned, 3> n_cells{{1, 1, 1}};
+    for (;;)
+    {
+      double total = 1.;
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        extent[d]  = upper[d] - lower[d];
+        n_cells[d] = static_cast<unsigned int> (
+                       std::min (std::floor (extent[d] / edge), 1e6)) +
+                     1;
+        total *= n_cells[d];
+      }
+      if (total <= max_cells)
+        break;
+      edge *= 2.;
+    }
+    const unsigned int n_total = n_cells[0] * n_cells[1] * n_cells[2];
+
+    const auto cell_coordinate = [&] (const double x, const unsigned int d)
+    {
+      return std::min (static_cast<unsigned int> ((x - lower[d]) / edge),
+                       n_cells[d] - 1);
+    };
+
+    // Counting sort of the particles by cell.
+    cell_of.resize (n);
+    cell_start.assign (n_total + 1, 0);
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      unsigned int c = 0;
+      for (int d = dim - 1; d >= 0; --d)
+        c = c * n_cells[d] + cell_coordinate (p.position[i][d], d);
+      cell_of[i] = c;
+      ++cell_start[c + 1];
+    }
+    for (unsigned int c = 0; c < n_total; ++c)
+      cell_start[c + 1] += cell_start[c];
+    by_cell.resize (n);
+    {
+      std::vector<unsigned int> cursor (cell_start.begin (),
+                                        cell_start.end () - 1);
+      for (unsigned int i = 0; i < n; ++i)
+        by_cell[cursor[cell_of[i]]++] = i;
+    }
+
+    std::size_t extra = 0;
+    for (unsigned int i = 0; i < n; ++i)
+    {
+      const std::size_t  row = list.size ();
+      std::array<int, 3> c{};
+      for (unsigned int d = 0; d < dim; ++d)
+        c[d] = cell_coordinate (p.position[i][d], d);
+      const std::array<int, 3> lo{{std::max (c[0] - 1, 0),
+                                   std::max (c[1] - 1, 0),
+                                   dim == 3 ? std::max (c[2] - 1, 0) : 0}};
+      const std::array<int, 3> hi{
+        {std::min (c[0] + 1, static_cast<int> (n_cells[0]) - 1),
+         std::min (c[1] + 1, static_cast<int> (n_cells[1]) - 1),
+         dim == 3 ? std::min (c[2] + 1, static_cast<int> (n_cells[2]) - 1)
+                  : 0}};
+      for (int cz = lo[2]; cz <= hi[2]; ++cz)
+        for (int cy = lo[1]; cy <= hi[1]; ++cy)
+          for (int cx = lo[0]; cx <= hi[0]; ++cx)
+          {
+            const unsigned int cell = (cz * n_cells[1] + cy) * n_cells[0] + cx;
+            for (unsigned int k = cell_start[cell]; k < cell_start[cell + 1];
+                 ++k)
+            {
+              const unsigned int j = by_cell[k];
+              if (j <= i)
+                continue;
+              const double reach = p.radius[i] + p.radius[j] + skin_distance;
+              if ((p.position[j] - p.position[i]).norm_square () <
+                  reach * reach)
+                list.push_back (j);
+            }
+          }
+      bool with_extra = false;
+      while (extra < extra_pairs.size () && extra_pairs[extra].first <= i)
+      {
+        if (extra_pairs[extra].first == i)
+        {
+          AssertThrow (extra_pairs[extra].second > i &&
+                         extra_pairs[extra].second < n,
+                       dealii::ExcMessage ("internal: bad extra pair"));
+          list.push_back (extra_pairs[extra].second);
+          with_extra = true;
+        }
+        ++extra;
+      }
+      std::sort (list.begin () + row, list.end ());
+      if (with_extra)
+        list.erase (std::unique (list.begin () + row, list.end ()),
+                    list.end ());
+      offsets[i + 1] = list.size ();
+    }
+  }
+
+  template class NeighbourList<2>;
+  template class NeighbourList<3>;
+} // namespace demfe::dem

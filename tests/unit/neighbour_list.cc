@@ -1,0 +1,294 @@
+// The Verlet list built by linked cells (neighbour_list.h) must give exactly
+// the contact set of the brute-force all-pairs search, step after step,
+// while random polydisperse particles (size ratios 1, 1:10, 1:100, log-
+// uniform) move and grow, so that the list is reused between rebuilds and
+// rebuilt many times. Reference: all pairs i < j with |x_i - x_j| < r_i +
+// r_j, the same expression the contact loop evaluates; tolerance: none,
+// the sets must be identical and in the same (i, j) order. The contact
+// loop fed by the list must count the same contacts as the brute force.
+#include <demfe/dem/contact_model.h>
+#include <demfe/dem/neighbour_list.h>
+
+#include "../test_tools.h"
+
+#include <random>
+
+using namespace demfe;
+using namespace demfe::dem;
+
+namespace
+{
+  using Pairs = std::vector<std::pair<unsigned int, unsigned int>>;
+
+  template <int dim>
+  Pairs
+  brute_force_contacts (const Particles<dim> &p)
+  {
+    Pairs result;
+    for (unsigned int i = 0; i < p.size (); ++i)
+      for (unsigned int j = i + 1; j < p.size (); ++j)
+      {
+        const double reach = p.radius[i] + p.radius[j];
+        if ((p.position[j] - p.position[i]).norm_square () < reach * reach)
+          result.emplace_back (i, j);
+      }
+    return result;
+  }
+
+  /// Contacts among the list's candidates; false in @p well_formed if a
+  /// row is not strictly increasing or holds a j <= i.
+  template <int dim>
+  Pairs
+  listed_contacts (const Particles<dim>     &p,
+                   const NeighbourList<dim> &list,
+                   bool                     &well_formed)
+  {
+    Pairs result;
+    for (unsigned int i = 0; i < p.size (); ++i)
+      for (std::size_t c = list.row_begin (i); c < list.row_end (i); ++c)
+      {
+        const unsigned int j = list.neighbours ()[c];
+        if (j <= i ||
+            (c > list.row_begin (i) && list.neighbours ()[c - 1] >= j))
+          well_formed = false;
+        const double reach = p.radius[i] + p.radius[j];
+        if ((p.position[j] - p.position[i]).norm_square () < reach * reach)
+          result.emplace_back (i, j);
+      }
+    return result;
+  }
+
+  struct Case
+  {
+    unsigned int n;
+    double       size_ratio;
+    /// Relative radius growth per step (thermal expansion).
+    double       growth;
+    unsigned int steps;
+  };
+
+  /// Random particles in a box of solid fraction 0.3 (overlaps allowed),
+  /// radii log-uniform in [r_min, ratio r_min].
+  template <int dim>
+  Particles<dim>
+  random_particles (const Case &c, std::mt19937 &rng, double &side)
+  {
+    const double                           r_min = 1e-3;
+    std::uniform_real_distribution<double> unit (0., 1.);
+    std::vector<double>                    radii;
+    double                                 volume = 0.;
+    for (unsigned int i = 0; i < c.n; ++i)
+    {
+      radii.push_back (r_min * std::pow (c.size_ratio, unit (rng)));
+      volume += dim == 2 ? M_PI * std::pow (radii.back (), 2)
+                         : 4. / 3. * M_PI * std::pow (radii.back (), 3);
+    }
+    side = std::pow (volume / 0.3, 1. / dim);
+    Particles<dim> p;
+    for (const double r : radii)
+    {
+      dealii::Point<dim> x;
+      for (unsigned int d = 0; d < dim; ++d)
+        x[d] = side * unit (rng);
+      p.add (x, r, 1000., 1., 0, {}, {});
+    }
+    return p;
+  }
+
+  template <int dim>
+  void
+  check_case (testing::Checker &check, const Case &c, const unsigned int seed)
+  {
+    std::mt19937                           rng (seed);
+    std::uniform_real_distribution<double> unit (-1., 1.);
+    double                                 side = 0.;
+    Particles<dim> p    = random_particles<dim> (c, rng, side);
+    const double   skin = 0.5e-3; // half of r_min
+    // Steps of up to 1.7 % of the skin, every 97th particle three times
+    // faster: rebuilds every few tens of steps.
+    for (unsigned int i = 0; i < p.size (); ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        p.velocity[i][d] = (i % 97 == 0 ? 0.03 : 0.01) * skin * unit (rng);
+
+    NeighbourList<dim> list (skin);
+    unsigned int       mismatched_steps = 0;
+    bool               well_formed      = true;
+    std::size_t        contacts         = 0;
+    for (unsigned int step = 0; step < c.steps; ++step)
+    {
+      list.update (p, {});
+      const Pairs reference = brute_force_contacts (p);
+      if (listed_contacts (p, list, well_formed) != reference)
+        ++mismatched_steps;
+      contacts += reference.size ();
+      for (unsigned int i = 0; i < p.size (); ++i)
+      {
+        p.radius[i] *= 1. + c.growth;
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          p.position[i][d] += p.velocity[i][d];
+          if (p.position[i][d] < 0. || p.position[i][d] > side)
+            p.velocity[i][d] = -p.velocity[i][d]; // bounce back into the box
+        }
+      }
+    }
+    std::ostringstream name;
+    name << dim << "D, N = " << c.n << ", size ratio 1:" << c.size_ratio
+         << ", growth " << c.growth << "/step, " << c.steps << " steps";
+    std::cout << "  " << name.str () << ": " << list.n_builds ()
+              << " builds, mean contacts per step "
+              << double (contacts) / c.steps << std::endl;
+    check.absolute (name.str () + ": steps whose contact set differs from "
+                                  "brute force",
+                    mismatched_steps,
+                    0.,
+                    0.);
+    check.is_true (name.str () + ": rows strictly increasing, j > i",
+                   well_formed);
+    check.is_true (name.str () + ": contacts were found", contacts > 0);
+    // Reused between builds, yet rebuilt often enough to test rebuilds.
+    check.is_true (name.str () + ": rebuilt more than 5 times, fewer than "
+                                 "half the steps",
+                   list.n_builds () > 5 && 2 * list.n_builds () < c.steps);
+  }
+
+  /// The worst cases of the rebuild rule: pairs that start just beyond the
+  /// skin and close their gap head-on (both particles moving, some pairs
+  /// 1:100) or, in a second scene, by radius growth alone (thermal
+  /// expansion). A rule that ignores either share, or allows more than the
+  /// skin, misses a contact (checked by breaking the rule on purpose).
+  template <int dim>
+  void
+  check_worst_cases (testing::Checker &check, const bool growing)
+  {
+    const double        skin = 0.5e-3;
+    Particles<dim>      p;
+    std::vector<double> growth;
+    for (unsigned int k = 0; k < 40; ++k)
+    {
+      const bool         grows = growing;
+      const double       r_a   = 1e-3;
+      const double       r_b   = k % 4 == 2 ? 1e-5 : 1e-3;
+      const double       gap   = skin * (1. + 0.013 * k);
+      dealii::Point<dim> a, b;
+      a[1] = b[1] = 0.01 * k; // pairs far apart from each other
+      b[0]        = r_a + r_b + gap;
+      dealii::Tensor<1, dim> v;
+      v[0] = grows ? 0. : skin / 40.; // per step
+      p.add (a, r_a, 1000., 1., 0, v, {});
+      p.add (b, r_b, 1000., 1., 0, -v, {});
+      growth.insert (growth.end (), 2, grows ? skin / 40. : 0.);
+    }
+    NeighbourList<dim> list (skin);
+    unsigned int       mismatched_steps = 0;
+    bool               well_formed      = true;
+    std::size_t        contacts         = 0;
+    for (unsigned int step = 0; step < 200; ++step)
+    {
+      list.update (p, {});
+      const Pairs reference = brute_force_contacts (p);
+      if (listed_contacts (p, list, well_formed) != reference)
+        ++mismatched_steps;
+      contacts += reference.size ();
+      for (unsigned int i = 0; i < p.size (); ++i)
+      {
+        p.position[i] += p.velocity[i];
+        p.radius[i] += growth[i];
+      }
+    }
+    const std::string name = std::to_string (dim) + "D " +
+                             (growing ? "growing" : "head-on") +
+                             " pairs from just beyond the skin";
+    std::cout << "  " << name << ": " << list.n_builds ()
+              << " builds, mean contacts per step " << contacts / 200.
+              << std::endl;
+    check.absolute (name + ": steps whose contact set differs from brute "
+                           "force",
+                    mismatched_steps,
+                    0.,
+                    0.);
+    check.is_true (name + ": contacts were found", contacts > 0);
+  }
+
+  /// Extra pairs (bonds) are listed whatever their distance, once.
+  void
+  check_extra_pairs (testing::Checker &check)
+  {
+    Particles<3> p;
+    for (unsigned int i = 0; i < 4; ++i)
+      p.add (dealii::Point<3> (0.0015 * i, 0., 0.), 1e-3, 1000., 1., 0, {}, {});
+    NeighbourList<3> list (1e-4);
+    list.build (p, {{0, 1}, {0, 3}});
+    const std::vector<unsigned int> row0 (
+      list.neighbours ().begin () + list.row_begin (0),
+      list.neighbours ().begin () + list.row_end (0));
+    check.is_true ("extra pair (0, 3) beyond reach is listed, (0, 1) once: "
+                   "row 0 = {1, 3}",
+                   row0 == std::vector<unsigned int> ({1, 3}));
+  }
+
+  /// The contact loop, fed by the list, against the brute-force count.
+  template <int dim>
+  void
+  check_contact_loop (testing::Checker &check)
+  {
+    std::mt19937   rng (7);
+    double         side = 0.;
+    Particles<dim> p    = random_particles<dim> ({800, 10., 0., 1}, rng, side);
+    const std::vector<Material> materials = {{1000., 1e6, 0.3, 1.}};
+    ContactLawInput             input;
+    input.choice.normal  = NormalForceModel::linear;
+    input.choice.damping = NormalDampingModel::none;
+    std::unique_ptr<ContactModel<dim>> model =
+      make_contact_model<dim> (materials, input);
+    model->set_neighbour_skin (0.5e-3);
+    std::uniform_real_distribution<double> unit (-1., 1.);
+    unsigned int                           mismatched = 0;
+    for (unsigned int step = 0; step < 100; ++step)
+    {
+      model->compute (p, {}, 1e-6);
+      if (model->n_pair_contacts () != brute_force_contacts (p).size ())
+        ++mismatched;
+      for (unsigned int i = 0; i < p.size (); ++i)
+        for (unsigned int d = 0; d < dim; ++d)
+          p.position[i][d] += 2.5e-5 * unit (rng);
+    }
+    check.absolute (std::to_string (dim) +
+                      "D contact loop: steps whose contact count differs "
+                      "from brute force",
+                    mismatched,
+                    0.,
+                    0.);
+    check.is_true (std::to_string (dim) + "D contact loop: rebuilt between 2 "
+                                          "and 99 times",
+                   model->n_neighbour_builds () > 1 &&
+                     model->n_neighbour_builds () < 100);
+  }
+} // namespace
+
+int
+main ()
+{
+  return testing::guarded_main (
+    []
+    {
+      testing::Checker check;
+      for (const Case &c : {Case{1500, 1., 0., 300},
+                            Case{1500, 10., 0., 300},
+                            Case{1500, 100., 0., 300},
+                            Case{1500, 10., 2e-4, 300}})
+      {
+        check_case<2> (check, c, 1);
+        check_case<3> (check, c, 2);
+      }
+      for (const bool growing : {false, true})
+      {
+        check_worst_cases<2> (check, growing);
+        check_worst_cases<3> (check, growing);
+      }
+      check_extra_pairs (check);
+      check_contact_loop<2> (check);
+      check_contact_loop<3> (check);
+      return check.exit_code ();
+    });
+}
