@@ -51,6 +51,8 @@ demfe_bad_prm(time_step_above_critical "Time step' = 0.0001" "critical" "\\(0, 1
 demfe_bad_prm(bad_function "Particle 0/Force' = 'sin\\(t; 0; 0'" "function of t")
 demfe_bad_prm(wrong_components "Particle 0/Position' = '0, 0'" "exactly 3")
 demfe_bad_prm(material_index "Particle 0/Material' = 3" "\\[0, 0\\]")
+demfe_bad_prm(negative_skin "Contact detection/Skin' = -0.001" "\\[0, inf\\)")
+demfe_bad_prm(particle_file_radius "Particle file' = '.*particle_file_radius.csv', line 3: radius = 0 " "\\(0, inf\\)")
 add_test(NAME unit.bad_prm.missing_file
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
           /nonexistent/scene.prm "/nonexistent/scene.prm' does not exist")

@@ -30,8 +30,8 @@ namespace demfe::dem
     while (std::getline (in, line))
     {
       ++line_number;
-      const std::string where =
-        "particle file '" + file + "' line " + std::to_string (line_number);
+      const std::string where = "parameter '" + key + "' = '" + file +
+                                "', line " + std::to_string (line_number);
       for (char &c : line)
         if (c == ',' || c == ';' || c == '\t' || c == '\r')
           c = ' ';
@@ -73,15 +73,23 @@ namespace demfe::dem
                      dealii::ExcMessage (where + ": position is not finite"));
         p.position[d] = values[d];
       }
-      core::check_parameter (
-        where + ": radius", values[dim], core::Range::positive ());
+      const auto check =
+        [&] (const char *what, const double value, const core::Range &range)
+      {
+        AssertThrow (
+          range.contains (value),
+          dealii::ExcMessage (
+            where + ": " + what + " = " + core::format_number (value) +
+            " is out of range; allowed range: " + range.to_string ()));
+      };
+      check ("radius", values[dim], core::Range::positive ());
       p.radius   = values[dim];
       p.material = 0;
       if (values.size () == dim + 2)
       {
-        core::check_parameter (where + ": material",
-                               values[dim + 1],
-                               core::Range::closed (0., n_materials - 1.));
+        check ("material",
+               values[dim + 1],
+               core::Range::closed (0., n_materials - 1.));
         AssertThrow (
           values[dim + 1] == std::floor (values[dim + 1]),
           dealii::ExcMessage (where + ": material must be an integer"));

@@ -14,6 +14,12 @@
 #include <tuple>
 #include <vector>
 
+#if defined(__GNUC__)
+#define DEMFE_FLATTEN __attribute__ ((flatten))
+#else
+#define DEMFE_FLATTEN
+#endif
+
 namespace demfe::dem
 {
   /**
@@ -84,8 +90,10 @@ namespace demfe::dem
     }
 
     /// Find the contacts of the current positions, evaluate the law and add
-    /// contact forces and moments to p.force and p.torque.
-    void
+    /// contact forces and moments to p.force and p.torque. Flattened: at -O2
+    /// GCC leaves the kinematics and slot helpers as calls, a third of the
+    /// time of a packed bed (perf); inlining does not change the arithmetic.
+    DEMFE_FLATTEN void
     compute (Particles<dim>                    &p,
              const std::vector<PlaneWall<dim>> &walls,
              const double                       dt) override
