@@ -77,15 +77,20 @@ namespace demfe::dem
               input.clip_tension};
     }
 
-    /// Force on i for an overlapping contact (k.gap < 0); updates @p history.
+    /// Force on i for an overlapping contact (k.gap < 0); updates @p history
+    /// and, when given, keeps the normal slot's result in @p normal_result
+    /// (for stored_energy()).
     static ContactForce<dim>
     evaluate (const ContactKinematics<dim> &k,
               const Parameters             &p,
               History                      &history,
-              const double                  dt)
+              const double                  dt,
+              NormalElasticResult          *normal_result = nullptr)
     {
       const NormalElasticResult elastic =
         Normal::evaluate (k, p.normal, history.normal);
+      if (normal_result)
+        *normal_result = elastic;
       double damping = Damping::evaluate (k, p.damping, elastic);
       if (p.clip_tension && elastic.force + damping > 0.)
         damping = -elastic.force;
@@ -102,17 +107,15 @@ namespace demfe::dem
         elastic.force, damping, t.force, t.slipping, t.dissipation, moment};
     }
 
-    /// Elastic energy the contact stores in its current state (@p history
-    /// as evaluate() left it).
+    /// Elastic energy the contact stores in its current state: @p history
+    /// and @p elastic as evaluate() left and returned them.
     static StoredEnergy
     stored_energy (const ContactKinematics<dim> &k,
                    const Parameters             &p,
-                   const History                &history)
+                   const History                &history,
+                   const NormalElasticResult    &elastic)
     {
-      typename Normal::template History<dim> normal = history.normal;
-      const NormalElasticResult              elastic =
-        Normal::evaluate (k, p.normal, normal);
-      return {Normal::stored_energy (k, p.normal, normal, elastic),
+      return {Normal::stored_energy (k, p.normal, history.normal, elastic),
               Tangential::stored_energy (
                 k, p.tangential, elastic, history.tangential),
               Rolling::stored_energy (k, p.rolling, elastic, history.rolling),

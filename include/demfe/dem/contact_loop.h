@@ -181,7 +181,9 @@ namespace demfe::dem
                                 0.5 * ((*temperature)[i] + (*temperature)[j]),
                                 scaled)
               : parameters (p.material[i], p.material[j]);
-          const ContactForce<dim> f = Law::evaluate (k, law, h, dt);
+          NormalElasticResult     elastic;
+          const ContactForce<dim> f =
+            Law::evaluate (k, law, h, dt, tracking_energy ? &elastic : nullptr);
           apply (p, k, i, j, f);
           if (tracking_heat)
             heat.push_back (
@@ -189,7 +191,7 @@ namespace demfe::dem
           if (tracking_energy)
           {
             record_energy (k, i, j, false, false, f);
-            stored += Law::stored_energy (k, law, h);
+            stored += Law::stored_energy (k, law, h, elastic);
           }
           next_pairs.push_back ({i, j, h});
           note_overlap (k, i, j, false);
@@ -250,11 +252,13 @@ namespace demfe::dem
               ? at_temperature (
                   p.material[i], walls[w].material, (*temperature)[i], scaled)
               : parameters (p.material[i], walls[w].material);
-          const ContactForce<dim> f = Law::evaluate (k, law, h, dt);
+          NormalElasticResult     elastic;
+          const ContactForce<dim> f =
+            Law::evaluate (k, law, h, dt, tracking_energy ? &elastic : nullptr);
           if (tracking_energy)
           {
             record_energy (k, i, w, true, false, f);
-            stored += Law::stored_energy (k, law, h);
+            stored += Law::stored_energy (k, law, h, elastic);
           }
           apply_to_wall (p, k, i, w, f);
           if (tracking_heat)

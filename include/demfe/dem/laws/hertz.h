@@ -31,6 +31,16 @@ namespace demfe::dem::laws
                      0.4);
   }
 
+  /// Elastic energy a Hertzian branch F = K (h - h_p)^(3/2) gives back on
+  /// unloading from force @p force: (2/5) |F| (h - h_p) (eqs. 64, 88, 103).
+  inline double
+  hertzian_unloading_energy (const double force,
+                             const double overlap,
+                             const double residual_overlap)
+  {
+    return 0.4 * std::abs (force) * (overlap - residual_overlap);
+  }
+
   /**
    * @brief Normal slot: Hertz's elastic spheres, F_n^e = -K_nHz h^(3/2)
    * (eq. 64) with K_nHz = 4/3 E* sqrt(R*) (eqs. 65-66), tangent stiffness
@@ -74,7 +84,7 @@ namespace demfe::dem::laws
                    const History<dim> &,
                    const NormalElasticResult &elastic)
     {
-      return 0.4 * std::abs (elastic.force) * k.overlap;
+      return hertzian_unloading_energy (elastic.force, k.overlap, 0.);
     }
 
     /// Stiffest tangent: at the overlap of an impact at @p v; without a

@@ -165,7 +165,8 @@ namespace demfe::dem::laws
                    const History<dim>        &h,
                    const NormalElasticResult &elastic)
     {
-      return 0.4 * std::abs (elastic.force) * (k.overlap - h.residual_overlap);
+      return hertzian_unloading_energy (
+        elastic.force, k.overlap, h.residual_overlap);
     }
 
     /// Stiffest tangent: the Hertz unloading tangent at the impact overlap

@@ -115,7 +115,8 @@ namespace demfe::dem::laws
                    const History<dim>        &h,
                    const NormalElasticResult &elastic)
     {
-      return 0.4 * std::abs (elastic.force) * (k.overlap - h.residual_overlap);
+      return hertzian_unloading_energy (
+        elastic.force, k.overlap, h.residual_overlap);
     }
 
     /// Stiffest tangent: the unloading tangent 2 E* sqrt(R* h_max) (equal
