@@ -18,8 +18,18 @@ namespace demfe::dem
     Powers now;
     now.contact = contacts.contact_power (v, omega);
     kinetic     = 0.;
+    // Powers of the particles inserted now (indices from first_inserted on,
+    // not overlapping: no contact power): the sums up to them, subtracted
+    // from the totals below.
+    Powers fresh;
     for (unsigned int i = 0; i < p.size (); ++i)
     {
+      if (started && i == first_inserted)
+      {
+        fresh         = now;
+        fresh.contact = ContactPower ();
+        inserted -= kinetic;
+      }
       if (p.inverse_inertia[i] > 0.)
       {
         kinetic += 0.5 * omega[i].norm_square () / p.inverse_inertia[i];
@@ -38,7 +48,14 @@ namespace demfe::dem
       now.external += split.load_force[i] * v[i];
       now.background -= (p.force[i] - split.undamped_force[i]) * v[i];
     }
-    stored = contacts.stored_energy ();
+    if (started && first_inserted < p.size ())
+    {
+      inserted += kinetic;
+      fresh.external   = now.external - fresh.external;
+      fresh.background = now.background - fresh.background;
+    }
+    first_inserted = std::numeric_limits<unsigned int>::max ();
+    stored         = contacts.stored_energy ();
     if (!started)
     {
       kinetic_0 = kinetic;
@@ -61,16 +78,25 @@ namespace demfe::dem
         work.tangential, previous.contact.tangential, now.contact.tangential);
       add (work.rolling, previous.contact.rolling, now.contact.rolling);
       add (work.bond, previous.contact.bond, now.contact.bond);
-      add (work.external, previous.external, now.external);
-      add (work.background, previous.background, now.background);
+      add (work.external, previous.external, now.external - fresh.external);
+      add (work.background,
+           previous.background,
+           now.background - fresh.background);
     }
     slip_work += contacts.slip_dissipation ();
-    previous      = now;
-    previous_time = time;
-    largest_energy =
-      std::max ({largest_energy,
-                 kinetic + stored.total (),
-                 kinetic_0 + stored_0.total () + std::abs (work.external)});
+    previous       = now;
+    previous_time  = time;
+    largest_energy = std::max (
+      {largest_energy,
+       kinetic + stored.total (),
+       kinetic_0 + stored_0.total () + std::abs (work.external) + inserted});
+  }
+
+  template <int dim>
+  void
+  EnergyBalance<dim>::note_inserted (const unsigned int first)
+  {
+    first_inserted = std::min (first_inserted, first);
   }
 
   template <int dim>
@@ -89,7 +115,7 @@ namespace demfe::dem
   EnergyBalance<dim>::balance_error () const
   {
     return kinetic + stored.total () + dissipated () -
-           (kinetic_0 + stored_0.total () + work.external);
+           (kinetic_0 + stored_0.total () + work.external + inserted);
   }
 
   template <int dim>
@@ -113,7 +139,8 @@ namespace demfe::dem
             "dissipated_bond_breakage",
             "dissipated_background",
             "work_external",
-            "energy_balance_error"};
+            "energy_balance_error",
+            "energy_inserted"};
   }
 
   template <int dim>
@@ -129,7 +156,8 @@ namespace demfe::dem
             work.bond - (stored.bond - stored_0.bond),
             work.background,
             work.external,
-            balance_error ()};
+            balance_error (),
+            inserted};
   }
 
   template <int dim>

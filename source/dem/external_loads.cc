@@ -173,7 +173,8 @@ namespace demfe::dem
   bool
   PrescribedMotions<dim>::is_driven (const unsigned int i) const
   {
-    return motion_of_particle[i] >= 0;
+    // Particles inserted during the run are free.
+    return i < motion_of_particle.size () && motion_of_particle[i] >= 0;
   }
 
   template <int dim>

@@ -6,11 +6,12 @@
 #include <demfe/core/prm_scope.h>
 #include <demfe/core/time_function.h>
 #include <demfe/dem/contact_law_registry.h>
+#include <demfe/dem/insertion.h>
 #include <demfe/dem/particle_file.h>
 #include <demfe/dem/scene_parameters.h>
 
+#include <algorithm>
 #include <filesystem>
-
 #include <limits>
 
 namespace demfe::dem
@@ -98,6 +99,47 @@ namespace demfe::dem
       return result;
     }
 
+    /// The planes of Walls/Box without its open faces, normals inwards.
+    template <int dim>
+    void
+    add_box_walls (const PrmScope       &s,
+                   const unsigned int    material,
+                   SceneParameters<dim> &scene)
+    {
+      const auto [lower, upper]     = parse_box<dim> (s, "Box");
+      const char *const names[3][2] = {
+        {"xmin", "xmax"}, {"ymin", "ymax"}, {"zmin", "zmax"}};
+      std::vector<std::string> open =
+        dealii::Utilities::split_string_list (s.get ("Box open faces"), ',');
+      for (std::string &face : open)
+      {
+        if (face == "bottom" || face == "top")
+          face = names[dim - 1][face == "top" ? 1 : 0];
+        bool known = false;
+        for (unsigned int d = 0; d < dim; ++d)
+          known = known || face == names[d][0] || face == names[d][1];
+        AssertThrow (known,
+                     dealii::ExcMessage (
+                       "parameter '" + s.path ("Box open faces") +
+                       "' names the face '" + face + "'; allowed: " +
+                       (dim == 2 ? "xmin, xmax, ymin, ymax"
+                                 : "xmin, xmax, ymin, ymax, zmin, zmax") +
+                       ", top, bottom"));
+      }
+      for (unsigned int d = 0; d < dim; ++d)
+        for (unsigned int side = 0; side < 2; ++side)
+        {
+          if (std::find (open.begin (), open.end (), names[d][side]) !=
+              open.end ())
+            continue;
+          PlaneWall<dim> wall;
+          wall.point     = side == 0 ? lower : upper;
+          wall.normal[d] = side == 0 ? 1. : -1.;
+          wall.material  = material;
+          scene.walls.push_back (wall);
+          scene.wall_thermal.push_back ({true, "293.15"});
+        }
+    }
   } // namespace
 
   std::string
@@ -595,6 +637,21 @@ namespace demfe::dem
     prm.enter_subsection ("Walls");
     prm.declare_entry (
       "Number of walls", "0", Integer (0), "Number of subsections 'Wall k'.");
+    prm.declare_entry (
+      "Box",
+      "",
+      Anything (),
+      "Shorthand for the planes of a box, 'xmin, ymin[, zmin]; xmax, "
+      "ymax[, zmax]' [m], normals inwards, numbered after the Wall k; "
+      "empty: none.");
+    prm.declare_entry ("Box open faces",
+                       "",
+                       Anything (),
+                       "Faces of the Box left out, comma separated: xmin, "
+                       "xmax, ymin, ymax, zmin, zmax; top and bottom are the "
+                       "upper and lower face of the last coordinate.");
+    prm.declare_entry (
+      "Box material", "0", Integer (0), "Material of the Box planes.");
     for (unsigned int w = 0; w < counts.n_walls; ++w)
     {
       prm.enter_subsection (numbered ("Wall", w));
@@ -619,6 +676,8 @@ namespace demfe::dem
       prm.leave_subsection ();
     }
     prm.leave_subsection ();
+
+    declare_insertion_parameters (prm, counts.dimension);
   }
 
   template <int dim>
@@ -807,11 +866,12 @@ namespace demfe::dem
         s.materials.push_back (mat);
       }
     }
-    const auto check_material = [&] (const PrmScope &scope)
+    const auto check_material =
+      [&] (const PrmScope &scope, const std::string &key = "Material")
     {
-      const long int m = scope.get_integer ("Material");
+      const long int m = scope.get_integer (key);
       AssertThrow (m < static_cast<long int> (counts.n_materials),
-                   dealii::ExcMessage ("parameter '" + scope.path ("Material") +
+                   dealii::ExcMessage ("parameter '" + scope.path (key) +
                                        "' = " + std::to_string (m) +
                                        " is out of range; allowed range: [0, " +
                                        std::to_string (counts.n_materials - 1) +
@@ -881,7 +941,14 @@ namespace demfe::dem
         core::TimeFunction (p.path ("Temperature"), thermal.temperature, 1);
         s.wall_thermal.push_back (thermal);
       }
+      if (!ws.get ("Box").empty ())
+        add_box_walls (ws, check_material (ws, "Box material"), s);
     }
+    s.insertion = parse_insertion_parameters<dim> (prm, counts.n_materials);
+    if (s.insertion.method != InsertionMethod::none && !s.insertion.pouring ())
+      for (const ParticleInput<dim> &in :
+           Insertion<dim> (s.insertion).fill (s.particles))
+        s.particles.push_back (in);
     return s;
   }
 

@@ -12,6 +12,7 @@
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/contact_monitor.h>
 #include <demfe/dem/energy_balance.h>
+#include <demfe/dem/insertion.h>
 #include <demfe/dem/simulation.h>
 
 #include <algorithm>
@@ -76,6 +77,25 @@ namespace demfe::dem
           c.push_back (e);
       return c;
     }
+
+    /// @p p with two particles of the smallest and two of the largest kind
+    /// that pouring will insert, for the critical time step.
+    template <int dim>
+    Particles<dim>
+    with_poured_kinds (Particles<dim> p, const SceneParameters<dim> &s)
+    {
+      const InsertionInput<dim> &in = s.insertion;
+      for (const double r : {in.radius.smallest (), in.radius.largest ()})
+        for (unsigned int copy = 0; copy < 2; ++copy)
+          p.add (dealii::Point<dim> (),
+                 r,
+                 s.materials[in.material].density,
+                 s.cylinder_length,
+                 in.material,
+                 in.velocity,
+                 AngularVector<dim> ());
+      return p;
+    }
   } // namespace
 
   template <int dim>
@@ -102,10 +122,22 @@ namespace demfe::dem
       for (const auto &v : particles.velocity)
         impact_velocity = std::max (impact_velocity, 2. * v.norm ());
 
+    if (p.insertion.pouring ())
+    {
+      pouring = std::make_unique<Insertion<dim>> (p.insertion);
+      if (p.impact_velocity == 0.)
+        impact_velocity =
+          std::max (impact_velocity,
+                    2. * (p.insertion.velocity.norm () +
+                          std::sqrt (dim) * p.insertion.velocity_spread));
+    }
+
     contacts = make_contact_model<dim> (p.materials, p.contact_law);
     contacts->set_neighbour_skin (p.neighbour_skin);
-    dt_critical =
-      contacts->critical_time_step (particles, p.walls, impact_velocity);
+    dt_critical = contacts->critical_time_step (
+      pouring ? with_poured_kinds (particles, p) : particles,
+      p.walls,
+      impact_velocity);
 
     if (p.time_step == 0.)
     {
@@ -489,11 +521,35 @@ namespace demfe::dem
           t, thermal_interval * dt, particles, contacts.heat_records ());
     };
 
+    // Poured particles join before the forces of their first step.
+    const auto insert_due = [&] (const double t)
+    {
+      if (!pouring)
+        return;
+      const unsigned int first = particles.size ();
+      for (const ParticleInput<dim> &in :
+           pouring->pour (t, dt, particles.position, particles.radius))
+      {
+        particles.add (in.position,
+                       in.radius,
+                       s.materials[in.material].density,
+                       s.cylinder_length,
+                       in.material,
+                       in.velocity,
+                       in.angular_velocity);
+        if (thermal)
+          thermal->add (particles, in, s.materials[in.material]);
+      }
+      if (s.energy_balance && particles.size () > first)
+        energy.note_inserted (first);
+    };
+
     double        t    = 0.;
     unsigned long step = 0;
     dealii::Timer stepping;
     try
     {
+      insert_due (t);
       compute_forces (t);
       check_state (t);
       observe (step, t);
@@ -503,6 +559,7 @@ namespace demfe::dem
       {
         central_difference_step (particles, prescribed, t, dt, step == 1);
         t = step * dt;
+        insert_due (t);
         compute_forces (t);
         check_state (t);
         observe (step, t);
@@ -534,6 +591,9 @@ namespace demfe::dem
     if (thermal)
       thermal->flush_friction ();
 
+    summary["number_of_particles"] = particles.size ();
+    if (pouring)
+      summary["inserted_particles"] = pouring->n_inserted ();
     summary["status"]             = "completed";
     summary["end_time"]           = t;
     summary["steps"]              = steps;

@@ -28,30 +28,8 @@ namespace demfe::dem
     if (input.conductance_factor != "1")
       conductance_factor = std::make_unique<core::TimeFunction> (
         "Thermal/Conductance factor", input.conductance_factor, 1, "T");
-    const unsigned int n = p.size ();
-    friction_heat.assign (n, 0.);
-    last_change.assign (n, 0.);
-    growing_oscillations.assign (n, 0);
-    for (unsigned int i = 0; i < n; ++i)
-    {
-      const ParticleInput<dim> &in  = scene.particles[i];
-      const Material           &mat = scene.materials[in.material];
-      theta.push_back (in.temperature);
-      theta_0.push_back (in.temperature);
-      capacity.push_back (p.mass[i] * mat.specific_heat);
-      radius_0.push_back (p.radius[i]);
-      expansion.push_back (input.thermal_expansion ? mat.thermal_expansion
-                                                   : 0.);
-      effusivity.push_back (mat.effusivity ());
-      diffusivity.push_back (mat.thermal_conductivity /
-                             (mat.density * mat.specific_heat)); // eq. 130
-      generation.push_back (mat.heat_generation * p.mass[i] / mat.density);
-      auto f = std::make_unique<core::TimeFunction> (
-        "Particles/Particle " + std::to_string (i) + "/Heat source",
-        in.heat_source,
-        1);
-      source.push_back (f->is_zero () ? nullptr : std::move (f));
-    }
+    for (unsigned int i = 0; i < p.size (); ++i)
+      add (p, scene.particles[i], scene.materials[scene.particles[i].material]);
     for (unsigned int w = 0; w < scene.walls.size (); ++w)
     {
       const WallThermalInput &t = scene.wall_thermal[w];
@@ -64,6 +42,32 @@ namespace demfe::dem
       wall_effusivity.push_back (
         scene.materials[scene.walls[w].material].effusivity ());
     }
+  }
+
+  template <int dim>
+  void
+  ThermalModel<dim>::add (const Particles<dim>     &p,
+                          const ParticleInput<dim> &in,
+                          const Material           &mat)
+  {
+    const unsigned int i = theta.size ();
+    theta.push_back (in.temperature);
+    theta_0.push_back (in.temperature);
+    capacity.push_back (p.mass[i] * mat.specific_heat);
+    radius_0.push_back (p.radius[i]);
+    expansion.push_back (input.thermal_expansion ? mat.thermal_expansion : 0.);
+    effusivity.push_back (mat.effusivity ());
+    diffusivity.push_back (mat.thermal_conductivity /
+                           (mat.density * mat.specific_heat)); // eq. 130
+    generation.push_back (mat.heat_generation * p.mass[i] / mat.density);
+    friction_heat.push_back (0.);
+    last_change.push_back (0.);
+    growing_oscillations.push_back (0);
+    auto f = std::make_unique<core::TimeFunction> (
+      "Particles/Particle " + std::to_string (i) + "/Heat source",
+      in.heat_source,
+      1);
+    source.push_back (f->is_zero () ? nullptr : std::move (f));
   }
 
   template <int dim>

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,11 @@ namespace demfe::dem
    * synchronized with the forces, u'^n = u'^{n-1/2} + dt/2 F^n/m, and
    * integrated by the trapezoidal rule, so the balance
    *   E_kin + E_stored + E_dissipated = E_kin^0 + E_stored^0 + W_external
-   * holds to the second order of the step. A component's dissipation is its
-   * work minus the change of what it stores; the friction return mapping's
-   * own slip work is summed beside it as a check.
+   *                                     + E_inserted
+   * (E_inserted: the kinetic energy particles poured in brought) holds to the
+   * second order of the step. A component's dissipation is its work minus the
+   * change of what it stores; the friction return mapping's own slip work is
+   * summed beside it as a check.
    */
   template <int dim> class EnergyBalance
   {
@@ -51,6 +54,12 @@ namespace demfe::dem
             const ForceSplit<dim>                     &split,
             const PrescribedMotions<dim>              &prescribed,
             const ContactModel<dim>                   &contacts);
+
+    /// Particles from index @p first on were inserted at the next update's
+    /// time: their kinetic energy then counts as inserted energy, and their
+    /// powers start there (no share of the interval before).
+    void
+    note_inserted (const unsigned int first);
 
     /// Column names and values of the history.csv row.
     static std::vector<std::string>
@@ -103,6 +112,8 @@ namespace demfe::dem
     StoredEnergy stored;
     StoredEnergy stored_0;
     double       largest_energy = 0.;
+    double       inserted       = 0.;
+    unsigned int first_inserted = std::numeric_limits<unsigned int>::max ();
   };
 } // namespace demfe::dem
 

@@ -5,6 +5,7 @@
 #include <deal.II/base/point.h>
 
 #include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/insertion_input.h>
 #include <demfe/dem/material.h>
 #include <demfe/dem/vector_ops.h>
 #include <demfe/dem/walls.h>
@@ -145,6 +146,9 @@ namespace demfe::dem
     std::vector<PlaneWall<dim>>     walls;
     std::vector<WallThermalInput>   wall_thermal;
     ThermalInput                    thermal;
+    /// Particles inserted at t = 0 are in @p particles already; pouring
+    /// happens during the run.
+    InsertionInput<dim> insertion;
   };
 
   /// Declare every key of the DEM application for the given counts.

@@ -3,6 +3,7 @@
 
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/external_loads.h>
+#include <demfe/dem/insertion.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
 #include <demfe/dem/thermal_model.h>
@@ -63,6 +64,8 @@ namespace demfe::dem
     unsigned int                       thermal_interval  = 0;
     double                             thermal_critical  = 0.;
     double                             thermal_continuum = 0.;
+    /// Pouring during the run, when the scene asks for it.
+    std::unique_ptr<Insertion<dim>> pouring;
   };
 } // namespace demfe::dem
 

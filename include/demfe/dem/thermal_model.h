@@ -51,6 +51,13 @@ namespace demfe::dem
     std::vector<HeatRecord>
     initial_contacts (const Particles<dim> &p) const;
 
+    /// Give the next particle of @p p (its index is the number of particles
+    /// known so far) its thermal state.
+    void
+    add (const Particles<dim>     &p,
+         const ParticleInput<dim> &in,
+         const Material           &material);
+
     /// Keep this step's frictional heat, chi times the slip work, split by
     /// effusivity (eqs. 134-139).
     void
