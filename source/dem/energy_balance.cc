@@ -180,6 +180,42 @@ namespace demfe::dem
     return j;
   }
 
+  template <int dim>
+  void
+  EnergyBalance<dim>::save (CheckpointWriter &out) const
+  {
+    out.put (started);
+    out.put (previous_time);
+    out.put (previous);
+    out.put (work);
+    out.put (slip_work);
+    out.put (kinetic);
+    out.put (kinetic_0);
+    out.put (stored);
+    out.put (stored_0);
+    out.put (largest_energy);
+    out.put (inserted);
+    out.put (first_inserted);
+  }
+
+  template <int dim>
+  void
+  EnergyBalance<dim>::load (CheckpointReader &in)
+  {
+    in.get (started);
+    in.get (previous_time);
+    in.get (previous);
+    in.get (work);
+    in.get (slip_work);
+    in.get (kinetic);
+    in.get (kinetic_0);
+    in.get (stored);
+    in.get (stored_0);
+    in.get (largest_energy);
+    in.get (inserted);
+    in.get (first_inserted);
+  }
+
   template class EnergyBalance<2>;
   template class EnergyBalance<3>;
 } // namespace demfe::dem

@@ -6,8 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <istream>
-#include <ostream>
+#include <sstream>
 
 namespace demfe::dem
 {
@@ -263,7 +262,10 @@ namespace demfe::dem
               site[1] += a / (2. * std::sqrt (3.));
             }
           }
-          if (!region.contains (site, largest) || grid.overlaps (site, largest))
+          // A relative slack so that round-off in the site coordinates
+          // does not drop the last row at a face.
+          if (!region.contains (site, largest * (1. - 1e-9)) ||
+              grid.overlaps (site, largest))
             continue;
           ++sites;
           if (wanted > 0 && added.size () == wanted)
@@ -335,17 +337,27 @@ namespace demfe::dem
 
   template <int dim>
   void
-  Insertion<dim>::save (std::ostream &out) const
+  Insertion<dim>::save (CheckpointWriter &out) const
   {
-    out << rng << ' ' << inserted << ' ' << batches << ' ';
+    std::ostringstream state;
+    state << rng;
+    out.put (state.str ());
+    out.put (inserted);
+    out.put (batches);
   }
 
   template <int dim>
   void
-  Insertion<dim>::load (std::istream &in)
+  Insertion<dim>::load (CheckpointReader &in)
   {
-    in >> rng >> inserted >> batches;
-    AssertThrow (in, dealii::ExcMessage ("insertion state is unreadable"));
+    std::string state;
+    in.get (state);
+    std::istringstream engine (state);
+    engine >> rng;
+    AssertThrow (engine, dealii::ExcMessage ("the checkpoint is inconsistent: "
+                                             "bad random-number state"));
+    in.get (inserted);
+    in.get (batches);
   }
 
   template class Insertion<2>;

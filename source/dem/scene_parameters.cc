@@ -262,6 +262,23 @@ namespace demfe::dem
       "total) and tangential force go to history.csv and whose collision "
       "results go to summary.json: 'i-j' for particles i < j, 'i-wk' for "
       "particle i and wall k, comma separated.");
+    prm.declare_entry (
+      "Checkpoint interval",
+      "0",
+      Integer (0),
+      "Write the full state to <Directory>/checkpoint.bin every this many "
+      "steps and at the end (atomically: a temporary file, fsync, rename); "
+      "0: never.");
+    prm.leave_subsection ();
+
+    prm.enter_subsection ("Restart");
+    prm.declare_entry (
+      "File",
+      "",
+      Anything (),
+      "Checkpoint to continue from (relative to the working directory), "
+      "written by a run of the same scene and time step; empty: start at "
+      "t = 0.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Contact detection");
@@ -717,6 +734,11 @@ namespace demfe::dem
       s.probe_particles =
         parse_indices (o, "Probe particles", counts.n_particles);
       s.probe_contacts = parse_contact_probes (o, "Probe contacts", counts);
+      s.checkpoint_interval = o.get_integer ("Checkpoint interval");
+    }
+    {
+      PrmScope r (prm, "Restart");
+      s.restart_file = r.get ("File");
     }
     {
       PrmScope      th (prm, "Thermal");

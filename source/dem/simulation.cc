@@ -8,6 +8,7 @@
 #include <demfe/core/parameter_checks.h>
 #include <demfe/core/point_output.h>
 #include <demfe/core/progress.h>
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/contact_monitor.h>
@@ -206,6 +207,29 @@ namespace demfe::dem
           "]; set 'Thermal/Allow time step above critical = true' to run "
           "anyway"));
     }
+
+    if (!p.restart_file.empty ())
+    {
+      restart_payload = read_checkpoint_file (p.restart_file, dim);
+      CheckpointReader in (restart_payload);
+      double           saved_dt   = 0.;
+      std::uint64_t    saved_step = 0;
+      in.get (saved_dt);
+      in.get (saved_step);
+      const std::string key =
+        "parameter 'Restart/File' = '" + p.restart_file + "': ";
+      AssertThrow (saved_dt == dt,
+                   dealii::ExcMessage (
+                     key + "the checkpoint was written with the time step " +
+                     core::format_number (saved_dt) + " s, this scene has " +
+                     core::format_number (dt) +
+                     " s; restart with the scene that wrote it"));
+      AssertThrow (saved_step < steps,
+                   dealii::ExcMessage (
+                     key + "the checkpoint is at t = " +
+                     core::format_number (saved_step * dt) +
+                     " s; allowed 'Time/End time': beyond that"));
+    }
   }
 
   template <int dim>
@@ -263,7 +287,8 @@ namespace demfe::dem
     dealii::Timer     timer;
 
     ContactModel<dim> &contacts = *this->contacts;
-    if (s.contact_law.bonds)
+    const bool restart = !restart_payload.empty ();
+    if (s.contact_law.bonds && !restart)
       contacts.create_bonds (particles, s.walls);
     std::vector<unsigned int> probe_ids;
     for (const ContactProbeInput &c : s.probe_contacts)
@@ -544,18 +569,86 @@ namespace demfe::dem
         energy.note_inserted (first);
     };
 
+    // The state after a step: what the next step starts from.
+    const auto write_checkpoint = [&] (const unsigned long step)
+    {
+      CheckpointWriter out;
+      out.put (dt);
+      out.put<std::uint64_t> (step);
+      out.put (n_snapshots);
+      save (out, particles);
+      contacts.save (out);
+      out.put (s.energy_balance);
+      if (s.energy_balance)
+        energy.save (out);
+      out.put (thermal != nullptr);
+      if (thermal)
+        thermal->save (out);
+      out.put (pouring != nullptr);
+      if (pouring)
+        pouring->save (out);
+      write_checkpoint_file (
+        s.output_directory + "/checkpoint.bin", dim, out.payload ());
+    };
+    const auto restore = [&] ()
+    {
+      CheckpointReader in (restart_payload);
+      double           saved_dt   = 0.;
+      std::uint64_t    saved_step = 0;
+      in.get (saved_dt);
+      in.get (saved_step);
+      in.get (n_snapshots);
+      load (in, particles);
+      contacts.load (in);
+      const auto same = [&] (const bool here, const std::string &what)
+      {
+        bool saved = false;
+        in.get (saved);
+        AssertThrow (saved == here,
+                     dealii::ExcMessage (
+                       "parameter 'Restart/File' = '" + s.restart_file +
+                       "': the checkpoint was written " +
+                       (saved ? "with " : "without ") + what +
+                       ", this scene has " + (here ? "it" : "not")));
+      };
+      same (s.energy_balance, "'Output/Energy balance'");
+      if (s.energy_balance)
+        energy.load (in);
+      same (thermal != nullptr, "'Thermal/Enabled'");
+      if (thermal)
+        thermal->load (in);
+      same (pouring != nullptr, "pouring ('Insertion/Insertion interval')");
+      if (pouring)
+        pouring->load (in);
+      AssertThrow (in.at_end (),
+                   dealii::ExcMessage ("parameter 'Restart/File' = '" +
+                                       s.restart_file +
+                                       "': the checkpoint holds more than "
+                                       "this scene reads"));
+      return static_cast<unsigned long> (saved_step);
+    };
+
     double        t    = 0.;
     unsigned long step = 0;
     dealii::Timer stepping;
     try
     {
-      insert_due (t);
-      compute_forces (t);
-      check_state (t);
-      observe (step, t);
-      update_temperatures (step, t);
+      if (restart)
+      {
+        step = restore ();
+        t    = step * dt;
+        now  = t;
+      }
+      else
+      {
+        insert_due (t);
+        compute_forces (t);
+        check_state (t);
+        observe (step, t);
+        update_temperatures (step, t);
+      }
       first_step = false;
-      for (step = 1; step <= steps; ++step)
+      for (++step; step <= steps; ++step)
       {
         central_difference_step (particles, prescribed, t, dt, step == 1);
         t = step * dt;
@@ -564,6 +657,9 @@ namespace demfe::dem
         check_state (t);
         observe (step, t);
         update_temperatures (step, t);
+        if (s.checkpoint_interval > 0 &&
+            (step % s.checkpoint_interval == 0 || step == steps))
+          write_checkpoint (step);
       }
     }
     catch (...)

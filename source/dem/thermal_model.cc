@@ -367,6 +367,74 @@ namespace demfe::dem
     return j;
   }
 
+  template <int dim>
+  void
+  ThermalModel<dim>::save (CheckpointWriter &out) const
+  {
+    for (const std::vector<double> *v : {&theta,
+                                         &theta_0,
+                                         &capacity,
+                                         &radius_0,
+                                         &expansion,
+                                         &effusivity,
+                                         &diffusivity,
+                                         &generation,
+                                         &friction_heat,
+                                         &last_change})
+      out.put (*v);
+    out.put (growing_oscillations);
+    for (const double x : {heat_sources,
+                           heat_from_walls,
+                           heat_convected,
+                           heat_radiated,
+                           friction_particles,
+                           friction_walls,
+                           friction_heat_walls,
+                           smallest_critical,
+                           time_step_used})
+      out.put (x);
+    out.put (n_updates);
+  }
+
+  template <int dim>
+  void
+  ThermalModel<dim>::load (CheckpointReader &in)
+  {
+    for (std::vector<double> *v : {&theta,
+                                   &theta_0,
+                                   &capacity,
+                                   &radius_0,
+                                   &expansion,
+                                   &effusivity,
+                                   &diffusivity,
+                                   &generation,
+                                   &friction_heat,
+                                   &last_change})
+    {
+      in.get (*v);
+      AssertThrow (v->size () == theta.size (),
+                   dealii::ExcMessage ("the checkpoint is inconsistent: "
+                                       "thermal arrays of different sizes"));
+    }
+    in.get (growing_oscillations);
+    for (double *x : {&heat_sources,
+                      &heat_from_walls,
+                      &heat_convected,
+                      &heat_radiated,
+                      &friction_particles,
+                      &friction_walls,
+                      &friction_heat_walls,
+                      &smallest_critical,
+                      &time_step_used})
+      in.get (*x);
+    in.get (n_updates);
+    AssertThrow (growing_oscillations.size () == theta.size () &&
+                   source.size () <= theta.size (),
+                 dealii::ExcMessage ("the checkpoint is inconsistent: "
+                                     "thermal arrays of different sizes"));
+    source.resize (theta.size ());
+  }
+
   template class ThermalModel<2>;
   template class ThermalModel<3>;
 } // namespace demfe::dem

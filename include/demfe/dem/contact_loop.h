@@ -658,6 +658,29 @@ namespace demfe::dem
     std::vector<EnergyRecord>                    energy_records;
     StoredEnergy                                 stored;
     double                                       slip_work_step = 0.;
+
+  public:
+    void
+    save (CheckpointWriter &out) const override
+    {
+      out.put (pairs);
+      out.put (wall_contacts);
+      out.put (bonds);
+      out.put (wall_bonds);
+      out.put<std::uint64_t> (n_broken);
+    }
+
+    void
+    load (CheckpointReader &in) override
+    {
+      in.get (pairs);
+      in.get (wall_contacts);
+      in.get (bonds);
+      in.get (wall_bonds);
+      std::uint64_t broken = 0;
+      in.get (broken);
+      n_broken = broken;
+    }
   };
 } // namespace demfe::dem
 

@@ -1,6 +1,7 @@
 #ifndef demfe_dem_contact_model_h
 #define demfe_dem_contact_model_h
 
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_energy.h>
 #include <demfe/dem/contact_force.h>
 #include <demfe/dem/contact_law_input.h>
@@ -150,6 +151,16 @@ namespace demfe::dem
     virtual double
     damping_ratio (const unsigned int material_i,
                    const unsigned int material_j) const = 0;
+
+    /// The state a restart needs: the contacts with their histories, the
+    /// bonds and the count of broken ones. The neighbour list is rebuilt at
+    /// the first step after a restart: the loop visits the contacts in
+    /// (i, j) order whatever the list holds, so the forces are the same.
+    virtual void
+    save (CheckpointWriter &out) const = 0;
+
+    virtual void
+    load (CheckpointReader &in) = 0;
   };
 
   /// The contact model of the composition that @p input chooses.

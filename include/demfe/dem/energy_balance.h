@@ -3,6 +3,7 @@
 
 #include <deal.II/base/tensor.h>
 
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_energy.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/external_loads.h>
@@ -78,6 +79,13 @@ namespace demfe::dem
 
     nlohmann::json
     summary () const;
+
+    /// Accumulators and the powers of the last step, for a restart.
+    void
+    save (CheckpointWriter &out) const;
+
+    void
+    load (CheckpointReader &in);
 
   private:
     /// Powers of one step (W).

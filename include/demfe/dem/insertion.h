@@ -1,10 +1,10 @@
 #ifndef demfe_dem_insertion_h
 #define demfe_dem_insertion_h
 
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/insertion_input.h>
 #include <demfe/dem/scene_parameters.h>
 
-#include <iosfwd>
 #include <random>
 #include <vector>
 
@@ -43,10 +43,10 @@ namespace demfe::dem
 
     /// Random-number state and counters.
     void
-    save (std::ostream &out) const;
+    save (CheckpointWriter &out) const;
 
     void
-    load (std::istream &in);
+    load (CheckpointReader &in);
 
   private:
     std::vector<ParticleInput<dim>>

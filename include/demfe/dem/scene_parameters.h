@@ -130,6 +130,10 @@ namespace demfe::dem
     bool                           energy_balance;
     std::vector<unsigned int>      probe_particles;
     std::vector<ContactProbeInput> probe_contacts;
+    /// Steps between checkpoints (and one at the end); 0: none.
+    unsigned int checkpoint_interval;
+    /// Checkpoint to continue from; empty: start at t = 0.
+    std::string restart_file;
 
     /// Verlet skin of the neighbour list [m] (section 9).
     double neighbour_skin;

@@ -66,6 +66,8 @@ namespace demfe::dem
     double                             thermal_continuum = 0.;
     /// Pouring during the run, when the scene asks for it.
     std::unique_ptr<Insertion<dim>> pouring;
+    /// The checked payload of Restart/File, read before anything is written.
+    std::string restart_payload;
   };
 } // namespace demfe::dem
 

@@ -2,6 +2,7 @@
 #define demfe_dem_thermal_model_h
 
 #include <demfe/core/time_function.h>
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_energy.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
@@ -96,6 +97,14 @@ namespace demfe::dem
 
     nlohmann::json
     summary () const;
+
+    /// Temperatures and the heat balance, for a restart; particles added
+    /// after the start (pouring) have no heat source.
+    void
+    save (CheckpointWriter &out) const;
+
+    void
+    load (CheckpointReader &in);
 
   private:
     double
