@@ -22,6 +22,10 @@ demfe_add_test_program(neighbour_list unit/neighbour_list.cc)
 add_test(NAME unit.neighbour_list COMMAND test_neighbour_list)
 set_tests_properties(unit.neighbour_list PROPERTIES LABELS unit)
 
+demfe_add_test_program(insertion unit/insertion.cc)
+add_test(NAME unit.insertion COMMAND test_insertion ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+set_tests_properties(unit.insertion PROPERTIES LABELS unit)
+
 demfe_add_test_program(central_difference unit/central_difference.cc)
 add_test(NAME unit.central_difference
   COMMAND test_central_difference ${CMAKE_CURRENT_SOURCE_DIR}/unit/free_flight.prm
@@ -53,6 +57,16 @@ demfe_bad_prm(wrong_components "Particle 0/Position' = '0, 0'" "exactly 3")
 demfe_bad_prm(material_index "Particle 0/Material' = 3" "\\[0, 0\\]")
 demfe_bad_prm(negative_skin "Contact detection/Skin' = -0.001" "\\[0, inf\\)")
 demfe_bad_prm(particle_file_radius "Particle file' = '.*particle_file_radius.csv', line 3: radius = 0 " "\\(0, inf\\)")
+demfe_bad_prm(insertion_deviation "Insertion/Radius standard deviation' = -0.0001" "\\(0, inf\\)")
+demfe_bad_prm(insertion_window "Insertion/Radius minimum' = 0.0009999" "keep only" "at least 0.001")
+demfe_bad_prm(insertion_mean "Insertion/Radius mean' = 0.001" "\\[0.0005, 0.0009\\]")
+demfe_bad_prm(insertion_fractions "Insertion/Discrete fractions' = '0.5, 0.4' sums to 0.9")
+demfe_bad_prm(insertion_count "asks for 5000 particles but only [0-9]+ could be placed" "packing fraction")
+demfe_bad_prm(insertion_lattice_pour "Insertion/Insertion interval' = 0.01" "Method = random")
+demfe_bad_prm(box_malformed "Walls/Box' = '0, 0; 1, 1, 1'" "lower < upper")
+demfe_bad_prm(box_open_face "Walls/Box open faces' names the face 'roof'" "top, bottom")
+demfe_bad_prm(restart_missing "Restart/File' = '.*no_such_checkpoint.bin'" "cannot be read")
+demfe_bad_prm(restart_foreign "Restart/File' = '.*negative_skin.prm'" "not a demfe checkpoint")
 add_test(NAME unit.bad_prm.missing_file
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
           /nonexistent/scene.prm "/nonexistent/scene.prm' does not exist")
@@ -62,7 +76,8 @@ set_tests_properties(unit.bad_prm.missing_file PROPERTIES LABELS unit)
 foreach(name linear_collision linear_static_loads sliding_friction linear_time_step_sweep
              hertz_collision walton_braun_collision thornton_collision
              storakers_compression rolling_resistance bond_breakage
-             law_time_step_sweeps energy_balance law_walls_and_2d thermal)
+             law_time_step_sweeps energy_balance law_walls_and_2d thermal
+             energy_conservation restart pouring)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)

@@ -64,7 +64,8 @@ namespace demfe::dem
     header.checksum  = checksum (payload);
 
     const std::string temporary = file + ".tmp";
-    const int fd = ::open (temporary.c_str (), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int         fd =
+      ::open (temporary.c_str (), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     AssertThrow (fd >= 0,
                  dealii::ExcMessage ("cannot open '" + temporary +
                                      "' to write a checkpoint"));
@@ -83,8 +84,8 @@ namespace demfe::dem
     // The rename itself reaches the disk with the directory.
     const std::string directory =
       std::filesystem::path (file).parent_path ().string ();
-    const int dir = ::open (directory.empty () ? "." : directory.c_str (),
-                            O_RDONLY);
+    const int dir =
+      ::open (directory.empty () ? "." : directory.c_str (), O_RDONLY);
     if (dir >= 0)
     {
       ::fsync (dir);
@@ -104,11 +105,10 @@ namespace demfe::dem
     const std::string refused =
       "parameter 'Restart/File' = '" + file + "' is refused: ";
     Header header;
-    AssertThrow (content.size () >= sizeof (header) &&
-                   std::equal (std::begin (magic),
-                               std::end (magic),
-                               content.begin ()),
-                 dealii::ExcMessage (refused + "not a demfe checkpoint"));
+    AssertThrow (
+      content.size () >= sizeof (header) &&
+        std::equal (std::begin (magic), std::end (magic), content.begin ()),
+      dealii::ExcMessage (refused + "not a demfe checkpoint"));
     std::copy (content.begin (),
                content.begin () + sizeof (header),
                reinterpret_cast<char *> (&header));
@@ -118,10 +118,9 @@ namespace demfe::dem
                                      ", this build reads version " +
                                      std::to_string (version)));
     AssertThrow (header.dimension == dimension,
-                 dealii::ExcMessage (refused + "it holds a " +
-                                     std::to_string (header.dimension) +
-                                     "D scene, this one is " +
-                                     std::to_string (dimension) + "D"));
+                 dealii::ExcMessage (
+                   refused + "it holds a " + std::to_string (header.dimension) +
+                   "D scene, this one is " + std::to_string (dimension) + "D"));
     AssertThrow (content.size () - sizeof (header) == header.length,
                  dealii::ExcMessage (
                    refused + "its length is " +

@@ -354,8 +354,9 @@ namespace demfe::dem
     in.get (state);
     std::istringstream engine (state);
     engine >> rng;
-    AssertThrow (engine, dealii::ExcMessage ("the checkpoint is inconsistent: "
-                                             "bad random-number state"));
+    AssertThrow (engine,
+                 dealii::ExcMessage ("the checkpoint is inconsistent: "
+                                     "bad random-number state"));
     in.get (inserted);
     in.get (batches);
   }

@@ -276,7 +276,7 @@ namespace demfe::dem
       "File",
       "",
       Anything (),
-      "Checkpoint to continue from (relative to the working directory), "
+      "Checkpoint to continue from (relative to the prm file), "
       "written by a run of the same scene and time step; empty: start at "
       "t = 0.");
     prm.leave_subsection ();
@@ -739,6 +739,11 @@ namespace demfe::dem
     {
       PrmScope r (prm, "Restart");
       s.restart_file = r.get ("File");
+      if (!s.restart_file.empty () &&
+          std::filesystem::path (s.restart_file).is_relative ())
+        s.restart_file =
+          (std::filesystem::path (prm_file).parent_path () / s.restart_file)
+            .string ();
     }
     {
       PrmScope      th (prm, "Thermal");

@@ -224,11 +224,11 @@ namespace demfe::dem
                      core::format_number (saved_dt) + " s, this scene has " +
                      core::format_number (dt) +
                      " s; restart with the scene that wrote it"));
-      AssertThrow (saved_step < steps,
-                   dealii::ExcMessage (
-                     key + "the checkpoint is at t = " +
-                     core::format_number (saved_step * dt) +
-                     " s; allowed 'Time/End time': beyond that"));
+      AssertThrow (
+        saved_step < steps,
+        dealii::ExcMessage (key + "the checkpoint is at t = " +
+                            core::format_number (saved_step * dt) +
+                            " s; allowed 'Time/End time': beyond that"));
     }
   }
 
@@ -287,7 +287,7 @@ namespace demfe::dem
     dealii::Timer     timer;
 
     ContactModel<dim> &contacts = *this->contacts;
-    const bool restart = !restart_payload.empty ();
+    const bool         restart  = !restart_payload.empty ();
     if (s.contact_law.bonds && !restart)
       contacts.create_bonds (particles, s.walls);
     std::vector<unsigned int> probe_ids;
@@ -604,12 +604,12 @@ namespace demfe::dem
       {
         bool saved = false;
         in.get (saved);
-        AssertThrow (saved == here,
-                     dealii::ExcMessage (
-                       "parameter 'Restart/File' = '" + s.restart_file +
-                       "': the checkpoint was written " +
-                       (saved ? "with " : "without ") + what +
-                       ", this scene has " + (here ? "it" : "not")));
+        AssertThrow (
+          saved == here,
+          dealii::ExcMessage ("parameter 'Restart/File' = '" + s.restart_file +
+                              "': the checkpoint was written " +
+                              (saved ? "with " : "without ") + what +
+                              ", this scene has " + (here ? "it" : "not")));
       };
       same (s.energy_balance, "'Output/Energy balance'");
       if (s.energy_balance)

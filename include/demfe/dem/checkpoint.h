@@ -66,7 +66,8 @@ namespace demfe::dem
   public:
     explicit CheckpointReader (std::string payload)
         : data (std::move (payload))
-    {}
+    {
+    }
 
     template <typename T>
     void
@@ -85,8 +86,8 @@ namespace demfe::dem
                      "checkpoints store trivially copyable values only");
       std::uint64_t n = 0;
       get (n);
-      AssertThrow (n <= (data.size () - cursor) / std::max<std::size_t> (
-                                                     sizeof (T), 1),
+      AssertThrow (n <= (data.size () - cursor) /
+                          std::max<std::size_t> (sizeof (T), 1),
                    dealii::ExcMessage ("the checkpoint is inconsistent: a "
                                        "list runs past its end"));
       values.resize (n);
@@ -115,9 +116,9 @@ namespace demfe::dem
     void
     take (void *to, const std::size_t n)
     {
-      AssertThrow (n <= data.size () - cursor,
-                   dealii::ExcMessage (
-                     "the checkpoint is inconsistent: it ends early"));
+      AssertThrow (
+        n <= data.size () - cursor,
+        dealii::ExcMessage ("the checkpoint is inconsistent: it ends early"));
       if (n > 0)
         std::memcpy (to, data.data () + cursor, n);
       cursor += n;

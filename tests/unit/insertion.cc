@@ -1,0 +1,273 @@
+// Insertion (issue 4) and the Walls/Box shorthand.
+//  - Radius distributions: 10^4 samples each; the sample mean and standard
+//    deviation match the requested ones within 4 standard errors
+//    (SE(mean) = s / sqrt(n), SE(s) = sqrt(m4 - s^4) / (2 s sqrt(n)) with
+//    the sample's fourth central moment m4). Normal and log-normal are
+//    truncated far out (the window keeps 1 - 1e-9 of the mass), so the
+//    truncation moves the moments by far less than that.
+//  - Random fills in a box (3D, 2D) and a cylinder: exact counts, every
+//    particle inside the region, no two overlap (all pairs tested here),
+//    the same seed gives the same particles; too many particles are refused
+//    with the count reached.
+//  - Lattices: cubic 10 x 10 x 10 sites, hexagonal 2D rows of 10 and 9.
+//  - Walls/Box with an open top equals the five explicit planes.
+#include "../test_tools.h"
+
+#include <demfe/dem/insertion.h>
+
+using namespace demfe;
+
+namespace
+{
+  struct Moments
+  {
+    double mean, deviation, se_mean, se_deviation;
+  };
+
+  Moments
+  moments (const std::vector<double> &x)
+  {
+    const double n    = x.size ();
+    double       mean = 0.;
+    for (const double v : x)
+      mean += v / n;
+    double m2 = 0., m4 = 0.;
+    for (const double v : x)
+    {
+      m2 += (v - mean) * (v - mean) / n;
+      m4 += std::pow (v - mean, 4) / n;
+    }
+    const double s = std::sqrt (m2);
+    return {mean,
+            s,
+            s / std::sqrt (n),
+            std::sqrt (std::max (m4 - m2 * m2, 0.)) / (2. * s * std::sqrt (n))};
+  }
+
+  template <int dim>
+  dem::InsertionInput<dim>
+  random_input (const unsigned int n, const double r_min, const double r_max)
+  {
+    dem::InsertionInput<dim> in;
+    in.method         = dem::InsertionMethod::random;
+    in.n_particles    = n;
+    in.radius.minimum = r_min;
+    in.radius.maximum = r_max;
+    in.seed           = 11;
+    for (unsigned int d = 0; d < dim; ++d)
+      in.region.upper[d] = 1.;
+    return in;
+  }
+
+  /// Overlapping pairs and particles outside the region, all pairs tested.
+  template <int dim>
+  std::pair<unsigned int, unsigned int>
+  defects (const std::vector<dem::ParticleInput<dim>> &p,
+           const dem::InsertionRegion<dim>            &region)
+  {
+    unsigned int overlaps = 0, outside = 0;
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      outside += region.contains (p[i].position, p[i].radius) ? 0 : 1;
+      for (unsigned int j = i + 1; j < p.size (); ++j)
+        overlaps +=
+          p[i].position.distance (p[j].position) < p[i].radius + p[j].radius
+            ? 1
+            : 0;
+    }
+    return {overlaps, outside};
+  }
+
+  template <int dim>
+  void
+  check_fill (testing::Checker               &check,
+              const std::string              &name,
+              const dem::InsertionInput<dim> &in)
+  {
+    const auto p         = dem::Insertion<dim> (in).fill ({});
+    const auto again     = dem::Insertion<dim> (in).fill ({});
+    const auto [ov, out] = defects<dim> (p, in.region);
+    bool reproduced      = again.size () == p.size ();
+    for (unsigned int i = 0; reproduced && i < p.size (); ++i)
+      reproduced =
+        p[i].position == again[i].position && p[i].radius == again[i].radius;
+    check.absolute (name + ": particles placed", p.size (), in.n_particles, 0.);
+    check.absolute (name + ": overlapping pairs", ov, 0., 0.);
+    check.absolute (name + ": particles outside the region", out, 0., 0.);
+    check.is_true (name + ": the same seed gives the same particles",
+                   reproduced);
+  }
+} // namespace
+
+int
+main (int argc, char **argv)
+{
+  return testing::guarded_main (
+    [&] ()
+    {
+      AssertThrow (argc == 2,
+                   dealii::ExcMessage ("usage: test_insertion <scene dir>"));
+      const std::string      scenes = argv[1];
+      testing::Checker       check;
+      constexpr unsigned int n = 10000;
+      using Kind               = dem::RadiusDistribution::Kind;
+
+      // Radius distributions against their requested moments.
+      const auto distribution = [&] (const std::string             &name,
+                                     const dem::RadiusDistribution &r,
+                                     const double                   mean,
+                                     const double                   deviation)
+      {
+        std::mt19937_64     rng (5);
+        std::vector<double> x;
+        for (unsigned int k = 0; k < n; ++k)
+          x.push_back (r.sample (rng));
+        const Moments m = moments (x);
+        check.absolute (name + ": mean radius (4 standard errors)",
+                        m.mean,
+                        mean,
+                        4. * m.se_mean);
+        check.absolute (name + ": standard deviation (4 standard errors)",
+                        m.deviation,
+                        deviation,
+                        4. * m.se_deviation);
+        check.is_true (
+          name + ": all samples in [min, max]",
+          *std::min_element (x.begin (), x.end ()) >= r.smallest () &&
+            *std::max_element (x.begin (), x.end ()) <= r.largest ());
+        return x;
+      };
+      {
+        dem::RadiusDistribution r;
+        r.kind    = Kind::uniform;
+        r.minimum = 1e-3;
+        r.maximum = 2e-3;
+        distribution ("uniform", r, 1.5e-3, 1e-3 / std::sqrt (12.));
+      }
+      {
+        dem::RadiusDistribution r;
+        r.kind               = Kind::normal;
+        r.mean               = 1e-3;
+        r.standard_deviation = 1e-4;
+        r.minimum            = 1e-3 - 6.1e-4;
+        r.maximum            = 1e-3 + 6.1e-4;
+        distribution ("normal", r, 1e-3, 1e-4);
+      }
+      {
+        dem::RadiusDistribution r;
+        r.kind               = Kind::log_normal;
+        r.mean               = 1e-3;
+        r.standard_deviation = 3e-4;
+        r.minimum            = 1e-5;
+        r.maximum            = 1e-2;
+        distribution ("log-normal", r, 1e-3, 3e-4);
+      }
+      {
+        // Number fractions 0.2, 0.5, 0.3 of radii 1, 2, 3 mm: mean 2.1 mm,
+        // variance 4.9 - 4.41 = 0.49 mm^2.
+        dem::RadiusDistribution r;
+        r.kind      = Kind::discrete;
+        r.radii     = {1e-3, 2e-3, 3e-3};
+        r.fractions = {0.2, 0.5, 0.3};
+        const std::vector<double> x =
+          distribution ("discrete", r, 2.1e-3, 0.7e-3);
+        for (unsigned int k = 0; k < 3; ++k)
+        {
+          const double f = std::count (x.begin (), x.end (), r.radii[k]) /
+                           static_cast<double> (n);
+          const double p = r.fractions[k];
+          check.absolute ("discrete: number fraction of radius " +
+                            std::to_string (k) + " (4 standard errors)",
+                          f,
+                          p,
+                          4. * std::sqrt (p * (1. - p) / n));
+        }
+      }
+
+      // Random fills.
+      check_fill<3> (check, "box 3D", random_input<3> (2000, 0.01, 0.03));
+      check_fill<2> (check, "box 2D", random_input<2> (1000, 0.005, 0.015));
+      {
+        dem::InsertionInput<3> in = random_input<3> (1000, 0.01, 0.03);
+        in.region.cylinder        = true;
+        in.region.base            = dealii::Point<3> (0.5, 0.5, 0.);
+        in.region.radius          = 0.5;
+        in.region.height          = 1.;
+        check_fill<3> (check, "cylinder 3D", in);
+      }
+      {
+        // 10^4 balls of R = 0.05 would fill 5.2 times the unit box.
+        dem::InsertionInput<3> in = random_input<3> (10000, 0.05, 0.05);
+        in.max_attempts           = 200;
+        std::string message;
+        try
+        {
+          dem::Insertion<3> (in).fill ({});
+        }
+        catch (const std::exception &e)
+        {
+          message = e.what ();
+        }
+        const std::size_t start = message.find ("Insertion:");
+        check.is_true (
+          "an impossible count is refused with the count "
+          "reached and the packing fraction: " +
+            (start == std::string::npos ? message : message.substr (start)),
+          message.find ("could be placed") != std::string::npos &&
+            message.find ("packing fraction") != std::string::npos);
+      }
+
+      // Lattices: R = 0.05, spacing 0.1 in the unit box: cubic 10^3 sites;
+      // hexagonal 2D rows at y = 0.05 + k 0.0866 (k = 0..10), even rows 10
+      // sites, odd rows (shifted by 0.05) 9: 6 x 10 + 5 x 9 = 105.
+      {
+        dem::InsertionInput<3> in = random_input<3> (0, 0.05, 0.05);
+        in.method                 = dem::InsertionMethod::lattice;
+        const auto p              = dem::Insertion<3> (in).fill ({});
+        check.absolute ("cubic lattice: sites", p.size (), 1000., 0.);
+        check.absolute ("cubic lattice: overlapping pairs",
+                        defects<3> (p, in.region).first,
+                        0.,
+                        0.);
+        in.n_particles = 1001;
+        bool refused   = false;
+        try
+        {
+          dem::Insertion<3> (in).fill ({});
+        }
+        catch (const std::exception &e)
+        {
+          refused = std::string (e.what ()).find ("1000 free sites") !=
+                    std::string::npos;
+        }
+        check.is_true ("cubic lattice: 1001 particles are refused", refused);
+        dem::InsertionInput<2> hex = random_input<2> (0, 0.05, 0.05);
+        hex.method                 = dem::InsertionMethod::lattice;
+        hex.hexagonal              = true;
+        const auto q               = dem::Insertion<2> (hex).fill ({});
+        check.absolute ("hexagonal 2D lattice: sites", q.size (), 105., 0.);
+        check.absolute ("hexagonal 2D lattice: overlapping pairs",
+                        defects<2> (q, hex.region).first,
+                        0.,
+                        0.);
+      }
+
+      // Walls/Box with an open top against the five planes written out.
+      {
+        const auto box =
+          dem::read_scene_parameters<3> (scenes + "/box_walls.prm");
+        const auto explicit_planes =
+          dem::read_scene_parameters<3> (scenes + "/box_walls_explicit.prm");
+        bool same = box.walls.size () == explicit_planes.walls.size ();
+        for (unsigned int w = 0; same && w < box.walls.size (); ++w)
+          same = box.walls[w].point == explicit_planes.walls[w].point &&
+                 box.walls[w].normal == explicit_planes.walls[w].normal &&
+                 box.walls[w].material == explicit_planes.walls[w].material;
+        check.is_true ("Walls/Box with an open top equals the 5 explicit "
+                       "planes (" +
+                         std::to_string (box.walls.size ()) + " walls)",
+                       same && box.walls.size () == 5);
+      }
+      return check.exit_code ();
+    });
+}
