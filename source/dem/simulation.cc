@@ -583,7 +583,11 @@ namespace demfe::dem
         energy.save (out);
       out.put (thermal != nullptr);
       if (thermal)
+      {
         thermal->save (out);
+        // The last step of a run skips its thermal update; a restart owes it.
+        out.put (step % thermal_interval == 0 && step >= steps);
+      }
       out.put (pouring != nullptr);
       if (pouring)
         pouring->save (out);
@@ -615,8 +619,12 @@ namespace demfe::dem
       if (s.energy_balance)
         energy.load (in);
       same (thermal != nullptr, "'Thermal/Enabled'");
+      bool thermal_update_due = false;
       if (thermal)
+      {
         thermal->load (in);
+        in.get (thermal_update_due);
+      }
       same (pouring != nullptr, "pouring ('Insertion/Insertion interval')");
       if (pouring)
         pouring->load (in);
@@ -625,6 +633,8 @@ namespace demfe::dem
                                        s.restart_file +
                                        "': the checkpoint holds more than "
                                        "this scene reads"));
+      if (thermal_update_due)
+        update_temperatures (saved_step, saved_step * dt);
       return static_cast<unsigned long> (saved_step);
     };
 

@@ -668,6 +668,7 @@ namespace demfe::dem
       out.put (bonds);
       out.put (wall_bonds);
       out.put<std::uint64_t> (n_broken);
+      out.put (heat);
     }
 
     void
@@ -680,6 +681,7 @@ namespace demfe::dem
       std::uint64_t broken = 0;
       in.get (broken);
       n_broken = broken;
+      in.get (heat);
     }
   };
 } // namespace demfe::dem

@@ -153,9 +153,10 @@ namespace demfe::dem
                    const unsigned int material_j) const = 0;
 
     /// The state a restart needs: the contacts with their histories, the
-    /// bonds and the count of broken ones. The neighbour list is rebuilt at
-    /// the first step after a restart: the loop visits the contacts in
-    /// (i, j) order whatever the list holds, so the forces are the same.
+    /// bonds, the count of broken ones and the last step's heat records (a
+    /// thermal update may still be due on them). The neighbour list is rebuilt
+    /// at the first step after a restart: the loop visits the contacts in (i,
+    /// j) order whatever the list holds, so the forces are the same.
     virtual void
     save (CheckpointWriter &out) const = 0;
 
