@@ -59,7 +59,8 @@ namespace
     return in;
   }
 
-  /// Overlapping pairs and particles outside the region, all pairs tested.
+  /// Overlapping pairs and particles outside the region, all pairs tested
+  /// (touching lattice neighbours may be closer by round-off).
   template <int dim>
   std::pair<unsigned int, unsigned int>
   defects (const std::vector<dem::ParticleInput<dim>> &p,
@@ -70,10 +71,10 @@ namespace
     {
       outside += region.contains (p[i].position, p[i].radius) ? 0 : 1;
       for (unsigned int j = i + 1; j < p.size (); ++j)
-        overlaps +=
-          p[i].position.distance (p[j].position) < p[i].radius + p[j].radius
-            ? 1
-            : 0;
+        overlaps += p[i].position.distance (p[j].position) <
+                        (p[i].radius + p[j].radius) * (1. - 1e-12)
+                      ? 1
+                      : 0;
     }
     return {overlaps, outside};
   }
