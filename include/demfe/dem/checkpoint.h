@@ -64,8 +64,8 @@ namespace demfe::dem
   class CheckpointReader
   {
   public:
-    explicit CheckpointReader (std::string payload)
-        : data (std::move (payload))
+    explicit CheckpointReader (const std::string &payload)
+        : data (payload.begin (), payload.end ())
     {
     }
 
@@ -102,7 +102,7 @@ namespace demfe::dem
       AssertThrow (n <= data.size () - cursor,
                    dealii::ExcMessage ("the checkpoint is inconsistent: a "
                                        "string runs past its end"));
-      s = data.substr (cursor, n);
+      s.assign (data.data () + cursor, n);
       cursor += n;
     }
 
@@ -124,8 +124,10 @@ namespace demfe::dem
       cursor += n;
     }
 
-    std::string data;
-    std::size_t cursor = 0;
+    /// A vector, not a string: GCC's -Wmaybe-uninitialized misreads a
+    /// copy out of a string's small buffer.
+    std::vector<char> data;
+    std::size_t       cursor = 0;
   };
 
   /**
