@@ -207,7 +207,7 @@ main (int argc, char **argv)
         }
         catch (const std::exception &e)
         {
-          message = e.what ();
+          message = core::message_of (e);
         }
         const std::size_t start = message.find ("Insertion:");
         check.is_true (
@@ -238,8 +238,8 @@ main (int argc, char **argv)
         }
         catch (const std::exception &e)
         {
-          refused = std::string (e.what ()).find ("1000 free sites") !=
-                    std::string::npos;
+          refused =
+            core::message_of (e).find ("1000 free sites") != std::string::npos;
         }
         check.is_true ("cubic lattice: 1001 particles are refused", refused);
         dem::InsertionInput<2> hex = random_input<2> (0, 0.05, 0.05);
