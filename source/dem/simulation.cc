@@ -8,10 +8,12 @@
 #include <demfe/core/parameter_checks.h>
 #include <demfe/core/point_output.h>
 #include <demfe/core/progress.h>
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/contact_monitor.h>
 #include <demfe/dem/energy_balance.h>
+#include <demfe/dem/insertion.h>
 #include <demfe/dem/simulation.h>
 
 #include <algorithm>
@@ -76,6 +78,25 @@ namespace demfe::dem
           c.push_back (e);
       return c;
     }
+
+    /// @p p with two particles of the smallest and two of the largest kind
+    /// that pouring will insert, for the critical time step.
+    template <int dim>
+    Particles<dim>
+    with_poured_kinds (Particles<dim> p, const SceneParameters<dim> &s)
+    {
+      const InsertionInput<dim> &in = s.insertion;
+      for (const double r : {in.radius.smallest (), in.radius.largest ()})
+        for (unsigned int copy = 0; copy < 2; ++copy)
+          p.add (dealii::Point<dim> (),
+                 r,
+                 s.materials[in.material].density,
+                 s.cylinder_length,
+                 in.material,
+                 in.velocity,
+                 AngularVector<dim> ());
+      return p;
+    }
   } // namespace
 
   template <int dim>
@@ -102,10 +123,22 @@ namespace demfe::dem
       for (const auto &v : particles.velocity)
         impact_velocity = std::max (impact_velocity, 2. * v.norm ());
 
+    if (p.insertion.pouring ())
+    {
+      pouring = std::make_unique<Insertion<dim>> (p.insertion);
+      if (p.impact_velocity == 0.)
+        impact_velocity =
+          std::max (impact_velocity,
+                    2. * (p.insertion.velocity.norm () +
+                          std::sqrt (dim) * p.insertion.velocity_spread));
+    }
+
     contacts = make_contact_model<dim> (p.materials, p.contact_law);
     contacts->set_neighbour_skin (p.neighbour_skin);
-    dt_critical =
-      contacts->critical_time_step (particles, p.walls, impact_velocity);
+    dt_critical = contacts->critical_time_step (
+      pouring ? with_poured_kinds (particles, p) : particles,
+      p.walls,
+      impact_velocity);
 
     if (p.time_step == 0.)
     {
@@ -174,6 +207,29 @@ namespace demfe::dem
           "]; set 'Thermal/Allow time step above critical = true' to run "
           "anyway"));
     }
+
+    if (!p.restart_file.empty ())
+    {
+      restart_payload = read_checkpoint_file (p.restart_file, dim);
+      CheckpointReader in (restart_payload);
+      double           saved_dt   = 0.;
+      std::uint64_t    saved_step = 0;
+      in.get (saved_dt);
+      in.get (saved_step);
+      const std::string key =
+        "parameter 'Restart/File' = '" + p.restart_file + "': ";
+      AssertThrow (saved_dt == dt,
+                   dealii::ExcMessage (
+                     key + "the checkpoint was written with the time step " +
+                     core::format_number (saved_dt) + " s, this scene has " +
+                     core::format_number (dt) +
+                     " s; restart with the scene that wrote it"));
+      AssertThrow (
+        saved_step < steps,
+        dealii::ExcMessage (key + "the checkpoint is at t = " +
+                            core::format_number (saved_step * dt) +
+                            " s; allowed 'Time/End time': beyond that"));
+    }
   }
 
   template <int dim>
@@ -231,7 +287,8 @@ namespace demfe::dem
     dealii::Timer     timer;
 
     ContactModel<dim> &contacts = *this->contacts;
-    if (s.contact_law.bonds)
+    const bool         restart  = !restart_payload.empty ();
+    if (s.contact_law.bonds && !restart)
       contacts.create_bonds (particles, s.walls);
     std::vector<unsigned int> probe_ids;
     for (const ContactProbeInput &c : s.probe_contacts)
@@ -489,24 +546,130 @@ namespace demfe::dem
           t, thermal_interval * dt, particles, contacts.heat_records ());
     };
 
+    // Poured particles join before the forces of their first step.
+    const auto insert_due = [&] (const double t)
+    {
+      if (!pouring)
+        return;
+      const unsigned int first = particles.size ();
+      for (const ParticleInput<dim> &in :
+           pouring->pour (t, dt, particles.position, particles.radius))
+      {
+        particles.add (in.position,
+                       in.radius,
+                       s.materials[in.material].density,
+                       s.cylinder_length,
+                       in.material,
+                       in.velocity,
+                       in.angular_velocity);
+        if (thermal)
+          thermal->add (particles, in, s.materials[in.material]);
+      }
+      if (s.energy_balance && particles.size () > first)
+        energy.note_inserted (first);
+    };
+
+    // The state after a step: what the next step starts from.
+    const auto write_checkpoint = [&] (const unsigned long step)
+    {
+      CheckpointWriter out;
+      out.put (dt);
+      out.put<std::uint64_t> (step);
+      out.put (n_snapshots);
+      save (out, particles);
+      contacts.save (out);
+      out.put (s.energy_balance);
+      if (s.energy_balance)
+        energy.save (out);
+      out.put (thermal != nullptr);
+      if (thermal)
+      {
+        thermal->save (out);
+        // The last step of a run skips its thermal update; a restart owes it.
+        out.put (step % thermal_interval == 0 && step >= steps);
+      }
+      out.put (pouring != nullptr);
+      if (pouring)
+        pouring->save (out);
+      write_checkpoint_file (
+        s.output_directory + "/checkpoint.bin", dim, out.payload ());
+    };
+    const auto restore = [&] ()
+    {
+      CheckpointReader in (restart_payload);
+      double           saved_dt   = 0.;
+      std::uint64_t    saved_step = 0;
+      in.get (saved_dt);
+      in.get (saved_step);
+      in.get (n_snapshots);
+      load (in, particles);
+      contacts.load (in);
+      const auto same = [&] (const bool here, const std::string &what)
+      {
+        bool saved = false;
+        in.get (saved);
+        AssertThrow (
+          saved == here,
+          dealii::ExcMessage ("parameter 'Restart/File' = '" + s.restart_file +
+                              "': the checkpoint was written " +
+                              (saved ? "with " : "without ") + what +
+                              ", this scene has " + (here ? "it" : "not")));
+      };
+      same (s.energy_balance, "'Output/Energy balance'");
+      if (s.energy_balance)
+        energy.load (in);
+      same (thermal != nullptr, "'Thermal/Enabled'");
+      bool thermal_update_due = false;
+      if (thermal)
+      {
+        thermal->load (in);
+        in.get (thermal_update_due);
+      }
+      same (pouring != nullptr, "pouring ('Insertion/Insertion interval')");
+      if (pouring)
+        pouring->load (in);
+      AssertThrow (in.at_end (),
+                   dealii::ExcMessage ("parameter 'Restart/File' = '" +
+                                       s.restart_file +
+                                       "': the checkpoint holds more than "
+                                       "this scene reads"));
+      if (thermal_update_due)
+        update_temperatures (saved_step, saved_step * dt);
+      return static_cast<unsigned long> (saved_step);
+    };
+
     double        t    = 0.;
     unsigned long step = 0;
     dealii::Timer stepping;
     try
     {
-      compute_forces (t);
-      check_state (t);
-      observe (step, t);
-      update_temperatures (step, t);
-      first_step = false;
-      for (step = 1; step <= steps; ++step)
+      if (restart)
       {
-        central_difference_step (particles, prescribed, t, dt, step == 1);
-        t = step * dt;
+        step = restore ();
+        t    = step * dt;
+        now  = t;
+      }
+      else
+      {
+        insert_due (t);
         compute_forces (t);
         check_state (t);
         observe (step, t);
         update_temperatures (step, t);
+      }
+      first_step = false;
+      for (++step; step <= steps; ++step)
+      {
+        central_difference_step (particles, prescribed, t, dt, step == 1);
+        t = step * dt;
+        insert_due (t);
+        compute_forces (t);
+        check_state (t);
+        observe (step, t);
+        update_temperatures (step, t);
+        if (s.checkpoint_interval > 0 &&
+            (step % s.checkpoint_interval == 0 || step == steps))
+          write_checkpoint (step);
       }
     }
     catch (...)
@@ -534,6 +697,9 @@ namespace demfe::dem
     if (thermal)
       thermal->flush_friction ();
 
+    summary["number_of_particles"] = particles.size ();
+    if (pouring)
+      summary["inserted_particles"] = pouring->n_inserted ();
     summary["status"]             = "completed";
     summary["end_time"]           = t;
     summary["steps"]              = steps;

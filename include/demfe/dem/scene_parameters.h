@@ -5,6 +5,7 @@
 #include <deal.II/base/point.h>
 
 #include <demfe/dem/contact_law_input.h>
+#include <demfe/dem/insertion_input.h>
 #include <demfe/dem/material.h>
 #include <demfe/dem/vector_ops.h>
 #include <demfe/dem/walls.h>
@@ -129,6 +130,10 @@ namespace demfe::dem
     bool                           energy_balance;
     std::vector<unsigned int>      probe_particles;
     std::vector<ContactProbeInput> probe_contacts;
+    /// Steps between checkpoints (and one at the end); 0: none.
+    unsigned int checkpoint_interval;
+    /// Checkpoint to continue from; empty: start at t = 0.
+    std::string restart_file;
 
     /// Verlet skin of the neighbour list [m] (section 9).
     double neighbour_skin;
@@ -145,6 +150,9 @@ namespace demfe::dem
     std::vector<PlaneWall<dim>>     walls;
     std::vector<WallThermalInput>   wall_thermal;
     ThermalInput                    thermal;
+    /// Particles inserted at t = 0 are in @p particles already; pouring
+    /// happens during the run.
+    InsertionInput<dim> insertion;
   };
 
   /// Declare every key of the DEM application for the given counts.

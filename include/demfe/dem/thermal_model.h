@@ -2,6 +2,7 @@
 #define demfe_dem_thermal_model_h
 
 #include <demfe/core/time_function.h>
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_energy.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
@@ -51,6 +52,13 @@ namespace demfe::dem
     std::vector<HeatRecord>
     initial_contacts (const Particles<dim> &p) const;
 
+    /// Give the next particle of @p p (its index is the number of particles
+    /// known so far) its thermal state.
+    void
+    add (const Particles<dim>     &p,
+         const ParticleInput<dim> &in,
+         const Material           &material);
+
     /// Keep this step's frictional heat, chi times the slip work, split by
     /// effusivity (eqs. 134-139).
     void
@@ -89,6 +97,14 @@ namespace demfe::dem
 
     nlohmann::json
     summary () const;
+
+    /// Temperatures and the heat balance, for a restart; particles added
+    /// after the start (pouring) have no heat source.
+    void
+    save (CheckpointWriter &out) const;
+
+    void
+    load (CheckpointReader &in);
 
   private:
     double
