@@ -144,3 +144,36 @@ add_test(NAME stability.thermal_step_above_critical
 set_tests_properties(stability.thermal_step_above_critical PROPERTIES LABELS stability)
 target_compile_definitions(test_thermal PRIVATE
   DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
+
+# Runtime monitor (issue 8): a contact that stiffens beyond the estimate
+# stops the run, or, with adaptive stepping, shrinks the step; a run above
+# critical by override is stopped by its growing energy balance error.
+add_test(NAME stability.contact_stiffens
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/stability/contact_stiffens.prm
+          "at t = .* the contact of particle 0 with particle 1 has the tangent stiffness .* its critical time step .* is below the time step")
+add_test(NAME stability.balance_error_blowup
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/stability/balance_error_blowup.prm
+          "at t = .* the energy balance error is .* of the largest energy in play")
+demfe_add_test_program(adaptive_time_step stability/adaptive_time_step.cc)
+target_compile_definitions(test_adaptive_time_step PRIVATE
+  DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/stability")
+add_test(NAME stability.adaptive_time_step
+  COMMAND test_adaptive_time_step ${PRM_DIR} ${TEST_OUTPUT}/adaptive_time_step)
+
+# The stability campaign of parameter_files/stability/ (doc/stability.md is
+# written by ./demfe verify; here the table goes to the build directory).
+add_test(NAME stability.campaign
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/stability_campaign.py run
+          --exe $<TARGET_FILE:demfe-dem> --output ${TEST_OUTPUT}/stability_campaign
+          --table ${TEST_OUTPUT}/stability_campaign/stability.md)
+set_tests_properties(stability.contact_stiffens stability.balance_error_blowup
+  stability.adaptive_time_step stability.campaign PROPERTIES LABELS stability)
+
+# The report driver of ./demfe verify end to end on two cases, into the build
+# directory (doc/ is rewritten only by ./demfe verify). It runs ctest itself,
+# so it is not in the verification label it runs.
+add_test(NAME unit.verify_report
+  COMMAND sh -c "/usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/verify.py --build ${CMAKE_BINARY_DIR} --doc ${TEST_OUTPUT}/verify_report --tests '^verification\\.(storakers_compression|fem\\.heat_theta)$' && grep -q 'storakers_compression.*pass' ${TEST_OUTPUT}/verify_report/verification.md && grep -q 'fem.heat_theta.*pass' ${TEST_OUTPUT}/verify_report/verification.md && test -s ${TEST_OUTPUT}/verify_report/img/work_precision.png")
+set_tests_properties(unit.verify_report PROPERTIES LABELS unit)

@@ -8,7 +8,11 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <nlohmann/json.hpp>
+
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -20,9 +24,41 @@
 
 namespace demfe::testing
 {
+  /// The latest run of a test program (run_scene() sets it), so that the
+  /// checks that follow can name its step, prm file and wall time.
+  struct RunRecord
+  {
+    std::string prm_file;
+    double      time_step = 0.;
+    double      wall_time = -1.;
+  };
+
+  inline RunRecord &
+  last_run ()
+  {
+    static RunRecord run;
+    return run;
+  }
+
+  /**
+   * Counts and prints checks; with a case name and the environment variable
+   * DEMFE_VERIFY_LOG set, also appends one JSON line per check to that file
+   * (scripts/verify.py builds doc/verification.md from them). The wall time
+   * of a check is its run's, or the program's time since the previous check
+   * when no scene was run.
+   */
   class Checker
   {
   public:
+    explicit Checker (const std::string &case_name = "")
+        : case_name (case_name)
+        , previous_check (std::chrono::steady_clock::now ())
+    {
+      const char *log = std::getenv ("DEMFE_VERIFY_LOG");
+      if (log != nullptr && !case_name.empty ())
+        log_file = log;
+    }
+
     /// |computed - reference| <= tolerance |reference|
     void
     relative (const std::string &what,
@@ -65,6 +101,11 @@ namespace demfe::testing
                 << std::setprecision (8) << computed << " <= " << bound
                 << std::endl;
       failures += computed <= bound ? 0 : 1;
+      log ({{"quantity", what},
+            {"pass", computed <= bound},
+            {"computed", computed},
+            {"reference", bound},
+            {"kind", "bound"}});
     }
 
     void
@@ -72,6 +113,7 @@ namespace demfe::testing
     {
       std::cout << (condition ? "PASS " : "FAIL ") << what << std::endl;
       failures += condition ? 0 : 1;
+      log ({{"quantity", what}, {"pass", condition}, {"kind", "condition"}});
     }
 
     int
@@ -99,9 +141,49 @@ namespace demfe::testing
                 << reference << ", " << kind << " " << std::setprecision (3)
                 << error << " (tolerance " << tolerance << ")" << std::endl;
       failures += pass ? 0 : 1;
+      log ({{"quantity", what},
+            {"pass", pass},
+            {"computed", computed},
+            {"reference", reference},
+            {"kind", kind},
+            {"error", error},
+            {"tolerance", tolerance}});
     }
 
-    int failures = 0;
+    void
+    log (nlohmann::json record)
+    {
+      const auto now = std::chrono::steady_clock::now ();
+      if (log_file.empty ())
+        return;
+      record["case"]       = case_name;
+      const RunRecord &run = last_run ();
+      if (run.wall_time >= 0.)
+      {
+        record["wall_time"]      = run.wall_time;
+        record["wall_time_kind"] = "run";
+        record["time_step"]      = run.time_step;
+        record["prm_file"]       = run.prm_file;
+      }
+      else
+      {
+        record["wall_time"] =
+          std::chrono::duration<double> (now - previous_check).count ();
+        record["wall_time_kind"] = "program";
+      }
+      previous_check = now;
+      // A non-finite number has no JSON form: keep it as text.
+      for (const char *key : {"computed", "reference", "error"})
+        if (record.contains (key) &&
+            !std::isfinite (record[key].get<double> ()))
+          record[key] = std::to_string (record[key].get<double> ());
+      std::ofstream (log_file, std::ios::app) << record.dump () << std::endl;
+    }
+
+    int                                   failures = 0;
+    std::string                           case_name;
+    std::string                           log_file;
+    std::chrono::steady_clock::time_point previous_check;
   };
 
   /// The columns of a history.csv by name.

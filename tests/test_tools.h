@@ -39,6 +39,9 @@ namespace demfe::testing
     dem::Simulation<dim> simulation (
       dem::read_scene_parameters<dim> (prm_file, overrides));
     nlohmann::json summary = simulation.run ();
+    last_run ()            = {prm_file,
+                              summary["time_step"].get<double> (),
+                              summary["wall_time"].get<double> ()};
     std::cout << "  run " << prm_file << " -> " << output_dir
               << ": dt = " << summary["time_step"] << " s ("
               << summary["time_step_to_critical"] << " x critical), "
@@ -66,7 +69,9 @@ namespace demfe::testing
           argc == 3,
           dealii::ExcMessage (std::string ("usage: ") + argv[0] +
                               " <parameter_files dir> <output dir>"));
-        Checker check;
+        // The case is named after its output directory, as in ctest.
+        const std::string output = argv[2];
+        Checker           check (output.substr (output.find_last_of ('/') + 1));
         body (argv[1], argv[2], check);
         return check.exit_code ();
       });

@@ -178,6 +178,23 @@ namespace demfe::dem
       "(Hertz-type) are evaluated for the critical time step; 0: twice the "
       "largest initial particle speed (an overlap of 1 % of R* if all are at "
       "rest).");
+    prm.declare_entry (
+      "Adaptive time step",
+      "false",
+      Bool (),
+      "When a contact stiffens beyond the estimate and its critical step "
+      "falls below the time step: true shrinks the step to Safety factor "
+      "times that contact's critical step, false stops the run. Ignored when "
+      "Allow time step above critical is true.");
+    prm.declare_entry (
+      "Balance error limit",
+      "0.5",
+      Double (),
+      "Stop the run when the energy balance error exceeds this fraction of "
+      "the largest energy in play (a blow-up signal; needs Output/Energy "
+      "balance), in [0, 1); 0: no check. The trapezoidal remainder during a "
+      "contact is about (omega dt)^2 / 4 of it, 0.01 at the default safety "
+      "factor.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Output");
@@ -641,6 +658,9 @@ namespace demfe::dem
         t.get_bool ("Allow time step above critical");
       s.impact_velocity =
         t.get_double ("Impact velocity", Range::non_negative ());
+      s.adaptive_time_step = t.get_bool ("Adaptive time step");
+      s.balance_error_limit =
+        t.get_double ("Balance error limit", Range{0., 1., true, false});
     }
     {
       PrmScope d (prm, "Contact detection");

@@ -11,8 +11,10 @@
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/contact_monitor.h>
+#include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/energy_balance.h>
 #include <demfe/dem/simulation.h>
+#include <demfe/dem/stability_monitor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,11 +27,6 @@ namespace demfe::dem
   namespace
   {
     const char *const axis[3] = {"x", "y", "z"};
-
-    /// Largest overlap, relative to the smaller radius, before a run stops:
-    /// beyond it the soft-contact assumption (small local deformation,
-    /// section 3.3) no longer holds and the step or the stiffness is wrong.
-    constexpr double max_relative_overlap = 0.5;
 
     template <int n>
     nlohmann::json
@@ -489,32 +486,55 @@ namespace demfe::dem
           t, thermal_interval * dt, particles, contacts.heat_records ());
     };
 
-    double        t    = 0.;
-    unsigned long step = 0;
+    StabilityMonitor<dim> monitor (s, impact_velocity);
+    // t = t_base + (step - step_base) dt: a run at a constant step keeps
+    // t_n = n dt exactly.
+    double        t = 0., t_base = 0.;
+    unsigned long step = 0, step_base = 0;
     dealii::Timer stepping;
+    const auto    monitor_step = [&] ()
+    {
+      if (s.energy_balance)
+        monitor.check_energy (t, energy);
+      const double dt_new =
+        monitor.next_time_step (t, dt, contacts, particles, s.walls);
+      if (dt_new < dt && step < steps)
+      {
+        if (step > 0)
+          change_time_step (particles, dt, dt_new);
+        dt        = dt_new;
+        t_base    = t;
+        step_base = step;
+        steps     = step + static_cast<unsigned long> (
+                         std::ceil ((s.end_time - t) / dt - 1e-9));
+      }
+    };
     try
     {
       compute_forces (t);
       check_state (t);
       observe (step, t);
       update_temperatures (step, t);
+      monitor_step ();
       first_step = false;
       for (step = 1; step <= steps; ++step)
       {
         central_difference_step (particles, prescribed, t, dt, step == 1);
-        t = step * dt;
+        t = t_base + (step - step_base) * dt;
         compute_forces (t);
         check_state (t);
         observe (step, t);
         update_temperatures (step, t);
+        monitor_step ();
       }
     }
     catch (...)
     {
-      summary["status"]         = "failed";
-      summary["failed_at_time"] = t;
-      summary["steps"]          = step;
-      summary["wall_time"]      = timer.wall_time ();
+      summary["status"]            = "failed";
+      summary["failed_at_time"]    = t;
+      summary["steps"]             = step;
+      summary["wall_time"]         = timer.wall_time ();
+      summary["stability_monitor"] = monitor.summary ();
       if (s.energy_balance)
         summary["energy"] = energy.summary ();
       if (thermal)
@@ -534,6 +554,8 @@ namespace demfe::dem
     if (thermal)
       thermal->flush_friction ();
 
+    summary["stability_monitor"]  = monitor.summary ();
+    summary["final_time_step"]    = dt;
     summary["status"]             = "completed";
     summary["end_time"]           = t;
     summary["steps"]              = steps;

@@ -650,7 +650,9 @@ main (int argc, char **argv)
           " <case> <parameter_files dir> <output dir> [--compare-serial]"));
       const bool compare =
         argc == 5 && std::string (argv[4]) == "--compare-serial";
-      Checker        check;
+      // Only the serial verification run reports to DEMFE_VERIFY_LOG.
+      Checker check (rank == 0 && !compare ? "fem." + std::string (argv[1])
+                                           : std::string ());
       const Measured parallel =
         cases.at (argv[1]) ({argv[2], argv[3], MPI_COMM_WORLD, check});
       if (compare)

@@ -147,9 +147,19 @@ namespace demfe::dem
                         const Parameters  &p,
                         const double       impact_velocity)
     {
-      const double         m_star = effective_mass (i, j);
-      const ContactExtreme e =
-        Normal::extreme (i, j, p.normal, impact_velocity);
+      return critical_time_step_at (
+        i, j, p, Normal::extreme (i, j, p.normal, impact_velocity));
+    }
+
+    /// The same limits at the state @p e: the stiffest expected one before
+    /// the run, or a contact's current one (the runtime monitor).
+    static double
+    critical_time_step_at (const ContactSide    &i,
+                           const ContactSide    &j,
+                           const Parameters     &p,
+                           const ContactExtreme &e)
+    {
+      const double m_star  = effective_mass (i, j);
       const double zeta    = Damping::damping_ratio (p.damping);
       const double omega_n = std::sqrt (e.normal_stiffness / m_star);
       double       dt = 2. / omega_n * (std::sqrt (1. + zeta * zeta) - zeta);

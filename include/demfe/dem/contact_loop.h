@@ -12,6 +12,7 @@
 #include <demfe/dem/walls.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <tuple>
 #include <vector>
@@ -104,8 +105,9 @@ namespace demfe::dem
     {
       for (Probe &pr : probes)
         pr.in_contact = false;
-      largest_relative_overlap = 0.;
-      worst_contact            = {0, 0, false};
+      largest_relative_overlap  = 0.;
+      worst_contact             = {0, 0, false};
+      largest_squared_frequency = 0.;
       if (tracking_heat)
         heat.clear ();
       if (tracking_energy)
@@ -182,8 +184,7 @@ namespace demfe::dem
                                 scaled)
               : parameters (p.material[i], p.material[j]);
           NormalElasticResult     elastic;
-          const ContactForce<dim> f =
-            Law::evaluate (k, law, h, dt, tracking_energy ? &elastic : nullptr);
+          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           apply (p, k, i, j, f);
           if (tracking_heat)
             heat.push_back (
@@ -194,7 +195,7 @@ namespace demfe::dem
             stored += Law::stored_energy (k, law, h, elastic);
           }
           next_pairs.push_back ({i, j, h});
-          note_overlap (k, i, j, false);
+          note_overlap (k, i, j, false, elastic);
           record_if_probed (pair_probe_order, probe_cursor, i, j, f);
         }
       pairs.swap (next_pairs);
@@ -253,8 +254,7 @@ namespace demfe::dem
                   p.material[i], walls[w].material, (*temperature)[i], scaled)
               : parameters (p.material[i], walls[w].material);
           NormalElasticResult     elastic;
-          const ContactForce<dim> f =
-            Law::evaluate (k, law, h, dt, tracking_energy ? &elastic : nullptr);
+          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           if (tracking_energy)
           {
             record_energy (k, i, w, true, false, f);
@@ -265,7 +265,7 @@ namespace demfe::dem
             heat.push_back (
               {i, w, true, k.effective_radius, f.slip_dissipation});
           next_walls.push_back ({i, w, h});
-          note_overlap (k, i, w, true);
+          note_overlap (k, i, w, true, elastic);
           record_if_probed (wall_probe_order, probe_cursor, i, w, f);
         }
       wall_contacts.swap (next_walls);
@@ -340,6 +340,30 @@ namespace demfe::dem
     most_overlapping_contact () const override
     {
       return worst_contact;
+    }
+
+    StiffestContact
+    stiffest_contact (const Particles<dim>              &p,
+                      const std::vector<PlaneWall<dim>> &walls) const override
+    {
+      if (largest_squared_frequency == 0.)
+        return {};
+      StiffestContact   c = stiffest;
+      const ContactSide i{p.radius[c.i],
+                          p.inverse_mass[c.i],
+                          1. / (inertia_factor<dim> * p.mass[c.i])};
+      const ContactSide j =
+        c.wall ? ContactSide{std::numeric_limits<double>::infinity (), 0., 0.}
+               : ContactSide{p.radius[c.j],
+                             p.inverse_mass[c.j],
+                             1. / (inertia_factor<dim> * p.mass[c.j])};
+      c.critical_time_step = Law::critical_time_step_at (
+        i,
+        j,
+        parameters (p.material[c.i],
+                    c.wall ? walls[c.j].material : p.material[c.j]),
+        {c.overlap, c.normal_stiffness});
+      return c;
     }
 
     void
@@ -433,7 +457,12 @@ namespace demfe::dem
         walls,
         [this] (const unsigned int a, const unsigned int b)
         { return parameters (a, b); },
-        impact_velocity);
+        impact_velocity,
+        [this] (const unsigned int a,
+                const unsigned int b) -> const laws::BrittleBond::Parameters * {
+          return bond_table.empty () ? nullptr
+                                     : &bond_table[a * n_materials + b];
+        });
     }
 
     ContactExtreme
@@ -522,13 +551,20 @@ namespace demfe::dem
     note_overlap (const ContactKinematics<dim> &k,
                   const unsigned int            i,
                   const unsigned int            j,
-                  const bool                    wall)
+                  const bool                    wall,
+                  const NormalElasticResult    &elastic)
     {
       const double relative = k.overlap / std::min (k.radius_i, k.radius_j);
       if (relative > largest_relative_overlap)
       {
         largest_relative_overlap = relative;
         worst_contact            = {i, j, wall};
+      }
+      const double squared_frequency = elastic.stiffness / k.effective_mass;
+      if (squared_frequency > largest_squared_frequency)
+      {
+        largest_squared_frequency = squared_frequency;
+        stiffest = {true, i, j, wall, k.overlap, elastic.stiffness, 0.};
       }
     }
 
@@ -652,6 +688,8 @@ namespace demfe::dem
     std::vector<unsigned int>                          wall_probe_order;
     double                                       largest_relative_overlap = 0.;
     std::tuple<unsigned int, unsigned int, bool> worst_contact;
+    double                                       largest_squared_frequency = 0.;
+    StiffestContact                              stiffest;
     bool                                         tracking_energy = false;
     bool                                         tracking_heat   = false;
     std::vector<HeatRecord>                      heat;

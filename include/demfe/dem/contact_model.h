@@ -25,6 +25,20 @@ namespace demfe::dem
     ContactForce<dim> force;
   };
 
+  /// The contact of a step whose normal oscillator is the fastest, with the
+  /// critical step of eqs. 14-16 at its current tangent stiffness.
+  struct StiffestContact
+  {
+    bool         any = false;
+    unsigned int i;
+    /// Partner particle, or wall index when @p wall.
+    unsigned int j;
+    bool         wall;
+    double       overlap;
+    double       normal_stiffness;
+    double       critical_time_step;
+  };
+
   /**
    * @brief The contacts of a scene with the law it chose: detection, the
    * contact loop and what the engine asks of the law. The engine calls it
@@ -89,6 +103,12 @@ namespace demfe::dem
 
     virtual std::tuple<unsigned int, unsigned int, bool>
     most_overlapping_contact () const = 0;
+
+    /// The contact of this step with the largest k_n / m* (tangent
+    /// stiffness), and its critical step at that state; bonds excluded.
+    virtual StiffestContact
+    stiffest_contact (const Particles<dim>              &p,
+                      const std::vector<PlaneWall<dim>> &walls) const = 0;
 
     /// From now on, keep what contact_power() and stored_energy() need
     /// (nothing is kept or computed for energy otherwise).

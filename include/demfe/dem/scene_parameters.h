@@ -121,6 +121,11 @@ namespace demfe::dem
     bool   allow_step_above_critical;
     /// For the critical time step of Hertz-type laws; 0: automatic.
     double impact_velocity;
+    /// Shrink the step when a contact stiffens beyond the estimate, instead
+    /// of stopping (StabilityMonitor).
+    bool adaptive_time_step;
+    /// Largest relative energy balance error before the run stops; 0: off.
+    double balance_error_limit;
 
     std::string                    output_directory;
     unsigned int                   history_interval;

@@ -1,0 +1,115 @@
+#include <deal.II/base/exceptions.h>
+
+#include <demfe/core/parameter_checks.h>
+#include <demfe/dem/stability_monitor.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace demfe::dem
+{
+  template <int dim>
+  StabilityMonitor<dim>::StabilityMonitor (const SceneParameters<dim> &s,
+                                           const double impact_velocity)
+      // A step above critical by override is the user's choice: only the
+      // energy balance and the state guards watch it.
+      : stiffness_check (!s.allow_step_above_critical)
+      , adaptive (s.adaptive_time_step)
+      , safety_factor (s.safety_factor)
+      , impact_velocity (impact_velocity)
+      , balance_error_limit (s.energy_balance ? s.balance_error_limit : 0.)
+      , smallest_contact_critical_step (
+          std::numeric_limits<double>::infinity ())
+  {
+  }
+
+  template <int dim>
+  double
+  StabilityMonitor<dim>::next_time_step (
+    const double                       t,
+    const double                       dt,
+    const ContactModel<dim>           &contacts,
+    const Particles<dim>              &p,
+    const std::vector<PlaneWall<dim>> &walls)
+  {
+    const StiffestContact c = contacts.stiffest_contact (p, walls);
+    if (!c.any)
+      return dt;
+    smallest_contact_critical_step =
+      std::min (smallest_contact_critical_step, c.critical_time_step);
+    if (!stiffness_check || dt <= c.critical_time_step)
+      return dt;
+    const std::string where =
+      "at t = " + core::format_number (t) + " s the contact of particle " +
+      std::to_string (c.i) + " with " + (c.wall ? "wall " : "particle ") +
+      std::to_string (c.j) + " has the tangent stiffness " +
+      core::format_number (c.normal_stiffness) + " N/m at the overlap " +
+      core::format_number (c.overlap) + " m; its critical time step " +
+      core::format_number (c.critical_time_step) +
+      " s (eqs. 14-16) is below the time step " + core::format_number (dt) +
+      " s";
+    AssertThrow (
+      adaptive,
+      dealii::ExcMessage (
+        where +
+        ": the contact stiffened beyond the estimate for the impact "
+        "velocity " +
+        core::format_number (impact_velocity) +
+        " m/s; raise 'Time/Impact velocity', lower the time step, or set "
+        "'Time/Adaptive time step = true'"));
+    ++n_reductions;
+    return safety_factor * c.critical_time_step;
+  }
+
+  template <int dim>
+  void
+  StabilityMonitor<dim>::check_energy (const double              t,
+                                       const EnergyBalance<dim> &energy) const
+  {
+    AssertThrow (
+      balance_error_limit == 0. ||
+        energy.relative_balance_error () <= balance_error_limit,
+      dealii::ExcMessage (
+        "at t = " + core::format_number (t) +
+        " s the energy balance error is " +
+        core::format_number (energy.balance_error ()) + " J, " +
+        core::format_number (energy.relative_balance_error ()) +
+        " of the largest energy in play (limit 'Time/Balance error limit' = " +
+        core::format_number (balance_error_limit) +
+        "): energy is being created, the run became unstable (time step "
+        "above the critical one?)"));
+  }
+
+  template <int dim>
+  nlohmann::json
+  StabilityMonitor<dim>::summary () const
+  {
+    nlohmann::json j;
+    j["adaptive"]             = adaptive;
+    j["time_step_reductions"] = n_reductions;
+    if (std::isfinite (smallest_contact_critical_step))
+      j["smallest_contact_critical_time_step"] = smallest_contact_critical_step;
+    return j;
+  }
+
+  template <int dim>
+  void
+  change_time_step (Particles<dim> &p, const double dt_old, const double dt_new)
+  {
+    const double kick = 0.5 * (dt_old - dt_new);
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      p.velocity[i] += kick * p.inverse_mass[i] * p.force[i];
+      p.angular_velocity[i] += kick * p.inverse_inertia[i] * p.torque[i];
+    }
+  }
+
+  template class StabilityMonitor<2>;
+  template class StabilityMonitor<3>;
+  template void
+  change_time_step<2> (Particles<2> &, double, double);
+  template void
+  change_time_step<3> (Particles<3> &, double, double);
+} // namespace demfe::dem
