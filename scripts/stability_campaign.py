@@ -3,7 +3,7 @@
 each run with the automatic time step.
 
   stability_campaign.py generate            write parameter_files/stability/
-  stability_campaign.py run --exe demfe-dem --output DIR --table FILE
+  stability_campaign.py run --runner test_campaign_runner --output DIR --table FILE
 
 Each case either runs and meets its tolerance (a closed form of its law), or
 is refused before the run, or is stopped by a runtime guard, with a message;
@@ -23,7 +23,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PRM_DIR = os.path.join(ROOT, "parameter_files", "stability")
 NU = 0.3
 ALPHA = 0.04  # stiffness area fraction of the linear and Walton-Braun laws
-SAFETY = 0.005
+SAFETY = 0.001
 COR_TOLERANCE = 1e-2
 WB_S = 1e5
 SIGMA_Y = 200e6
@@ -83,7 +83,7 @@ def collision(name, law, E=200e9, r=(0.01, 0.01), rho=(8000.0, 8000.0),
     t_hz = hertz_duration(m_star, e_star, r_star, v_rel)
     plastic = law in ("walton_braun", "thornton", "storakers")
     duration = (t_lin if law.startswith("linear") or law == "walton_braun"
-                else t_hz) * (5.0 if plastic else 1.0)
+                else t_hz) * (20.0 if plastic else 1.0)
     gap = v_rel * 0.1 * duration
     end = gap / v_rel + 3.0 * duration
     if moving == "both":
@@ -385,50 +385,68 @@ def evaluate(case, s):
 
 
 def run(args):
-    rows, failures = [], 0
+    names = [c["name"] for c in cases()]
+    prms = [os.path.join(PRM_DIR, n + ".prm") for n in names]
+    os.makedirs(args.output, exist_ok=True)
+    records_file = os.path.join(args.output, "records.jsonl")
+    if os.path.exists(records_file):
+        os.remove(records_file)
     start = time.time()
+    p = subprocess.run([args.runner, args.output, records_file] + prms,
+                       capture_output=True, text=True)
+    total = time.time() - start
+    records = {}
+    if os.path.exists(records_file):
+        with open(records_file) as f:
+            for line in f:
+                r = json.loads(line)
+                records[r["case"]] = r
+    started = [line.split()[1] for line in p.stdout.splitlines()
+               if line.startswith("start ")]
+    crashed = None
+    if p.returncode != 0:
+        crashed = started[-1] if started else "(none started)"
+        print(f"campaign: the runner ended with {p.returncode} during {crashed}:\n"
+              + p.stderr[-2000:])
+    rows, failures = [], 0
     for case in cases():
         prm = os.path.join(PRM_DIR, case["name"] + ".prm")
-        out = os.path.join(args.output, case["name"])
-        cmd = [args.exe, prm]
-        env = dict(os.environ)
-        # The output directory comes from the prm name: run in a scratch dir.
-        os.makedirs(out, exist_ok=True)
-        t0 = time.time()
-        p = subprocess.run(cmd, cwd=out, capture_output=True, text=True, env=env)
-        wall = time.time() - t0
-        run_dir = os.path.join(out, "output", case["name"])
-        summary_file = os.path.join(run_dir, "summary.json")
-        message = " ".join(line.strip() for line in p.stderr.splitlines()
-                           if line.strip() and not line.startswith("---"))
-        message = message.replace("demfe-dem: error:", "").strip()
+        rec = records.get(case["name"])
         row = {"case": case["name"], "prm": os.path.relpath(prm, ROOT),
                "dt": None, "dt_cr": None, "quantity": "", "computed": None,
                "reference": case["reference"], "error": None, "tolerance": None,
-               "source": case["source"], "message": "", "wall": wall}
+               "source": case["source"], "message": "", "wall": None}
+        if rec is None:
+            row["outcome"] = ("**FAILED: crashed (" + (f"signal {-p.returncode}" if p.returncode < 0
+                                                        else f"exit code {p.returncode}") + ")**"
+                              if case["name"] == crashed else "**FAILED: not run**")
+            failures += 1
+            rows.append(row)
+            continue
+        row["message"] = rec.get("message", "").replace("\n", " ")
+        summary_file = os.path.join(rec["output"], "summary.json")
         summary = None
         if os.path.exists(summary_file):
             with open(summary_file) as f:
                 summary = json.load(f)
             row["dt"] = summary.get("final_time_step", summary.get("time_step"))
             row["dt_cr"] = summary.get("critical_time_step")
-        nan = has_nan(os.path.join(run_dir, "history.csv")) or (
+            row["wall"] = summary.get("wall_time")
+        nan = has_nan(os.path.join(rec["output"], "history.csv")) or (
             summary is not None and has_nan(summary_file))
-        if p.returncode < 0 or p.returncode > 1 or nan:
-            row["outcome"] = "**FAILED: " + (f"signal {-p.returncode}" if p.returncode < 0
-                                             else "NaN/inf in output" if nan
-                                             else f"exit code {p.returncode}") + "**"
-            row["message"] = message
+        if nan:
+            row["outcome"] = "**FAILED: NaN/inf in output**"
             failures += 1
-        elif p.returncode == 1 and summary is None:
+        elif rec["outcome"] == "refused":
             row["outcome"] = "refused before the run"
-            row["message"] = message
-            if not message:
-                row["outcome"] = "**FAILED: refused without a message**"
+            if not row["message"] or summary is not None:
+                row["outcome"] = "**FAILED: refused without a message or wrote output**"
                 failures += 1
-        elif p.returncode == 1:
+        elif rec["outcome"] == "stopped":
             row["outcome"] = "stopped by a runtime guard"
-            row["message"] = message
+            if summary is None or summary.get("status") != "failed":
+                row["outcome"] = "**FAILED: stopped without summary.json 'failed'**"
+                failures += 1
         else:
             q, computed, reference, error, tol = evaluate(case, summary)
             row.update(quantity=q, computed=computed, reference=reference,
@@ -439,17 +457,16 @@ def run(args):
                 row["outcome"] = "**FAILED: ran, outside tolerance**"
                 failures += 1
         rows.append(row)
-        print(f"{case['name']:32s} {row['outcome']:32s} {wall:6.2f} s "
-              f"{row['quantity']} {row['computed']} vs {row['reference']} "
-              f"{row['message'][:100]}", flush=True)
-    total = time.time() - start
+        print(f"{case['name']:28s} {row['outcome']:28s} dt {fmt(row['dt'], 3):>9s} "
+              f"{row['quantity']} {fmt(row['computed'], 6)} vs {fmt(row['reference'], 6)} "
+              f"{row['message'][:90]}", flush=True)
     write_table(args.table, rows, total)
     counts = {}
     for r in rows:
         counts[r["outcome"]] = counts.get(r["outcome"], 0) + 1
     print(f"campaign: {len(rows)} cases in {total:.1f} s: {counts}; "
           f"{len(PENDING)} pending coupling; table in {args.table}")
-    return 1 if failures else 0
+    return 1 if failures or p.returncode != 0 else 0
 
 
 def fmt(x, digits=4):
@@ -484,8 +501,8 @@ def write_table(path, rows, total):
         + ", ".join(f"{v} {k}" for k, v in sorted(counts.items()))
         + f"; {len(PENDING)} pending coupling.",
         "",
-        "| case | prm | step used [s] | critical step [s] | outcome | quantity | computed | reference | error | tolerance | reference source / message |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| case | prm | step used [s] | critical step [s] | outcome | quantity | computed | reference | error | tolerance | run wall time [s] | reference source / message |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         note = r["source"] if r["outcome"].startswith("ran") else r["message"]
@@ -494,9 +511,9 @@ def write_table(path, rows, total):
             f"| `{r['case']}` | [prm](../{r['prm']}) | {fmt(r['dt'], 3)} | {fmt(r['dt_cr'], 3)} | "
             f"{r['outcome']} | {r['quantity']} | {fmt(r['computed'], 6)} | "
             f"{fmt(r['reference'], 6) if r['outcome'].startswith('ran') else ''} | "
-            f"{fmt(r['error'], 3)} | {fmt(r['tolerance'], 2)} | {note} |")
+            f"{fmt(r['error'], 3)} | {fmt(r['tolerance'], 2)} | {fmt(r['wall'], 2)} | {note} |")
     for p in PENDING:
-        lines.append(f"| {p} | | | | pending coupling | | | | | | the DEM-FE coupling layer is not merged yet |")
+        lines.append(f"| {p} | | | | pending coupling | | | | | | | the DEM-FE coupling layer is not merged yet |")
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -507,7 +524,8 @@ def main():
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser("generate")
     r = sub.add_parser("run")
-    r.add_argument("--exe", required=True)
+    r.add_argument("--runner", required=True,
+                   help="tests/stability/campaign_runner.cc, built as test_campaign_runner")
     r.add_argument("--output", required=True)
     r.add_argument("--table", required=True)
     args = parser.parse_args()

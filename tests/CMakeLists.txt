@@ -164,9 +164,10 @@ add_test(NAME stability.adaptive_time_step
 
 # The stability campaign of parameter_files/stability/ (doc/stability.md is
 # written by ./demfe verify; here the table goes to the build directory).
+demfe_add_test_program(campaign_runner stability/campaign_runner.cc)
 add_test(NAME stability.campaign
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/stability_campaign.py run
-          --exe $<TARGET_FILE:demfe-dem> --output ${TEST_OUTPUT}/stability_campaign
+          --runner $<TARGET_FILE:test_campaign_runner> --output ${TEST_OUTPUT}/stability_campaign
           --table ${TEST_OUTPUT}/stability_campaign/stability.md)
 set_tests_properties(stability.contact_stiffens stability.balance_error_blowup
   stability.adaptive_time_step stability.campaign PROPERTIES LABELS stability)
