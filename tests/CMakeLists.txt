@@ -76,7 +76,8 @@ set_tests_properties(unit.snapshots PROPERTIES LABELS unit)
 # Stability: an unstable run stops by itself with a clear message.
 add_test(NAME stability.step_above_critical
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
-          ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm)
+          ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm
+          "at t = .* (the contact of particle 0 with particle 1 overlaps by|the energy created)")
 set_tests_properties(stability.step_above_critical PROPERTIES LABELS stability)
 target_compile_definitions(test_law_walls_and_2d PRIVATE
   DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
@@ -155,7 +156,7 @@ add_test(NAME stability.contact_stiffens
 add_test(NAME stability.balance_error_blowup
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/balance_error_blowup.prm
-          "at t = .* the energy balance error is .* of the largest energy in play")
+          "at t = .* the energy created .* of the largest energy in play")
 demfe_add_test_program(adaptive_time_step stability/adaptive_time_step.cc)
 target_compile_definitions(test_adaptive_time_step PRIVATE
   DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/stability")

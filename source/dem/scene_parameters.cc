@@ -182,17 +182,19 @@ namespace demfe::dem
       "Adaptive time step",
       "false",
       Bool (),
-      "When a contact stiffens beyond the estimate and its critical step "
-      "falls below the time step: true shrinks the step to Safety factor "
-      "times that contact's critical step, false stops the run. Ignored when "
-      "Allow time step above critical is true.");
+      "Runtime check of the stiffest contact's critical step (eqs. 14-16 at "
+      "its current tangent stiffness): true keeps the step at most Safety "
+      "factor times it, shrinking the step as contacts stiffen; false stops "
+      "the run when it falls below the time step. Not checked when Allow "
+      "time step above critical is true.");
     prm.declare_entry (
       "Balance error limit",
       "0.5",
       Double (),
       "Stop the run when the energy balance error exceeds this fraction of "
-      "the largest energy in play (a blow-up signal; needs Output/Energy "
-      "balance), in [0, 1); 0: no check. The trapezoidal remainder during a "
+      "the largest energy in play for 5 steps in a row (a blow-up signal; "
+      "needs Output/Energy balance), in [0, 1); 0: no check. The trapezoidal "
+      "remainder during a "
       "contact is about (omega dt)^2 / 4 of it, 0.01 at the default safety "
       "factor.");
     prm.leave_subsection ();

@@ -494,10 +494,10 @@ namespace demfe::dem
     dealii::Timer stepping;
     const auto    monitor_step = [&] ()
     {
-      if (s.energy_balance)
-        monitor.check_energy (t, energy);
       const double dt_new =
         monitor.next_time_step (t, dt, contacts, particles, s.walls);
+      if (s.energy_balance)
+        monitor.check_energy (t, energy);
       if (dt_new < dt && step < steps)
       {
         if (step > 0)

@@ -39,7 +39,10 @@ namespace demfe::dem
       return dt;
     smallest_contact_critical_step =
       std::min (smallest_contact_critical_step, c.critical_time_step);
-    if (!stiffness_check || dt <= c.critical_time_step)
+    // Adaptive: keep the margin of the prm; otherwise stop only when the
+    // step is above the current critical one.
+    if (!stiffness_check ||
+        dt <= (adaptive ? safety_factor : 1.) * c.critical_time_step)
       return dt;
     const std::string where =
       "at t = " + core::format_number (t) + " s the contact of particle " +
@@ -66,20 +69,37 @@ namespace demfe::dem
   template <int dim>
   void
   StabilityMonitor<dim>::check_energy (const double              t,
-                                       const EnergyBalance<dim> &energy) const
+                                       const EnergyBalance<dim> &energy)
   {
+    // The trapezoidal remainder alone can reach the limit for a few steps
+    // when little energy is in play yet (a load ramped from rest: exactly
+    // half of W_ext after the first step); a blow-up keeps it there.
+    constexpr unsigned int steps_to_stop = 5;
+    // Energy created: the balance error, or a negative dissipation (a
+    // contact that returned more than it took keeps the balance closed).
+    const double created =
+      std::abs (energy.balance_error ()) + std::max (0., -energy.dissipated ());
+    const double largest  = energy.largest_energy_in_play ();
+    const double relative = largest > 0. ? created / largest : 0.;
+    if (balance_error_limit == 0. || !(relative > balance_error_limit))
+    {
+      steps_above_limit = 0;
+      return;
+    }
     AssertThrow (
-      balance_error_limit == 0. ||
-        energy.relative_balance_error () <= balance_error_limit,
+      ++steps_above_limit < steps_to_stop,
       dealii::ExcMessage (
         "at t = " + core::format_number (t) +
-        " s the energy balance error is " +
-        core::format_number (energy.balance_error ()) + " J, " +
-        core::format_number (energy.relative_balance_error ()) +
-        " of the largest energy in play (limit 'Time/Balance error limit' = " +
-        core::format_number (balance_error_limit) +
-        "): energy is being created, the run became unstable (time step "
-        "above the critical one?)"));
+        " s the energy created (balance error " +
+        core::format_number (energy.balance_error ()) +
+        " J, dissipated energy " + core::format_number (energy.dissipated ()) +
+        " J) is " + core::format_number (relative) +
+        " of the largest energy in play, above the limit 'Time/Balance error "
+        "limit' = " +
+        core::format_number (balance_error_limit) + " for " +
+        std::to_string (steps_to_stop) +
+        " steps in a row: energy is being created, the run became unstable "
+        "(time step above the critical one?)"));
   }
 
   template <int dim>

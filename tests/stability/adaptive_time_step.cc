@@ -1,9 +1,9 @@
-// Adaptive time step (issue 8): the Hertz collision of
-// tests/stability/contact_stiffens.prm, whose step is estimated for a far
-// slower impact, runs to the end when the monitor may shrink the step. The
-// variable-step central difference (u'^{n+1/2} = u'^{n-1/2} + (dt_old +
-// dt_new)/2 F^n/m) must keep the elastic collision's COR 1, the Hertz
-// largest overlap and the energy balance.
+// Adaptive time step (issue 8): the Hertz contact of
+// tests/stability/contact_stiffens.prm, pressed far beyond the overlap its
+// step was estimated for, runs to the end when the monitor may shrink the
+// step. The variable-step central difference (u'^{n+1/2} = u'^{n-1/2} +
+// (dt_old + dt_new)/2 F^n/m) must keep the Hertz static overlap and the
+// energy balance.
 
 #include "test_tools.h"
 
@@ -30,20 +30,13 @@ main (int argc, char **argv)
         s["final_time_step"].get<double> () /
           monitor["smallest_contact_critical_time_step"].get<double> (),
         0.5 + 1e-12);
-      const nlohmann::json &c = s["contacts"]["c0_1"];
-      check.relative ("COR of the elastic collision",
-                      c["coefficient_of_restitution"].get<double> (),
-                      1.,
-                      1e-3);
-      // Hertz: h_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), v = 20 m/s.
-      const double R = 0.01, m_star = 8000. * 4. / 3. * M_PI * R * R * R / 2.;
+      // Hertz under the final 400 kN: h = (F / K)^(2/3), K = 4/3 E* sqrt(R*).
       const double e_star = 200e9 / (2. * (1. - 0.3 * 0.3));
-      const double h_max  = std::pow (
-        15. * m_star * 400. / (16. * e_star * std::sqrt (R / 2.)), 0.4);
-      check.relative ("largest overlap against Hertz",
-                      c["max_overlap"].get<double> (),
-                      h_max,
-                      1e-2);
+      const double K      = 4. / 3. * e_star * std::sqrt (0.005);
+      check.relative ("static overlap under 400 kN against Hertz",
+                      -s["contacts"]["c0_1"]["final_gap"].get<double> (),
+                      std::pow (4e5 / K, 2. / 3.),
+                      1e-3);
       check.at_most (
         "relative energy balance error",
         s["energy"]["relative_energy_balance_error"].get<double> (),

@@ -70,6 +70,18 @@ namespace demfe::dem
     nlohmann::json
     summary () const;
 
+    /// The largest of kinetic + stored energy, E^0 and W_external so far.
+    double
+    largest_energy_in_play () const
+    {
+      return largest_energy;
+    }
+
+    /// Energy dissipated by all mechanisms so far; negative when a contact
+    /// returned more than it took (energy created, a blow-up signal).
+    double
+    dissipated () const;
+
   private:
     /// Powers of one step (W).
     struct Powers
@@ -89,9 +101,6 @@ namespace demfe::dem
       double external       = 0.;
       double background     = 0.;
     };
-
-    double
-    dissipated () const;
 
     bool         started = false;
     double       previous_time;

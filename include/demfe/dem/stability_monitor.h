@@ -19,9 +19,10 @@ namespace demfe::dem
    * Hertz-type laws by an impact at `Time/Impact velocity`; a contact that
    * grows stiffer (a static load, a faster impact) lowers its own critical
    * step. The monitor evaluates that step for the stiffest contact of the
-   * step and, when it falls below the time step, shrinks the step
-   * (`Time/Adaptive time step`) or stops with a message. A growing energy
-   * balance error, the other signature of a blow-up, stops the run too.
+   * step and keeps the step within Safety factor of it (`Time/Adaptive
+   * time step`), or stops with a message when it falls below the step. A
+   * growing energy balance error, the other signature of a blow-up, stops the
+   * run too.
    */
   template <int dim> class StabilityMonitor
   {
@@ -29,9 +30,9 @@ namespace demfe::dem
     StabilityMonitor (const SceneParameters<dim> &parameters,
                       const double                impact_velocity);
 
-    /// The step to take after time @p t: @p dt, or a smaller one when the
-    /// stiffest contact's critical step fell below it and the prm allows
-    /// adaptive stepping; throws otherwise.
+    /// The step to take after time @p t. With adaptive stepping, at most
+    /// Safety factor times the stiffest contact's critical step; otherwise
+    /// @p dt, and throws when that critical step fell below @p dt.
     double
     next_time_step (const double                       t,
                     const double                       dt,
@@ -39,9 +40,10 @@ namespace demfe::dem
                     const Particles<dim>              &p,
                     const std::vector<PlaneWall<dim>> &walls);
 
-    /// Throws when the balance error exceeds the prm's limit.
+    /// Throws when the relative balance error stays above the prm's limit
+    /// for several steps in a row.
     void
-    check_energy (const double t, const EnergyBalance<dim> &energy) const;
+    check_energy (const double t, const EnergyBalance<dim> &energy);
 
     nlohmann::json
     summary () const;
@@ -52,7 +54,8 @@ namespace demfe::dem
     double       safety_factor;
     double       impact_velocity;
     double       balance_error_limit;
-    unsigned int n_reductions = 0;
+    unsigned int n_reductions      = 0;
+    unsigned int steps_above_limit = 0;
     double       smallest_contact_critical_step;
   };
 
