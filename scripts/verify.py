@@ -125,11 +125,15 @@ def work_precision(output, image):
     law = os.path.join(output, "law_time_step_sweeps", "law_time_step_sweeps.csv")
     if os.path.exists(law):
         rows = read_csv(law)
-        for name in dict.fromkeys(r["case"] for r in rows):
-            pts = [(float(r["wall_time"]), float(r["error"])) for r in rows
-                   if r["case"] == name and float(r["error"]) > 0]
-            dem.loglog(*zip(*sorted(pts)), "o-", label=name)
-            lines += 1
+        # The case index of tests/verification/law_time_step_sweeps.cc.
+        names = ["Hertz COR 1: duration", "Tsuji COR 0.5: COR", "Walton-Braun v0 10: COR", "Thornton v0 0.5: COR", "Storakers v0 5: COR"]
+        for case in dict.fromkeys(r["case"] for r in rows):
+            pts = [(float(r["wall_time"]), abs(float(r["error"]))) for r in rows
+                   if r["case"] == case and float(r["error"]) != 0]
+            if pts:
+                label = names[int(float(case))] if float(case) < len(names) else case
+                dem.loglog(*zip(*sorted(pts)), "o-", label=label)
+                lines += 1
     linear = os.path.join(output, "linear_time_step_sweep", "time_step_sweep.csv")
     if os.path.exists(linear):
         rows = read_csv(linear)
@@ -141,8 +145,8 @@ def work_precision(output, image):
     thermal = os.path.join(output, "thermal", "thermal_time_step_sweep.csv")
     if os.path.exists(thermal):
         rows = read_csv(thermal)
-        pts = [(float(r["wall_time"]), float(r["error"])) for r in rows
-               if float(r["error"]) > 0]
+        pts = [(float(r["wall_time"]), abs(float(r["error"]))) for r in rows
+               if float(r["error"]) != 0]
         dem.loglog(*zip(*sorted(pts)), "^-", label="thermal pair (forward Euler)")
         lines += 1
     for problem in ("elasticity_mms", "heat_mms"):

@@ -19,7 +19,11 @@ namespace demfe::dem
       , adaptive (s.adaptive_time_step)
       , safety_factor (s.safety_factor)
       , impact_velocity (impact_velocity)
-      , balance_error_limit (s.energy_balance ? s.balance_error_limit : 0.)
+      // Thermal expansion feeds heat into the contacts' stored energy, which
+      // the mechanical balance does not count as work: no energy signal then.
+      , balance_error_limit (s.energy_balance && !s.thermal.thermal_expansion
+                               ? s.balance_error_limit
+                               : 0.)
       , smallest_contact_critical_step (
           std::numeric_limits<double>::infinity ())
   {
