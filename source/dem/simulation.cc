@@ -12,9 +12,11 @@
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/contact_monitor.h>
+#include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/energy_balance.h>
 #include <demfe/dem/insertion.h>
 #include <demfe/dem/simulation.h>
+#include <demfe/dem/stability_monitor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,11 +29,6 @@ namespace demfe::dem
   namespace
   {
     const char *const axis[3] = {"x", "y", "z"};
-
-    /// Largest overlap, relative to the smaller radius, before a run stops:
-    /// beyond it the soft-contact assumption (small local deformation,
-    /// section 3.3) no longer holds and the step or the stiffness is wrong.
-    constexpr double max_relative_overlap = 0.5;
 
     template <int n>
     nlohmann::json
@@ -546,6 +543,12 @@ namespace demfe::dem
           t, thermal_interval * dt, particles, contacts.heat_records ());
     };
 
+    StabilityMonitor<dim> monitor (s, impact_velocity);
+    // t = t_base + (step - step_base) dt: a run at a constant step keeps
+    // t_n = n dt exactly.
+    double        t = 0., t_base = 0.;
+    unsigned long step = 0, step_base = 0;
+
     // Poured particles join before the forces of their first step.
     const auto insert_due = [&] (const double t)
     {
@@ -575,6 +578,8 @@ namespace demfe::dem
       CheckpointWriter out;
       out.put (dt);
       out.put<std::uint64_t> (step);
+      out.put (t_base);
+      out.put<std::uint64_t> (step_base);
       out.put (n_snapshots);
       save (out, particles);
       contacts.save (out);
@@ -601,6 +606,10 @@ namespace demfe::dem
       std::uint64_t    saved_step = 0;
       in.get (saved_dt);
       in.get (saved_step);
+      std::uint64_t saved_base = 0;
+      in.get (t_base);
+      in.get (saved_base);
+      step_base = saved_base;
       in.get (n_snapshots);
       load (in, particles);
       contacts.load (in);
@@ -634,19 +643,35 @@ namespace demfe::dem
                                        "': the checkpoint holds more than "
                                        "this scene reads"));
       if (thermal_update_due)
-        update_temperatures (saved_step, saved_step * dt);
+        update_temperatures (saved_step,
+                             t_base + (saved_step - step_base) * dt);
       return static_cast<unsigned long> (saved_step);
     };
 
-    double        t    = 0.;
-    unsigned long step = 0;
     dealii::Timer stepping;
+    const auto    monitor_step = [&] ()
+    {
+      const double dt_new =
+        monitor.next_time_step (t, dt, contacts, particles, s.walls);
+      if (s.energy_balance)
+        monitor.check_energy (t, energy);
+      if (dt_new < dt && step < steps)
+      {
+        if (step > 0)
+          change_time_step (particles, dt, dt_new);
+        dt        = dt_new;
+        t_base    = t;
+        step_base = step;
+        steps     = step + static_cast<unsigned long> (
+                         std::ceil ((s.end_time - t) / dt - 1e-9));
+      }
+    };
     try
     {
       if (restart)
       {
         step = restore ();
-        t    = step * dt;
+        t    = t_base + (step - step_base) * dt;
         now  = t;
       }
       else
@@ -656,17 +681,19 @@ namespace demfe::dem
         check_state (t);
         observe (step, t);
         update_temperatures (step, t);
+        monitor_step ();
       }
       first_step = false;
       for (++step; step <= steps; ++step)
       {
         central_difference_step (particles, prescribed, t, dt, step == 1);
-        t = step * dt;
+        t = t_base + (step - step_base) * dt;
         insert_due (t);
         compute_forces (t);
         check_state (t);
         observe (step, t);
         update_temperatures (step, t);
+        monitor_step ();
         if (s.checkpoint_interval > 0 &&
             (step % s.checkpoint_interval == 0 || step == steps))
           write_checkpoint (step);
@@ -674,10 +701,11 @@ namespace demfe::dem
     }
     catch (...)
     {
-      summary["status"]         = "failed";
-      summary["failed_at_time"] = t;
-      summary["steps"]          = step;
-      summary["wall_time"]      = timer.wall_time ();
+      summary["status"]            = "failed";
+      summary["failed_at_time"]    = t;
+      summary["steps"]             = step;
+      summary["wall_time"]         = timer.wall_time ();
+      summary["stability_monitor"] = monitor.summary ();
       if (s.energy_balance)
         summary["energy"] = energy.summary ();
       if (thermal)
@@ -700,6 +728,8 @@ namespace demfe::dem
     summary["number_of_particles"] = particles.size ();
     if (pouring)
       summary["inserted_particles"] = pouring->n_inserted ();
+    summary["stability_monitor"]  = monitor.summary ();
+    summary["final_time_step"]    = dt;
     summary["status"]             = "completed";
     summary["end_time"]           = t;
     summary["steps"]              = steps;
