@@ -34,6 +34,10 @@ target_link_libraries(demfe_dem demfe_core)
 demfe_add_library(fem)
 target_link_libraries(demfe_fem demfe_core)
 
+# The coupling layer: FE boundaries as DEM surfaces (DESIGN.md section 6).
+demfe_add_library(coupling)
+target_link_libraries(demfe_coupling demfe_dem demfe_fem)
+
 add_subdirectory(applications)
 
 enable_testing()

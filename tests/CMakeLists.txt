@@ -144,3 +144,29 @@ add_test(NAME stability.thermal_step_above_critical
 set_tests_properties(stability.thermal_step_above_critical PROPERTIES LABELS stability)
 target_compile_definitions(test_thermal PRIVATE
   DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
+
+# The coupling layer (issue 7): conservation of the transfer, serial and on
+# two ranks.
+add_executable(test_transfer_balance coupling/transfer_balance.cc)
+deal_ii_setup_target(test_transfer_balance)
+target_link_libraries(test_transfer_balance demfe_coupling)
+target_include_directories(test_transfer_balance PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME unit.coupling.transfer_balance COMMAND test_transfer_balance)
+set_tests_properties(unit.coupling.transfer_balance PROPERTIES LABELS "unit;coupling")
+add_test(NAME mpi.coupling.transfer_balance
+  COMMAND ${DEMFE_MPIEXEC} -np ${DEMFE_MPI_RANKS} $<TARGET_FILE:test_transfer_balance>)
+set_tests_properties(mpi.coupling.transfer_balance PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
+
+add_executable(test_coupling coupling/coupling_verification.cc)
+deal_ii_setup_target(test_coupling)
+target_link_libraries(test_coupling demfe_coupling)
+target_include_directories(test_coupling PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(name impact beam)
+  add_test(NAME verification.coupling.${name}
+    COMMAND test_coupling ${name} ${PRM_DIR} ${TEST_OUTPUT}/coupling)
+  set_tests_properties(verification.coupling.${name} PROPERTIES LABELS "verification;coupling")
+  add_test(NAME mpi.coupling.${name}
+    COMMAND ${DEMFE_MPIEXEC} -np ${DEMFE_MPI_RANKS} $<TARGET_FILE:test_coupling> ${name}
+            ${PRM_DIR} ${TEST_OUTPUT}/coupling_mpi --compare-serial)
+  set_tests_properties(mpi.coupling.${name} PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
+endforeach()

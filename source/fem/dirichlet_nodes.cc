@@ -107,6 +107,27 @@ namespace demfe::fem
 
   template <int dim>
   void
+  DirichletNodes<dim>::prescribe_velocity (
+    const dealii::TrilinosWrappers::MPI::Vector &u,
+    const double                                 next_time,
+    const double                                 dt,
+    dealii::TrilinosWrappers::MPI::Vector       &v) const
+  {
+    if (!time_dependent)
+    {
+      set_zero (v);
+      return;
+    }
+    dealii::TrilinosWrappers::MPI::Vector next (u);
+    apply (next_time, next);
+    for (const Node &node : list)
+      if (node.owned)
+        v[node.dof] = (next[node.dof] - u[node.dof]) / dt;
+    v.compress (dealii::VectorOperation::insert);
+  }
+
+  template <int dim>
+  void
   DirichletNodes<dim>::set_zero (dealii::TrilinosWrappers::MPI::Vector &v) const
   {
     for (const Node &node : list)

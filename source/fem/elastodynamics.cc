@@ -83,28 +83,6 @@ namespace demfe::fem
       std::vector<dealii::types::global_dof_index> dof;
     };
 
-    /// v_i = (g(t + dt) - u_i) / dt at the prescribed nodes.
-    template <int dim>
-    void
-    prescribe_velocity (const DirichletNodes<dim> &dirichlet,
-                        const VectorType          &u,
-                        const double               next_time,
-                        const double               dt,
-                        VectorType                &v)
-    {
-      if (!dirichlet.depends_on_time ())
-      {
-        dirichlet.set_zero (v);
-        return;
-      }
-      VectorType next (u);
-      dirichlet.apply (next_time, next);
-      for (const auto &node : dirichlet.nodes ())
-        if (node.owned)
-          v[node.dof] = (next[node.dof] - u[node.dof]) / dt;
-      v.compress (dealii::VectorOperation::insert);
-    }
-
     /// Element-wise a = r / m.
     void
     divide (const VectorType &r, const VectorType &mass, VectorType &a)
@@ -248,7 +226,7 @@ namespace demfe::fem
     double     energy_scale = std::abs (initial_energy);
     VectorType v_half (v);
     v_half.add (dt / 2, a);
-    prescribe_velocity (dirichlet, u, dt, dt, v_half);
+    dirichlet.prescribe_velocity (u, dt, dt, v_half);
 
     unsigned int snapshot = 0;
     if (prm.write_vtu && prm.output_interval > 0)
@@ -285,7 +263,7 @@ namespace demfe::fem
         max_drift = std::max (max_drift, std::abs (balance - initial_energy));
       }
       v_half.add (dt, a);
-      prescribe_velocity (dirichlet, u, time + dt, dt, v_half);
+      dirichlet.prescribe_velocity (u, time + dt, dt, v_half);
       if (prm.write_vtu && (n == n_steps || (prm.output_interval > 0 &&
                                              n % prm.output_interval == 0)))
         output.add_snapshot (

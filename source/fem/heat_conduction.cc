@@ -409,20 +409,7 @@ namespace demfe::fem
         }
         else
         {
-          // rhs = (M - (1 - theta) dt K) T^n + dt (theta F^{n+1} + (1 - theta)
-          // F^n)
-          capacity.vmult (rhs, T_old);
-          stiffness.vmult (tmp, T_old);
-          rhs.add (-(1 - theta) * dt, tmp);
-          rhs.add (theta * dt, f_new, (1 - theta) * dt, f_old);
-          VectorType full_rhs (rhs);
-          iterations += solve_with_dirichlet (1, theta * dt, time, rhs, T);
-          // R dt = (M + theta dt K) T^{n+1} - full rhs
-          capacity.vmult (reaction, T);
-          stiffness.vmult (tmp, T);
-          reaction.add (theta * dt, tmp);
-          reaction -= full_rhs;
-          reaction /= dt;
+          iterations += theta_step (time, dt, f_old, f_new, T, reaction);
         }
         f_old = f_new;
         if (n % prm.history_interval == 0 || n == n_steps)
@@ -464,6 +451,82 @@ namespace demfe::fem
     summary["wall_time"] = timer.wall_time ();
     output.write_summary (summary);
     return summary;
+  }
+
+  template <int dim>
+  unsigned int
+  HeatConduction<dim>::theta_step (const double      time,
+                                   const double      dt,
+                                   const VectorType &f_old,
+                                   const VectorType &f_new,
+                                   VectorType       &T,
+                                   VectorType       &reaction)
+  {
+    const double theta = prm.theta;
+    // rhs = (M - (1 - theta) dt K) T^n + dt (theta F^{n+1} + (1 - theta) F^n)
+    VectorType rhs (owned, comm), tmp (owned, comm);
+    capacity.vmult (rhs, T);
+    stiffness.vmult (tmp, T);
+    rhs.add (-(1 - theta) * dt, tmp);
+    rhs.add (theta * dt, f_new, (1 - theta) * dt, f_old);
+    const VectorType   full_rhs (rhs);
+    const unsigned int iterations =
+      solve_with_dirichlet (1, theta * dt, time, rhs, T);
+    // R dt = (M + theta dt K) T^{n+1} - full rhs
+    capacity.vmult (reaction, T);
+    stiffness.vmult (tmp, T);
+    reaction.add (theta * dt, tmp);
+    reaction -= full_rhs;
+    reaction /= dt;
+    return iterations;
+  }
+
+  template <int dim>
+  void
+  HeatConduction<dim>::start_transient (const double dt)
+  {
+    AssertThrow (prm.heat_scheme == HeatScheme::theta,
+                 dealii::ExcMessage (
+                   "parameter 'Time/Scheme' of the heat problem must be "
+                   "theta when a driver steps it (the coupling)"));
+    step = dt;
+    build_system (1, prm.theta * dt);
+    auto initial = parse_function<dim> (
+      "Initial conditions/Temperature", prm.initial_temperature, 1);
+    dealii::VectorTools::interpolate (dofs, *initial, temperature);
+    dirichlet->apply (0, temperature);
+    heat_input (0, step_input);
+    step_reaction.reinit (owned, comm);
+  }
+
+  template <int dim>
+  unsigned int
+  HeatConduction<dim>::advance (const double time)
+  {
+    VectorType f_new;
+    heat_input (time + step, f_new);
+    const unsigned int iterations = theta_step (
+      time + step, step, step_input, f_new, temperature, step_reaction);
+    step_input = f_new;
+    return iterations;
+  }
+
+  template <int dim>
+  double
+  HeatConduction<dim>::heat_content () const
+  {
+    return lumped * temperature;
+  }
+
+  template <int dim>
+  std::vector<double>
+  HeatConduction<dim>::dirichlet_heat_flows () const
+  {
+    const auto          sums = dirichlet->sum_per_condition (step_reaction, 1);
+    std::vector<double> flows;
+    for (const auto &s : sums)
+      flows.push_back (s[0]);
+    return flows;
   }
 
   template <int dim>

@@ -50,6 +50,15 @@ namespace demfe::fem
     void
     apply (const double time, dealii::TrilinosWrappers::MPI::Vector &u) const;
 
+    /// v_i = (g(x_i, t + dt) - u_i) / dt at the owned prescribed nodes:
+    /// the half-step velocity of central difference that lands on the
+    /// prescribed values at @p next_time.
+    void
+    prescribe_velocity (const dealii::TrilinosWrappers::MPI::Vector &u,
+                        const double                                 next_time,
+                        const double                                 dt,
+                        dealii::TrilinosWrappers::MPI::Vector       &v) const;
+
     /// Zero the owned prescribed entries of @p v.
     void
     set_zero (dealii::TrilinosWrappers::MPI::Vector &v) const;

@@ -46,6 +46,31 @@ namespace demfe::fem
     nlohmann::json
     run ();
 
+    /// For a driver that steps the equation (the coupling): T from the
+    /// initial condition and the theta-scheme matrix for steps of @p dt.
+    void
+    start_transient (const double dt);
+
+    /// One theta step from @p time to time + dt; returns CG iterations.
+    unsigned int
+    advance (const double time);
+
+    /// Heat content sum_i M_L,i T_i (rho c T integrated, [J] per unit
+    /// thickness in 2D).
+    double
+    heat_content () const;
+
+    /// Heat entering through each Dirichlet condition in the last advance()
+    /// [W] (zero for Neumann conditions).
+    std::vector<double>
+    dirichlet_heat_flows () const;
+
+    /// solution_<index>.pvtu (temperature, rank) in @p directory.
+    std::string
+    write_vtu (const VectorType  &T,
+               const std::string &directory,
+               const unsigned int index) const;
+
     /// F(t): source, Neumann fluxes and the nodal heat.
     void
     heat_input (const double time, VectorType &f);
@@ -79,10 +104,16 @@ namespace demfe::fem
                           const double time,
                           VectorType  &rhs,
                           VectorType  &T);
-    std::string
-    write_vtu (const VectorType  &T,
-               const std::string &directory,
-               const unsigned int index) const;
+    /// T^n -> T^{n+1} at @p time by the theta scheme with F^n = @p f_old,
+    /// F^{n+1} = @p f_new; @p reaction: heat entering through the Dirichlet
+    /// nodes. Returns CG iterations.
+    unsigned int
+    theta_step (const double      time,
+                const double      dt,
+                const VectorType &f_old,
+                const VectorType &f_new,
+                VectorType       &T,
+                VectorType       &reaction);
 
     FemParameters                                              prm;
     MPI_Comm                                                   comm;
@@ -103,6 +134,10 @@ namespace demfe::fem
     std::vector<double>                                        applied_fluxes;
     NodalHeat                                                  nodal_heat;
     double critical_step = 0;
+    /// State of start_transient() / advance().
+    double     step = 0;
+    VectorType step_input;
+    VectorType step_reaction;
   };
 } // namespace demfe::fem
 

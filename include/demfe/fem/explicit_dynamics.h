@@ -1,0 +1,100 @@
+#ifndef demfe_fem_explicit_dynamics_h
+#define demfe_fem_explicit_dynamics_h
+
+#include <deal.II/base/tensor.h>
+
+#include <demfe/fem/elasticity.h>
+
+namespace demfe::fem
+{
+  /**
+   * @brief Central difference on an Elasticity body, one step at a time, for
+   * a driver that adds its own nodal load each step (the coupling):
+   * M a^n = f_ext(t^n) + f_c^n - K u^n - alpha M v^{n-1/2},
+   * v^{n+1/2} = v^{n-1/2} + dt a^n, u^{n+1} = u^n + dt v^{n+1/2}, with the
+   * lumped mass M, optionally scaled (mass scaling for dynamic relaxation),
+   * and mass-proportional damping alpha on the half-step velocity. f_ext is
+   * assembled once unless the FE loads depend on time.
+   */
+  template <int dim> class ExplicitDynamics
+  {
+  public:
+    /// Steps of @p dt on @p elasticity (set up), mass times @p mass_scale.
+    ExplicitDynamics (Elasticity<dim> &elasticity,
+                      const double     dt,
+                      const double     mass_scale = 1.);
+
+    /// u^0, v^0 from the initial conditions, a^0 with the load @p f_c, and
+    /// v^{1/2}.
+    void
+    start (const VectorType &f_c);
+
+    /// u^{n+1} = u^n + dt v^{n+1/2}; time becomes t^{n+1}.
+    void
+    move ();
+
+    /// a^{n+1} with the load @p f_c, then v^{n+3/2}.
+    void
+    accelerate (const VectorType &f_c);
+
+    void
+    set_damping (const double alpha);
+
+    double
+    time () const;
+
+    double
+    time_step () const;
+
+    const VectorType &
+    displacement () const;
+
+    /// v^{n+1/2} after accelerate().
+    const VectorType &
+    half_step_velocity () const;
+
+    /// v^n = v^{n+1/2} - dt/2 a^n, at the time of the last accelerate().
+    VectorType
+    velocity () const;
+
+    double
+    kinetic_energy () const;
+
+    double
+    strain_energy () const;
+
+    /// Sum of M v^n per component.
+    dealii::Tensor<1, dim>
+    momentum () const;
+
+    /// |f_ext + f_c - K u| over the free dofs at the last accelerate(),
+    /// and |f_ext + f_c| there.
+    std::pair<double, double>
+    residual () const;
+
+    /// Force exerted on the body through each Dirichlet condition at the
+    /// last accelerate(), K u - f_ext - f_c summed over its nodes:
+    /// [condition][component] (the prescribed nodes' inertia left out).
+    std::vector<std::vector<double>>
+    reactions () const;
+
+    /// (u.K u / u.M u)^{1/2} on the free dofs: Underwood's estimate of the
+    /// lowest active frequency, for adaptive damping 2 omega.
+    double
+    rayleigh_frequency () const;
+
+  private:
+    Elasticity<dim> &elasticity;
+    double           dt;
+    double           t = 0.;
+    double           alpha = 0.;
+    VectorType       mass;
+    VectorType       u, v_half, a, f_int, load, base_load;
+    /// One per dof of each component (momentum), zero on prescribed dofs
+    /// (residual).
+    std::vector<VectorType> component;
+    VectorType              free;
+  };
+} // namespace demfe::fem
+
+#endif

@@ -1,0 +1,36 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+
+#include <demfe/coupling/application.h>
+#include <demfe/coupling/coupled_problem.h>
+
+#include <iostream>
+
+namespace demfe::coupling
+{
+  void
+  run_application (const std::vector<std::string> &arguments)
+  {
+    AssertThrow (arguments.size () == 1,
+                 dealii::ExcMessage (
+                   "usage: demfe-coupled file.prm | demfe-coupled "
+                   "--print-parameters"));
+    if (arguments[0] == "--print-parameters")
+    {
+      dealii::ParameterHandler prm;
+      declare_coupled_parameters (prm);
+      prm.print_parameters (std::cout, dealii::ParameterHandler::PRM);
+      return;
+    }
+    const CoupledParameters p       = read_coupled_parameters (arguments[0]);
+    const nlohmann::json    summary = run_coupled (p, MPI_COMM_WORLD);
+    if (dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0)
+      std::cout << "demfe-coupled: " << arguments[0] << ": "
+                << summary["scheme"].get<std::string> () << ", "
+                << summary["fe_steps"] << " FE steps of "
+                << summary["sub_steps"] << " DEM steps, done in "
+                << summary["wall_time"].get<double> () << " s\n"
+                << "demfe-coupled: output in " << p.output_directory
+                << "/ (history.csv, summary.json, coupled.pvd)" << std::endl;
+  }
+} // namespace demfe::coupling

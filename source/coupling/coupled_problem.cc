@@ -1,0 +1,762 @@
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_tools.h>
+
+#include <demfe/core/csv_writer.h>
+#include <demfe/core/json_output.h>
+#include <demfe/core/output_directory.h>
+#include <demfe/core/parameter_checks.h>
+#include <demfe/coupling/coupled_problem.h>
+#include <demfe/coupling/fe_surface.h>
+#include <demfe/coupling/nodal_transfer.h>
+#include <demfe/dem/simulation.h>
+#include <demfe/fem/elasticity.h>
+#include <demfe/fem/explicit_dynamics.h>
+#include <demfe/fem/fem_parameters.h>
+#include <demfe/fem/heat_conduction.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+namespace demfe::coupling
+{
+  namespace
+  {
+    enum class Scheme
+    {
+      /// Explicit FE dynamics, DEM sub-steps.
+      dynamic,
+      /// Damped explicit FE and DEM to equilibrium.
+      relaxation,
+      /// DEM relaxation against static FE solves.
+      static_iteration,
+      /// A rigid body (heat only).
+      rigid
+    };
+
+    const char *
+    name_of (const Scheme s)
+    {
+      switch (s)
+      {
+        case Scheme::dynamic:
+          return "dynamic";
+        case Scheme::relaxation:
+          return "dynamic_relaxation";
+        case Scheme::static_iteration:
+          return "static_iteration";
+        default:
+          return "rigid";
+      }
+    }
+
+    /// One ParaView time series of datasets that share time steps.
+    void
+    write_pvd (const std::string &file,
+               const std::vector<std::pair<double, std::vector<std::string>>>
+                 &records)
+    {
+      std::ofstream out (file);
+      out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" "
+             "version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
+      for (const auto &[time, files] : records)
+        for (unsigned int part = 0; part < files.size (); ++part)
+          out << "  <DataSet timestep=\"" << std::setprecision (16) << time
+              << "\" group=\"\" part=\"" << part << "\" file=\"" << files[part]
+              << "\"/>\n";
+      out << "</Collection>\n</VTKFile>\n";
+    }
+
+    template <int dim>
+    class Problem
+    {
+    public:
+      Problem (const CoupledParameters &p, const MPI_Comm comm);
+
+      nlohmann::json
+      run ();
+
+    private:
+      void
+      before_forces (const unsigned long step, const double t);
+
+      bool
+      after_forces (const unsigned long step, const double t);
+
+      /// The FE side at t^n = @p t, the end of a coupling step.
+      void
+      fe_step (const unsigned long n, const double t);
+
+      void
+      copy_surface ();
+
+      VectorType
+      ghosted (const VectorType &v, const dealii::IndexSet &relevant) const;
+
+      void
+      record (const unsigned long n, const double t);
+
+      void
+      snapshot (const double t);
+
+      const CoupledParameters &cp;
+      MPI_Comm                 comm;
+      bool                     root;
+      dealii::Timer            timer;
+
+      std::unique_ptr<fem::Elasticity<dim>>       elasticity;
+      std::unique_ptr<fem::HeatConduction<dim>>   heat;
+      std::unique_ptr<fem::ExplicitDynamics<dim>> dynamics;
+      std::unique_ptr<FeSurface<dim>>             surface;
+      std::unique_ptr<NodalTransfer<dim>>         forces;
+      std::unique_ptr<NodalTransfer<dim>>         heat_input;
+      std::unique_ptr<dem::Simulation<dim>>       dem;
+      dealii::IndexSet                            mechanics_relevant;
+      dealii::IndexSet                            heat_relevant;
+      Scheme                                      scheme;
+      unsigned int                                surface_index = 0;
+      unsigned int                                sub_steps     = 1;
+      double                                      dt            = 0.;
+      double                                      mass_scale    = 1.;
+      double                                      weight        = 0.;
+      double                                      gravity       = 0.;
+
+      /// Contact load of the last coupling step and its nodal heat [W].
+      VectorType contact_load;
+      VectorType contact_heat;
+      double     surface_time = 0.;
+
+      /// Balance of this coupling step: the contacts' force (impulse
+      /// average) and heat [J], and their worst mismatch so far.
+      dealii::Tensor<1, dim> contact_force_sum;
+      dealii::Tensor<1, dim> nodal_force_sum;
+      double                 contact_heat_sum   = 0.;
+      double                 nodal_heat_sum     = 0.;
+      double                 max_force_mismatch = 0.;
+      double                 max_heat_mismatch  = 0.;
+      double                 heat_to_body       = 0.;
+
+      // Quasi-static convergence.
+      double        fe_residual  = 1.;
+      double        dem_residual = 1.;
+      double        previous_norm = 0.;
+      bool          converged     = false;
+      unsigned long fe_steps      = 0;
+
+      std::unique_ptr<core::CsvWriter>                          history;
+      std::vector<std::pair<double, std::vector<std::string>>> snapshots;
+      unsigned int                                              n_snapshots = 0;
+    };
+
+    template <int dim>
+    Problem<dim>::Problem (const CoupledParameters &p, const MPI_Comm comm)
+        : cp (p)
+        , comm (comm)
+        , root (dealii::Utilities::MPI::this_mpi_process (comm) == 0)
+    {
+      const std::string &dir = cp.output_directory;
+      if (!cp.mechanics_file.empty ())
+      {
+        Overrides o = cp.mechanics_overrides;
+        o.emplace_back ("Output/Directory", dir + "/fem");
+        const fem::FemParameters fp =
+          fem::read_fem_parameters (cp.mechanics_file, o);
+        AssertThrow (fp.dimension == dim && fp.problem != fem::Problem::heat,
+                     dealii::ExcMessage (
+                       "parameter 'Coupling/Mechanics parameter file' = '" +
+                       cp.mechanics_file +
+                       "' must be a " + std::to_string (dim) +
+                       "D elasticity, elastodynamics or dynamic_relaxation "
+                       "problem"));
+        AssertThrow (fp.rayleigh_stiffness == 0.,
+                     dealii::ExcMessage (
+                       "parameter 'Material/Rayleigh stiffness coefficient' of '" +
+                       cp.mechanics_file +
+                       "' must be 0 in a coupled run (mass-proportional "
+                       "damping only); allowed range: [0, 0]"));
+        scheme = fp.problem == fem::Problem::elastodynamics ? Scheme::dynamic
+                 : fp.problem == fem::Problem::dynamic_relaxation
+                   ? Scheme::relaxation
+                   : Scheme::static_iteration;
+        elasticity = std::make_unique<fem::Elasticity<dim>> (fp, comm);
+        elasticity->setup ();
+        dealii::DoFTools::extract_locally_relevant_dofs (
+          elasticity->dof_handler (), mechanics_relevant);
+      }
+      else
+        scheme = Scheme::rigid;
+      if (!cp.heat_file.empty ())
+      {
+        Overrides o = cp.heat_overrides;
+        o.emplace_back ("Output/Directory", dir + "/heat");
+        const fem::FemParameters hp = fem::read_fem_parameters (cp.heat_file, o);
+        AssertThrow (hp.dimension == dim && hp.problem == fem::Problem::heat,
+                     dealii::ExcMessage (
+                       "parameter 'Coupling/Heat parameter file' = '" +
+                       cp.heat_file + "' must be a " + std::to_string (dim) +
+                       "D heat problem"));
+        AssertThrow (hp.heat_scheme == fem::HeatScheme::theta &&
+                       hp.theta == 1.,
+                     dealii::ExcMessage (
+                       "the heat problem '" + cp.heat_file +
+                       "' must use Scheme = theta with Theta = 1 (implicit "
+                       "Euler) in a coupled run, so that each FE step "
+                       "receives exactly the heat of its DEM sub-steps"));
+        heat = std::make_unique<fem::HeatConduction<dim>> (hp, comm);
+        heat->setup ();
+        dealii::DoFTools::extract_locally_relevant_dofs (heat->dof_handler (),
+                                                         heat_relevant);
+      }
+      const dealii::Triangulation<dim> &mesh =
+        elasticity ? elasticity->dof_handler ().get_triangulation ()
+                   : heat->dof_handler ().get_triangulation ();
+      if (elasticity && heat)
+        AssertThrow (
+          heat->dof_handler ().get_triangulation ().n_global_active_cells () ==
+            mesh.n_global_active_cells (),
+          dealii::ExcMessage ("the heat and the mechanics problem must use "
+                              "the same mesh (same Mesh subsection)"));
+      surface = std::make_unique<FeSurface<dim>> (
+        mesh, cp.boundary_ids, cp.surface_material, comm);
+
+      // The DEM, identical on every rank; only rank 0 keeps its output.
+      Overrides o = cp.dem_overrides;
+      o.emplace_back ("Output/Directory",
+                      root ? dir + "/dem"
+                           : dir + "/.rank" +
+                               std::to_string (
+                                 dealii::Utilities::MPI::this_mpi_process (
+                                   comm)));
+      if (cp.end_time > 0.)
+        o.emplace_back ("Time/End time", core::format_number (cp.end_time));
+      dem::SceneParameters<dim> scene =
+        dem::read_scene_parameters<dim> (cp.dem_file, o);
+      core::check_parameter ("Coupling/Surface material",
+                             cp.surface_material,
+                             core::Range::closed (0, scene.materials.size () - 1),
+                             "a material of the DEM scene");
+      const dem::Material &material = scene.materials[cp.surface_material];
+      if (elasticity)
+      {
+        const fem::FemParameters &fp = elasticity->parameters ();
+        AssertThrow (std::abs (material.youngs_modulus - fp.youngs_modulus) <=
+                         1e-12 * fp.youngs_modulus &&
+                       material.poisson_ratio == fp.poisson_ratio,
+                     dealii::ExcMessage (
+                       "DEM material " + std::to_string (cp.surface_material) +
+                       " (Coupling/Surface material) has E = " +
+                       core::format_number (material.youngs_modulus) +
+                       ", nu = " + core::format_number (material.poisson_ratio) +
+                       " but the FE body has E = " +
+                       core::format_number (fp.youngs_modulus) + ", nu = " +
+                       core::format_number (fp.poisson_ratio) +
+                       "; the contact must see the body's material"));
+      }
+      AssertThrow (dim == 3 || scene.cylinder_length == 1.,
+                   dealii::ExcMessage (
+                     "parameter 'Physics/Cylinder length' = " +
+                     core::format_number (scene.cylinder_length) +
+                     " of the DEM scene; a 2D coupled run needs 1 (the FE "
+                     "body is per unit thickness); allowed range: [1, 1]"));
+      if (heat)
+        AssertThrow (scene.thermal.enabled,
+                     dealii::ExcMessage (
+                       "the coupled run has a heat problem but the DEM scene '" +
+                       cp.dem_file +
+                       "' does not enable thermal physics (Thermal/Enabled)"));
+
+      // Sub-steps and the FE step: the DEM step is the scene's (automatic
+      // or given), the FE step a whole number of them.
+      gravity             = scene.gravity.norm ();
+      const double dem_dt = dem::Simulation<dim> (scene).time_step ();
+      if (scheme == Scheme::dynamic || scheme == Scheme::relaxation)
+      {
+        const double limit = elasticity->parameters ().courant_number *
+                             elasticity->critical_time_step ();
+        if (scheme == Scheme::relaxation && cp.mass_scaling)
+        {
+          sub_steps  = std::max (1u, cp.sub_steps);
+          // Critical step scales with sqrt(mass): make it the FE step.
+          mass_scale = std::pow (sub_steps * dem_dt / limit, 2);
+        }
+        else
+        {
+          sub_steps = cp.sub_steps > 0 ? cp.sub_steps
+                                       : static_cast<unsigned int> (
+                                           std::floor (limit / dem_dt));
+          AssertThrow (sub_steps >= 1 && sub_steps * dem_dt <= limit,
+                       dealii::ExcMessage (
+                         "the FE step " + std::to_string (sub_steps) +
+                         " x DEM step " + core::format_number (dem_dt) +
+                         " s exceeds the FE step limit " +
+                         core::format_number (limit) +
+                         " s (Courant number x critical step of the mesh); "
+                         "allowed range of 'Coupling/Sub-steps': [1, " +
+                         std::to_string (static_cast<unsigned long> (
+                           std::floor (limit / dem_dt))) +
+                         "], and if that is empty set the DEM 'Time/Time step' "
+                         "below the FE limit"));
+        }
+      }
+      else
+        sub_steps = cp.sub_steps > 0 ? cp.sub_steps : 100;
+      dt     = sub_steps * dem_dt;
+      weight = 1. / sub_steps;
+      // The DEM writes its snapshots at the coupled ones (first and last
+      // only: every n_steps).
+      const unsigned long dem_steps =
+        static_cast<unsigned long> (std::ceil (scene.end_time / dem_dt - 1e-9));
+      scene.snapshot_interval =
+        !root                     ? 0
+        : cp.snapshot_interval > 0 ? sub_steps * cp.snapshot_interval
+                                   : std::max (1ul, dem_steps);
+      dem = std::make_unique<dem::Simulation<dim>> (scene);
+
+      surface_index = dem->surface_meshes ().size ();
+      dem->surface_meshes ().push_back (surface->mesh ());
+      if (elasticity)
+      {
+        forces = std::make_unique<NodalTransfer<dim>> (
+          *surface, elasticity->dof_handler ());
+        contact_load = elasticity->make_vector ();
+        // The static solves see the contact load through the nodal-load
+        // hook; the explicit schemes add it themselves.
+        if (scheme == Scheme::static_iteration)
+          elasticity->set_nodal_load (
+            [this] (const double, VectorType &load) { load += contact_load; });
+        const fem::FemParameters &fp = elasticity->parameters ();
+        surface->set_motion (
+          elasticity->dof_handler (),
+          ghosted (elasticity->interpolate ("Initial conditions/Displacement",
+                                            fp.initial_displacement),
+                   mechanics_relevant),
+          ghosted (elasticity->interpolate ("Initial conditions/Velocity",
+                                            fp.initial_velocity),
+                   mechanics_relevant));
+        if (scheme == Scheme::dynamic || scheme == Scheme::relaxation)
+        {
+          dynamics = std::make_unique<fem::ExplicitDynamics<dim>> (*elasticity,
+                                                                   dt,
+                                                                   mass_scale);
+          dynamics->set_damping (fp.rayleigh_mass);
+        }
+      }
+      if (heat)
+      {
+        heat_input = std::make_unique<NodalTransfer<dim>> (
+          *surface, heat->dof_handler ());
+        heat->start_transient (dt);
+        contact_heat.reinit (heat->dof_handler ().locally_owned_dofs (), comm);
+        heat->set_nodal_heat (
+          [this] (const double, VectorType &q) { q += contact_heat; });
+        surface->set_temperatures (heat->dof_handler (),
+                                   ghosted (heat->solution (), heat_relevant));
+      }
+      copy_surface ();
+      dem->before_forces = [this] (const unsigned long step, const double t)
+      { before_forces (step, t); };
+      dem->after_forces = [this] (const unsigned long step, const double t)
+      { return after_forces (step, t); };
+    }
+
+    template <int dim>
+    VectorType
+    Problem<dim>::ghosted (const VectorType       &v,
+                           const dealii::IndexSet &relevant) const
+    {
+      VectorType g (v.locally_owned_elements (), relevant, comm);
+      g = v;
+      return g;
+    }
+
+    template <int dim>
+    void
+    Problem<dim>::copy_surface ()
+    {
+      dem::SurfaceMesh<dim> &target = dem->surface_meshes ()[surface_index];
+      target.vertices               = surface->mesh ().vertices;
+      target.velocities             = surface->mesh ().velocities;
+      target.temperatures           = surface->mesh ().temperatures;
+    }
+
+    template <int dim>
+    void
+    Problem<dim>::before_forces (const unsigned long, const double t)
+    {
+      // The boundary between t^n and t^{n+1} at the half-step velocity.
+      if (dynamics)
+      {
+        surface->interpolate (t - surface_time);
+        copy_surface ();
+      }
+    }
+
+    template <int dim>
+    bool
+    Problem<dim>::after_forces (const unsigned long step, const double t)
+    {
+      // Impulse average: the sub-steps (t^{n-1}, t^n] with weight 1/m, the
+      // start with weight 1.
+      const double w = step == 0 ? 1. : weight;
+      const auto  &contacts = dem->contact_model ().surface_contacts ();
+      for (const auto &c : contacts)
+        if (c.surface == surface_index)
+          contact_force_sum += w * c.force;
+      if (forces)
+        forces->add_forces (contacts, surface_index, w);
+      if (step % sub_steps != 0)
+        return true;
+      fe_step (step / sub_steps, t);
+      return !converged && fe_steps <= cp.max_fe_steps;
+    }
+
+    template <int dim>
+    void
+    Problem<dim>::fe_step (const unsigned long n, const double t)
+    {
+      fe_steps = n;
+      if (forces)
+      {
+        const std::vector<double> total = forces->total ();
+        for (unsigned int d = 0; d < dim; ++d)
+          nodal_force_sum[d] = total[d];
+        const double scale = std::max (contact_force_sum.norm (), 1e-300);
+        max_force_mismatch =
+          std::max (max_force_mismatch,
+                    (nodal_force_sum - contact_force_sum).norm () / scale);
+        forces->take (contact_load);
+      }
+      if (heat)
+      {
+        // Heat the particles gave the body over [t^{n-1}, t^n).
+        const std::vector<dem::SurfaceHeat> given =
+          dem->thermal_model ()->take_surface_heat ();
+        contact_heat_sum = 0.;
+        for (const dem::SurfaceHeat &h : given)
+          if (h.surface == surface_index)
+            contact_heat_sum += h.energy;
+        heat_input->add_heat (given, surface_index, 1. / dt);
+        nodal_heat_sum = heat_input->total ()[0] * dt;
+        if (contact_heat_sum != 0.)
+          max_heat_mismatch =
+            std::max (max_heat_mismatch,
+                      std::abs (nodal_heat_sum - contact_heat_sum) /
+                        std::abs (contact_heat_sum));
+        heat_to_body += nodal_heat_sum;
+        heat_input->take (contact_heat);
+        if (n > 0)
+          heat->advance (t - dt);
+        surface->set_temperatures (heat->dof_handler (),
+                                   ghosted (heat->solution (), heat_relevant));
+      }
+
+      if (dynamics)
+      {
+        if (n == 0)
+          dynamics->start (contact_load);
+        else
+          dynamics->accelerate (contact_load);
+        if (scheme == Scheme::relaxation)
+          // Underwood: critical damping of the lowest active mode.
+          dynamics->set_damping (2. * dynamics->rayleigh_frequency ());
+        surface->set_motion (
+          elasticity->dof_handler (),
+          ghosted (dynamics->displacement (), mechanics_relevant),
+          ghosted (dynamics->half_step_velocity (), mechanics_relevant));
+        surface_time = t;
+        const auto [r, applied] = dynamics->residual ();
+        fe_residual             = applied > 0. ? r / applied : 0.;
+      }
+      else if (scheme == Scheme::static_iteration && n > 0)
+      {
+        elasticity->solve_static (t);
+        const VectorType &u = elasticity->solution ();
+        surface->set_motion (elasticity->dof_handler (),
+                             ghosted (u, mechanics_relevant),
+                             ghosted (elasticity->make_vector (),
+                                      mechanics_relevant));
+        const double norm = u.l2_norm ();
+        fe_residual =
+          norm > 0. ? std::abs (norm - previous_norm) / norm : 0.;
+        previous_norm = norm;
+      }
+      copy_surface ();
+
+      // Unbalanced force of the particles against their weight.
+      if (scheme == Scheme::relaxation || scheme == Scheme::static_iteration)
+      {
+        const dem::Particles<dim> &p = dem->particle_data ();
+        double unbalanced = 0., weight_sum = 0.;
+        for (unsigned int i = 0; i < p.size (); ++i)
+        {
+          unbalanced += p.force[i].norm ();
+          weight_sum += p.mass[i];
+        }
+        dem_residual = weight_sum * gravity > 0.
+                         ? unbalanced / (weight_sum * gravity)
+                         : unbalanced;
+        converged = n > 1 && fe_residual < cp.tolerance &&
+                    dem_residual < cp.tolerance;
+      }
+
+      if (n % cp.history_interval == 0 || converged)
+        record (n, t);
+      if (n == 0 ||
+          (cp.snapshot_interval > 0 && n % cp.snapshot_interval == 0) ||
+          converged)
+        snapshot (t);
+      contact_force_sum = dealii::Tensor<1, dim> ();
+      if (dynamics)
+        dynamics->move ();
+    }
+
+    template <int dim>
+    void
+    Problem<dim>::record (const unsigned long n, const double t)
+    {
+      const dem::Particles<dim> &p       = dem->particle_data ();
+      const double               dem_dt  = dt / sub_steps;
+      double                     kinetic = 0.;
+      dealii::Tensor<1, dim>     momentum;
+      for (unsigned int i = 0; i < p.size (); ++i)
+      {
+        // Synchronized velocities u'^n (eq. 9): the run is at a step > 0.
+        const double           half = n > 0 ? 0.5 * dem_dt : 0.;
+        dealii::Tensor<1, dim> v =
+          p.velocity[i] + half * p.inverse_mass[i] * p.force[i];
+        const auto omega =
+          p.angular_velocity[i] + half * p.inverse_inertia[i] * p.torque[i];
+        kinetic += 0.5 * p.mass[i] * v.norm_square ();
+        if (p.inverse_inertia[i] > 0.)
+          kinetic += 0.5 * omega.norm_square () / p.inverse_inertia[i];
+        momentum += p.mass[i] * v;
+      }
+      std::vector<double> row = {t, double (n)};
+      for (unsigned int d = 0; d < dim; ++d)
+        row.push_back (contact_force_sum[d]);
+      for (unsigned int d = 0; d < dim; ++d)
+        row.push_back (nodal_force_sum[d]);
+      row.push_back (kinetic);
+      row.push_back (dem->contact_model ().stored_energy ().total ());
+      for (unsigned int d = 0; d < dim; ++d)
+        row.push_back (momentum[d]);
+      if (elasticity)
+      {
+        const VectorType &u =
+          dynamics ? dynamics->displacement () : elasticity->solution ();
+        if (dynamics)
+        {
+          row.push_back (dynamics->kinetic_energy () / mass_scale);
+          row.push_back (dynamics->strain_energy ());
+          const auto fe_momentum = dynamics->momentum ();
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back (fe_momentum[d] / mass_scale);
+        }
+        if (!cp.probe_point.empty ())
+        {
+          dealii::Point<dim> x;
+          for (unsigned int d = 0; d < dim; ++d)
+            x[d] = cp.probe_point[d];
+          const dealii::Vector<double> value = elasticity->point_value (u, x);
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back (value[d]);
+        }
+        const auto reactions = dynamics ? dynamics->reactions ()
+                                        : elasticity->boundary_forces (u, t);
+        for (const auto &r : reactions)
+          for (const double c : r)
+            row.push_back (c);
+      }
+      if (heat)
+      {
+        row.push_back (contact_heat_sum);
+        row.push_back (nodal_heat_sum);
+        row.push_back (heat_to_body);
+        row.push_back (heat->heat_content ());
+        for (const double q : heat->dirichlet_heat_flows ())
+          row.push_back (q);
+        if (dem->thermal_model () != nullptr && p.size () > 0)
+          row.push_back (dem->thermal_model ()->temperature (0));
+      }
+      if (scheme == Scheme::relaxation || scheme == Scheme::static_iteration)
+      {
+        row.push_back (fe_residual);
+        row.push_back (dem_residual);
+      }
+      if (history)
+        history->write_row (row);
+    }
+
+    template <int dim>
+    std::vector<std::string>
+    history_columns (const bool                 mechanics,
+                     const bool                 dynamic,
+                     const bool                 probe,
+                     const unsigned int         n_conditions,
+                     const bool                 heat,
+                     const unsigned int         n_heat_conditions,
+                     const bool                 quasi_static)
+    {
+      const char *const        axis[3] = {"x", "y", "z"};
+      std::vector<std::string> c       = {"time", "fe_step"};
+      for (const std::string q : {"contact_force_", "nodal_force_"})
+        for (unsigned int d = 0; d < dim; ++d)
+          c.push_back (q + axis[d]);
+      c.push_back ("dem_kinetic_energy");
+      c.push_back ("dem_contact_energy");
+      for (unsigned int d = 0; d < dim; ++d)
+        c.push_back (std::string ("dem_momentum_") + axis[d]);
+      if (mechanics)
+      {
+        if (dynamic)
+        {
+          c.push_back ("fe_kinetic_energy");
+          c.push_back ("fe_strain_energy");
+          for (unsigned int d = 0; d < dim; ++d)
+            c.push_back (std::string ("fe_momentum_") + axis[d]);
+        }
+        if (probe)
+          for (unsigned int d = 0; d < dim; ++d)
+            c.push_back (std::string ("probe_u") + axis[d]);
+        for (unsigned int b = 0; b < n_conditions; ++b)
+          for (unsigned int d = 0; d < dim; ++d)
+            c.push_back ("reaction_" + std::to_string (b) + "_" + axis[d]);
+      }
+      if (heat)
+      {
+        for (const std::string q : {"contact_heat",
+                                    "nodal_heat",
+                                    "heat_to_body",
+                                    "fe_heat_content"})
+          c.push_back (q);
+        for (unsigned int b = 0; b < n_heat_conditions; ++b)
+          c.push_back ("fe_heat_flow_" + std::to_string (b));
+        c.push_back ("particle_0_temperature");
+      }
+      if (quasi_static)
+      {
+        c.push_back ("fe_residual");
+        c.push_back ("dem_residual");
+      }
+      return c;
+    }
+
+    template <int dim>
+    void
+    Problem<dim>::snapshot (const double t)
+    {
+      std::vector<std::string> files = {
+        "dem/particles_" +
+        dealii::Utilities::int_to_string (n_snapshots, 6) + ".vtu"};
+      if (elasticity)
+        files.push_back (
+          "fem/" + elasticity->write_vtu (dynamics ? dynamics->displacement ()
+                                                   : elasticity->solution (),
+                                          cp.output_directory + "/fem",
+                                          n_snapshots));
+      if (heat)
+        files.push_back ("heat/" + heat->write_vtu (heat->solution (),
+                                                    cp.output_directory +
+                                                      "/heat",
+                                                    n_snapshots));
+      snapshots.emplace_back (t, files);
+      ++n_snapshots;
+    }
+
+    template <int dim>
+    nlohmann::json
+    Problem<dim>::run ()
+    {
+      const std::string &dir = cp.output_directory;
+      if (root)
+      {
+        core::create_output_directory (dir);
+        if (elasticity)
+          core::create_output_directory (dir + "/fem");
+        if (heat)
+          core::create_output_directory (dir + "/heat");
+        history = std::make_unique<core::CsvWriter> (
+          dir + "/history.csv",
+          history_columns<dim> (
+            static_cast<bool> (elasticity),
+            static_cast<bool> (dynamics),
+            !cp.probe_point.empty (),
+            elasticity ? elasticity->parameters ().boundary_conditions.size ()
+                       : 0,
+            static_cast<bool> (heat),
+            heat ? heat->dirichlet_heat_flows ().size () : 0,
+            scheme == Scheme::relaxation ||
+              scheme == Scheme::static_iteration));
+      }
+      MPI_Barrier (comm);
+      const nlohmann::json dem_summary = dem->run ();
+      const double         end         = dem_summary.value ("end_time", 0.);
+      if (snapshots.back ().first < end * (1. - 1e-12))
+        snapshot (end);
+      if (!root)
+        std::filesystem::remove_all (
+          dir + "/.rank" +
+          std::to_string (dealii::Utilities::MPI::this_mpi_process (comm)));
+
+      nlohmann::json summary;
+      summary["application"]  = "coupled";
+      summary["prm_file"]     = cp.prm_file;
+      summary["scheme"]       = name_of (scheme);
+      summary["dimension"]    = dim;
+      summary["ranks"]        = dealii::Utilities::MPI::n_mpi_processes (comm);
+      summary["dem_time_step"] = dt / sub_steps;
+      summary["dem_critical_time_step"] = dem->critical_time_step ();
+      summary["fe_time_step"]          = dt;
+      summary["sub_steps"]             = sub_steps;
+      summary["fe_steps"]              = fe_steps;
+      summary["surface_facets"]        = surface->n_facets ();
+      summary["end_time"]              = end;
+      summary["dem_status"]            = dem_summary.value ("status", "");
+      summary["max_force_balance_error"] = max_force_mismatch;
+      if (elasticity)
+      {
+        summary["fe_dofs"] = elasticity->dof_handler ().n_dofs ();
+        summary["fe_critical_time_step"] = elasticity->critical_time_step ();
+        summary["fe_step_limit"] = elasticity->parameters ().courant_number *
+                                   elasticity->critical_time_step ();
+        summary["mass_scale"]    = mass_scale;
+      }
+      if (heat)
+      {
+        summary["max_heat_balance_error"] = max_heat_mismatch;
+        summary["heat_to_body"]           = heat_to_body;
+      }
+      if (scheme == Scheme::relaxation || scheme == Scheme::static_iteration)
+        summary["quasi_static"] = {{"converged", converged},
+                                   {"fe_residual", fe_residual},
+                                   {"dem_residual", dem_residual},
+                                   {"tolerance", cp.tolerance}};
+      summary["wall_time"] = timer.wall_time ();
+      if (root)
+      {
+        std::vector<std::pair<double, std::vector<std::string>>> existing;
+        for (const auto &[time, files] : snapshots)
+        {
+          std::vector<std::string> present;
+          for (const std::string &f : files)
+            if (std::filesystem::exists (dir + "/" + f))
+              present.push_back (f);
+          existing.emplace_back (time, present);
+        }
+        write_pvd (dir + "/coupled.pvd", existing);
+        core::write_json (dir + "/summary.json", summary);
+      }
+      return summary;
+    }
+  } // namespace
+
+  nlohmann::json
+  run_coupled (const CoupledParameters &parameters, const MPI_Comm comm)
+  {
+    if (parameters.dimension == 2)
+      return Problem<2> (parameters, comm).run ();
+    return Problem<3> (parameters, comm).run ();
+  }
+} // namespace
+} // namespace demfe::coupling
