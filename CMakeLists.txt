@@ -30,7 +30,8 @@ endfunction()
 demfe_add_library(core)
 target_link_libraries(demfe_core nlohmann_json::nlohmann_json)
 demfe_add_library(dem)
-target_link_libraries(demfe_dem demfe_core)
+# Assimp reads the STL files of surface walls (it comes with deal.II).
+target_link_libraries(demfe_dem demfe_core assimp)
 demfe_add_library(fem)
 target_link_libraries(demfe_fem demfe_core)
 

@@ -53,6 +53,11 @@ demfe_bad_prm(wrong_components "Particle 0/Position' = '0, 0'" "exactly 3")
 demfe_bad_prm(material_index "Particle 0/Material' = 3" "\\[0, 0\\]")
 demfe_bad_prm(negative_skin "Contact detection/Skin' = -0.001" "\\[0, inf\\)")
 demfe_bad_prm(particle_file_radius "Particle file' = '.*particle_file_radius.csv', line 3: radius = 0 " "\\(0, inf\\)")
+demfe_bad_prm(surface_missing_file "Walls/Surface 0/File' = '.*no_such_file.stl': the file does not exist")
+demfe_bad_prm(surface_bad_stl "Walls/Surface 0/File' = '.*not_an_stl.stl' is not a readable STL file")
+demfe_bad_prm(surface_material "Walls/Surface 0/Material' = 2" "\\[0, 0\\]")
+demfe_bad_prm(surface_bonds "Bonds' = true is not supported" "Number of surfaces' = 1")
+demfe_bad_prm(surface_polyline "Walls/Surface 0/Vertices' = '0, 0; 1': entry '1' must be 'x, y'")
 add_test(NAME unit.bad_prm.missing_file
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
           /nonexistent/scene.prm "/nonexistent/scene.prm' does not exist")
@@ -143,4 +148,12 @@ add_test(NAME stability.thermal_step_above_critical
           "at t = .* the temperature of particle [01] has oscillated with growing amplitude")
 set_tests_properties(stability.thermal_step_above_critical PROPERTIES LABELS stability)
 target_compile_definitions(test_thermal PRIVATE
+  DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
+
+# Walls made of facets (doc/walls.md): STL and polyline surfaces against
+# analytic values and the plane wall.
+demfe_add_test_program(surfaces verification/surfaces.cc)
+add_test(NAME verification.surfaces COMMAND test_surfaces ${PRM_DIR} ${TEST_OUTPUT}/surfaces)
+set_tests_properties(verification.surfaces PROPERTIES LABELS verification)
+target_compile_definitions(test_surfaces PRIVATE
   DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")

@@ -16,8 +16,9 @@ namespace demfe::dem
                               const ContactModel<dim>      &contacts)
   {
     Powers now;
-    now.contact = contacts.contact_power (v, omega);
-    kinetic     = 0.;
+    now.contact  = contacts.contact_power (v, omega);
+    now.external = now.contact.surfaces;
+    kinetic      = 0.;
     for (unsigned int i = 0; i < p.size (); ++i)
     {
       if (p.inverse_inertia[i] > 0.)
@@ -62,6 +63,7 @@ namespace demfe::dem
       add (work.rolling, previous.contact.rolling, now.contact.rolling);
       add (work.bond, previous.contact.bond, now.contact.bond);
       add (work.external, previous.external, now.external);
+      add (work.surfaces, previous.contact.surfaces, now.contact.surfaces);
       add (work.background, previous.background, now.background);
     }
     slip_work += contacts.slip_dissipation ();
@@ -148,6 +150,7 @@ namespace demfe::dem
     j["energy_stored_rolling"]         = stored.rolling;
     j["energy_stored_bond"]            = stored.bond;
     j["slip_work_of_return_mapping"]   = slip_work;
+    j["work_moving_surfaces"]          = work.surfaces;
     j["relative_energy_balance_error"] = relative_balance_error ();
     return j;
   }

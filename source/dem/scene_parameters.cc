@@ -8,6 +8,7 @@
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/particle_file.h>
 #include <demfe/dem/scene_parameters.h>
+#include <demfe/dem/stl_reader.h>
 
 #include <filesystem>
 
@@ -98,6 +99,80 @@ namespace demfe::dem
       return result;
     }
 
+    /// The mesh of a 'Surface k' subsection: an STL file in 3D, a polyline
+    /// of 'Vertices' in 2D.
+    template <int dim>
+    SurfaceMesh<dim>
+    read_surface_mesh (const PrmScope    &p,
+                       const std::string &prm_file,
+                       const unsigned int material)
+    {
+      const double scale = p.get_double ("Scale", Range::positive ());
+      const dealii::Tensor<1, dim> offset = p.get_tensor<dim> ("Offset");
+      const std::string            file   = p.get ("File");
+      const std::string            points = p.get ("Vertices");
+      if constexpr (dim == 3)
+      {
+        AssertThrow (!file.empty () && points.empty (),
+                     dealii::ExcMessage (
+                       "parameter '" + p.path ("File") + "' = '" + file +
+                       "' and '" + p.path ("Vertices") + "' = '" + points +
+                       "': a 3D surface needs an STL File and no Vertices"));
+        std::filesystem::path path (file);
+        if (path.is_relative ())
+          path = std::filesystem::path (prm_file).parent_path () / path;
+        return read_stl (
+          path.string (), p.path ("File"), scale, offset, material);
+      }
+      else
+      {
+        AssertThrow (
+          file.empty (),
+          dealii::ExcMessage ("parameter '" + p.path ("File") + "' = '" + file +
+                              "': STL files are 3D; a 2D surface is a polyline "
+                              "given by 'Vertices'"));
+        SurfaceMesh<dim> mesh;
+        mesh.material = material;
+        for (const std::string &item :
+             dealii::Utilities::split_string_list (points, ';'))
+        {
+          const std::vector<std::string> xy =
+            dealii::Utilities::split_string_list (item, ',');
+          AssertThrow (xy.size () == 2,
+                       dealii::ExcMessage ("parameter '" + p.path ("Vertices") +
+                                           "' = '" + points + "': entry '" +
+                                           item + "' must be 'x, y'"));
+          dealii::Point<dim> x;
+          for (unsigned int d = 0; d < 2; ++d)
+            try
+            {
+              x[d] =
+                scale * dealii::Utilities::string_to_double (xy[d]) + offset[d];
+            }
+            catch (...)
+            {
+              AssertThrow (false,
+                           dealii::ExcMessage (
+                             "parameter '" + p.path ("Vertices") + "' = '" +
+                             points + "': '" + xy[d] + "' is not a number"));
+            }
+          AssertThrow (mesh.vertices.empty () || x != mesh.vertices.back (),
+                       dealii::ExcMessage ("parameter '" + p.path ("Vertices") +
+                                           "' = '" + points +
+                                           "': consecutive points coincide"));
+          if (!mesh.vertices.empty ())
+            mesh.facets.push_back (
+              {{static_cast<unsigned int> (mesh.vertices.size () - 1),
+                static_cast<unsigned int> (mesh.vertices.size ())}});
+          mesh.vertices.push_back (x);
+        }
+        AssertThrow (!mesh.facets.empty (),
+                     dealii::ExcMessage (
+                       "parameter '" + p.path ("Vertices") + "' = '" + points +
+                       "' must list at least two points 'x0, y0; x1, y1'"));
+        return mesh;
+      }
+    }
   } // namespace
 
   std::string
@@ -121,6 +196,7 @@ namespace demfe::dem
     prm.leave_subsection ();
     prm.enter_subsection ("Walls");
     prm.declare_entry ("Number of walls", "0", Integer (0));
+    prm.declare_entry ("Number of surfaces", "0", Integer (0));
     prm.leave_subsection ();
     core::read_parameter_file (prm, prm_file, true);
 
@@ -133,7 +209,8 @@ namespace demfe::dem
     c.n_particles = prm.get_integer ("Number of particles");
     prm.leave_subsection ();
     prm.enter_subsection ("Walls");
-    c.n_walls = prm.get_integer ("Number of walls");
+    c.n_walls    = prm.get_integer ("Number of walls");
+    c.n_surfaces = prm.get_integer ("Number of surfaces");
     prm.leave_subsection ();
     return c;
   }
@@ -618,6 +695,61 @@ namespace demfe::dem
                          "Wall temperature [K] as a function of t.");
       prm.leave_subsection ();
     }
+    prm.declare_entry ("Number of surfaces",
+                       "0",
+                       Integer (0),
+                       "Number of subsections 'Surface k': walls made of "
+                       "flat facets (doc/walls.md).");
+    const std::string zero_spin = counts.dimension == 2 ? "0" : "0; 0; 0";
+    for (unsigned int k = 0; k < counts.n_surfaces; ++k)
+    {
+      prm.enter_subsection (numbered ("Surface", k));
+      prm.declare_entry ("File",
+                         "",
+                         Anything (),
+                         "3D: STL file of the triangles (ASCII or binary), "
+                         "relative to the prm file's directory.");
+      prm.declare_entry (
+        "Vertices",
+        "",
+        Anything (),
+        "2D: the polyline's points 'x0, y0; x1, y1; ...' [m].");
+      prm.declare_entry ("Scale",
+                         "1",
+                         Double (),
+                         "Factor on the coordinates (e.g. 1e-3 for mm), > 0.");
+      prm.declare_entry ("Offset",
+                         zero_vector,
+                         Anything (),
+                         "Added to the scaled coordinates [m].");
+      prm.declare_entry (
+        "Material", "0", Integer (0), "Index of its material.");
+      prm.declare_entry ("Velocity",
+                         zero_function,
+                         Anything (),
+                         "Translation velocity [m/s] as functions of t, "
+                         "components separated by ';'.");
+      prm.declare_entry ("Angular velocity",
+                         zero_spin,
+                         Anything (),
+                         "Angular velocity [rad/s] about Centre as functions "
+                         "of t (1 component in 2D).");
+      prm.declare_entry ("Centre",
+                         zero_vector,
+                         Anything (),
+                         "Centre of rotation at t = 0 [m]; it moves with "
+                         "Velocity.");
+      prm.declare_entry ("Thermal boundary",
+                         "adiabatic",
+                         Selection ("adiabatic|temperature"),
+                         "adiabatic, or conducting at the prescribed "
+                         "Temperature (thermal physics).");
+      prm.declare_entry ("Temperature",
+                         "293.15",
+                         Anything (),
+                         "Temperature of every vertex [K] as a function of t.");
+      prm.leave_subsection ();
+    }
     prm.leave_subsection ();
   }
 
@@ -880,6 +1012,30 @@ namespace demfe::dem
                                  p.get ("Temperature")};
         core::TimeFunction (p.path ("Temperature"), thermal.temperature, 1);
         s.wall_thermal.push_back (thermal);
+      }
+      AssertThrow (
+        !(s.contact_law.bonds && counts.n_surfaces > 0),
+        dealii::ExcMessage (
+          "parameter 'Contact law/Bonds' = true is not supported with "
+          "'Walls/Number of surfaces' = " +
+          std::to_string (counts.n_surfaces) +
+          " (bonds to surface meshes are not implemented); allowed: Bonds = "
+          "false, or Number of surfaces = 0"));
+      for (unsigned int k = 0; k < counts.n_surfaces; ++k)
+      {
+        PrmScope          p (ws, numbered ("Surface", k));
+        SurfaceInput<dim> in;
+        in.mesh     = read_surface_mesh<dim> (p, prm_file, check_material (p));
+        in.velocity = p.get ("Velocity");
+        in.angular_velocity = p.get ("Angular velocity");
+        in.centre           = dealii::Point<dim> (p.get_tensor<dim> ("Centre"));
+        in.thermal          = {p.get ("Thermal boundary") == "adiabatic",
+                               p.get ("Temperature")};
+        core::TimeFunction (p.path ("Velocity"), in.velocity, dim);
+        core::TimeFunction (
+          p.path ("Angular velocity"), in.angular_velocity, rotation_dim<dim>);
+        core::TimeFunction (p.path ("Temperature"), in.thermal.temperature, 1);
+        s.surfaces.push_back (in);
       }
     }
     return s;

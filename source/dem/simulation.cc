@@ -8,6 +8,7 @@
 #include <demfe/core/parameter_checks.h>
 #include <demfe/core/point_output.h>
 #include <demfe/core/progress.h>
+#include <demfe/core/surface_output.h>
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/contact_monitor.h>
@@ -76,6 +77,50 @@ namespace demfe::dem
           c.push_back (e);
       return c;
     }
+    /// One snapshot of all surfaces: one cell per facet with its surface
+    /// index and the contact force on it, vertex velocity and temperature.
+    template <int dim>
+    void
+    write_surface_snapshot (core::SurfaceOutput<dim>               &out,
+                            const std::vector<SurfaceMesh<dim>>    &surfaces,
+                            const std::vector<SurfaceContact<dim>> &contacts,
+                            const double                            t,
+                            const unsigned int                      index)
+    {
+      std::vector<dealii::Point<dim>> points;
+      std::vector<unsigned int>       cells, first_cell;
+      using Field = typename core::SurfaceOutput<dim>::Field;
+      Field velocity{"velocity", dim, {}}, temperature{"temperature", 1, {}};
+      Field surface{"surface", 1, {}}, force{"force", dim, {}};
+      for (unsigned int k = 0; k < surfaces.size (); ++k)
+      {
+        const SurfaceMesh<dim> &m      = surfaces[k];
+        const unsigned int      offset = points.size ();
+        first_cell.push_back (surface.values.size ());
+        for (unsigned int a = 0; a < m.vertices.size (); ++a)
+        {
+          points.push_back (m.vertices[a]);
+          for (unsigned int d = 0; d < dim; ++d)
+            velocity.values.push_back (
+              m.velocities.empty () ? 0. : m.velocities[a][d]);
+          temperature.values.push_back (
+            m.temperatures.empty () ? 0. : m.temperatures[a]);
+        }
+        for (const auto &f : m.facets)
+        {
+          for (const unsigned int v : f)
+            cells.push_back (offset + v);
+          surface.values.push_back (k);
+        }
+      }
+      force.values.assign (dim * surface.values.size (), 0.);
+      for (const SurfaceContact<dim> &c : contacts)
+        for (unsigned int d = 0; d < dim; ++d)
+          force.values[dim * (first_cell[c.surface] + c.facet) + d] +=
+            c.force[d];
+      out.write (
+        t, index, points, cells, {velocity, temperature}, {surface, force});
+    }
   } // namespace
 
   template <int dim>
@@ -83,7 +128,10 @@ namespace demfe::dem
       : parameters (p)
       , loads (p)
       , prescribed (p)
+      , surface_motions (p)
   {
+    for (const SurfaceInput<dim> &in : p.surfaces)
+      surfaces.push_back (in.mesh);
     for (const ParticleInput<dim> &in : p.particles)
       particles.add (in.position,
                      in.radius,
@@ -104,6 +152,7 @@ namespace demfe::dem
 
     contacts = make_contact_model<dim> (p.materials, p.contact_law);
     contacts->set_neighbour_skin (p.neighbour_skin);
+    contacts->set_surfaces (&surfaces);
     dt_critical =
       contacts->critical_time_step (particles, p.walls, impact_velocity);
 
@@ -135,6 +184,8 @@ namespace demfe::dem
     if (p.thermal.enabled)
     {
       thermal = std::make_unique<ThermalModel<dim>> (p, particles);
+      thermal->set_surfaces (&surfaces);
+      surface_motions.set_state (0., surfaces);
       contacts->track_heat ();
       if (p.thermal.youngs_modulus_factor != "1" ||
           p.thermal.friction_factor != "1")
@@ -143,7 +194,10 @@ namespace demfe::dem
                                               p.thermal.friction_factor);
       unsigned int worst = 0;
       thermal_critical   = thermal->critical_time_step (
-        particles, thermal->initial_contacts (particles), worst);
+        particles,
+        thermal->initial_contacts (particles),
+        thermal->initial_surface_contacts (particles),
+        worst);
       thermal_continuum = thermal->continuum_time_step (particles);
       // Sub-cycling beyond this gains little and delays the response to
       // contacts that form later (they are re-checked at every update).
@@ -198,12 +252,41 @@ namespace demfe::dem
   }
 
   template <int dim>
+  std::vector<SurfaceMesh<dim>> &
+  Simulation<dim>::surface_meshes ()
+  {
+    return surfaces;
+  }
+
+  template <int dim>
+  ContactModel<dim> &
+  Simulation<dim>::contact_model ()
+  {
+    return *contacts;
+  }
+
+  template <int dim>
+  Particles<dim> &
+  Simulation<dim>::particle_data ()
+  {
+    return particles;
+  }
+
+  template <int dim>
+  ThermalModel<dim> *
+  Simulation<dim>::thermal_model ()
+  {
+    return thermal.get ();
+  }
+
+  template <int dim>
   std::string
   Simulation<dim>::description () const
   {
     std::ostringstream s;
     s << dim << "D, " << particles.size () << " particles, "
-      << parameters.walls.size () << " walls, contact law "
+      << parameters.walls.size () << " walls, " << surfaces.size ()
+      << " surfaces, contact law "
       << name_of (parameters.contact_law.choice.normal) << " / "
       << name_of (parameters.contact_law.choice.damping) << " / "
       << name_of (parameters.contact_law.choice.tangential) << " / "
@@ -241,9 +324,15 @@ namespace demfe::dem
     core::CsvWriter history (s.output_directory + "/history.csv",
                              history_columns (s));
     std::unique_ptr<core::PointCloudOutput<dim>> snapshots;
+    std::unique_ptr<core::SurfaceOutput<dim>>    surface_snapshots;
     if (s.snapshot_interval > 0)
+    {
       snapshots = std::make_unique<core::PointCloudOutput<dim>> (
         s.output_directory, "particles");
+      if (!surfaces.empty ())
+        surface_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
+          s.output_directory, "surfaces");
+    }
     core::ProgressReporter progress (steps * dt, s.progress_interval);
     unsigned int           n_snapshots = 0;
 
@@ -274,8 +363,13 @@ namespace demfe::dem
     ForceSplit<dim>    split;
     if (s.energy_balance)
       contacts.track_energy ();
-    const auto compute_forces = [&] (const double t)
+    // The last step: steps, or the step at which after_forces stops the run.
+    unsigned long last_step   = steps;
+    const auto compute_forces = [&] (const unsigned long step, const double t)
     {
+      surface_motions.set_state (t, surfaces);
+      if (before_forces)
+        before_forces (step, t);
       for (unsigned int i = 0; i < particles.size (); ++i)
       {
         particles.force[i]  = 0;
@@ -289,13 +383,16 @@ namespace demfe::dem
       }
       contacts.compute (particles, s.walls, dt);
       if (thermal)
-        thermal->collect_friction (contacts.heat_records ());
+        thermal->collect_friction (contacts.heat_records (),
+                                   contacts.surface_contacts ());
       if (s.energy_balance)
       {
         split.undamped_force  = particles.force;
         split.undamped_torque = particles.torque;
       }
       loads.apply_background_damping (particles);
+      if (after_forces && !after_forces (step, t))
+        last_step = step;
     };
 
     const auto check_state = [&] (const double t)
@@ -381,7 +478,7 @@ namespace demfe::dem
            probe.in_contact,
            probe.in_contact ? probe.force : ContactForce<dim>{}});
       }
-      if (step % s.history_interval == 0 || step == steps)
+      if (step % s.history_interval == 0 || step == last_step)
       {
         std::vector<double> row = {t};
         for (const unsigned int i : s.probe_particles)
@@ -426,8 +523,14 @@ namespace demfe::dem
             row.push_back (e);
         history.write_row (row);
       }
-      if (snapshots && (step % s.snapshot_interval == 0 || step == steps))
+      if (snapshots && (step % s.snapshot_interval == 0 || step == last_step))
       {
+        if (surface_snapshots)
+          write_surface_snapshot (*surface_snapshots,
+                                  surfaces,
+                                  contacts.surface_contacts (),
+                                  t,
+                                  n_snapshots);
         const unsigned int  n = particles.size ();
         std::vector<double> radius (particles.radius), material (n), id (n);
         std::vector<double> velocity, force, omega;
@@ -465,6 +568,7 @@ namespace demfe::dem
     summary["dimension"]           = dim;
     summary["number_of_particles"] = particles.size ();
     summary["number_of_walls"]     = s.walls.size ();
+    summary["number_of_surfaces"]  = surfaces.size ();
     summary["contact_law"]         = {
               {"normal", name_of (s.contact_law.choice.normal)},
               {"damping", name_of (s.contact_law.choice.damping)},
@@ -484,9 +588,12 @@ namespace demfe::dem
     const auto update_temperatures =
       [&] (const unsigned long step, const double t)
     {
-      if (thermal && step % thermal_interval == 0 && step < steps)
-        thermal->update (
-          t, thermal_interval * dt, particles, contacts.heat_records ());
+      if (thermal && step % thermal_interval == 0 && step < last_step)
+        thermal->update (t,
+                         thermal_interval * dt,
+                         particles,
+                         contacts.heat_records (),
+                         contacts.surface_contacts ());
     };
 
     double        t    = 0.;
@@ -494,16 +601,17 @@ namespace demfe::dem
     dealii::Timer stepping;
     try
     {
-      compute_forces (t);
+      compute_forces (step, t);
       check_state (t);
       observe (step, t);
       update_temperatures (step, t);
       first_step = false;
-      for (step = 1; step <= steps; ++step)
+      for (step = 1; step <= last_step; ++step)
       {
         central_difference_step (particles, prescribed, t, dt, step == 1);
+        surface_motions.advance (t, dt, surfaces);
         t = step * dt;
-        compute_forces (t);
+        compute_forces (step, t);
         check_state (t);
         observe (step, t);
         update_temperatures (step, t);
@@ -536,12 +644,12 @@ namespace demfe::dem
 
     summary["status"]             = "completed";
     summary["end_time"]           = t;
-    summary["steps"]              = steps;
+    summary["steps"]              = last_step;
     summary["wall_time"]          = timer.wall_time ();
     summary["stepping_wall_time"] = stepping.wall_time ();
     summary["particle_steps_per_second"] =
       stepping.wall_time () > 0.
-        ? particles.size () * steps / stepping.wall_time ()
+        ? particles.size () * last_step / stepping.wall_time ()
         : 0.;
     if (s.energy_balance)
       summary["energy"] = energy.summary ();
@@ -566,7 +674,8 @@ namespace demfe::dem
                                  {"builds", contacts.n_neighbour_builds ()}};
     summary["final_contacts"] = {
       {"particle_particle", contacts.n_pair_contacts ()},
-      {"particle_wall", contacts.n_wall_contacts ()}};
+      {"particle_wall", contacts.n_wall_contacts ()},
+      {"particle_surface", contacts.surface_contacts ().size ()}};
 
     nlohmann::json probes;
     for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
@@ -618,7 +727,22 @@ namespace demfe::dem
     for (unsigned int w = 0; w < s.walls.size (); ++w)
       walls[std::to_string (w)] = {
         {"force", to_json<dim> (contacts.force_on_wall (w))}};
-    summary["walls"] = walls;
+    summary["walls"]               = walls;
+    nlohmann::json surface_summary = nlohmann::json::object ();
+    for (unsigned int k = 0; k < surfaces.size (); ++k)
+    {
+      dealii::Tensor<1, dim> force;
+      unsigned int           n = 0;
+      for (const SurfaceContact<dim> &c : contacts.surface_contacts ())
+        if (c.surface == k)
+        {
+          force += c.force;
+          ++n;
+        }
+      surface_summary[std::to_string (k)] = {{"force", to_json<dim> (force)},
+                                             {"contacts", n}};
+    }
+    summary["surfaces"] = surface_summary;
 
     core::write_json (summary_file, summary);
     return summary;

@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <demfe/core/parameter_checks.h>
+#include <demfe/dem/surface_detection.h>
 #include <demfe/dem/thermal_model.h>
 
 #include <algorithm>
@@ -28,6 +29,8 @@ namespace demfe::dem
     if (input.conductance_factor != "1")
       conductance_factor = std::make_unique<core::TimeFunction> (
         "Thermal/Conductance factor", input.conductance_factor, 1, "T");
+    for (const Material &m : scene.materials)
+      material_effusivity.push_back (m.effusivity ());
     const unsigned int n = p.size ();
     friction_heat.assign (n, 0.);
     last_change.assign (n, 0.);
@@ -72,15 +75,78 @@ namespace demfe::dem
   {
     if (c.wall && !wall_theta[c.j])
       return 0.; // adiabatic wall
+    return conductance (c.effective_radius,
+                        c.wall ? theta[c.i] : 0.5 * (theta[c.i] + theta[c.j]));
+  }
+
+  template <int dim>
+  double
+  ThermalModel<dim>::conductance (const double effective_radius,
+                                  const double theta_c) const
+  {
     const double h = input.conductance_from_area
                        ? input.conductance_coefficient *
-                           input.contact_area_factor * c.effective_radius *
-                           c.effective_radius       // eqs. 125-126
+                           input.contact_area_factor * effective_radius *
+                           effective_radius         // eqs. 125-126
                        : input.contact_conductance; // eq. 127
-    if (!conductance_factor)
-      return h;
-    const double t_c = c.wall ? theta[c.i] : 0.5 * (theta[c.i] + theta[c.j]);
-    return h * conductance_factor->value (t_c, 0);
+    return conductance_factor ? h * conductance_factor->value (theta_c, 0) : h;
+  }
+
+  template <int dim>
+  void
+  ThermalModel<dim>::set_surfaces (const std::vector<SurfaceMesh<dim>> *s)
+  {
+    surfaces = s;
+  }
+
+  template <int dim>
+  bool
+  ThermalModel<dim>::surface_temperature (const SurfaceContact<dim> &c,
+                                          double &theta_s) const
+  {
+    const SurfaceMesh<dim> &mesh = (*surfaces)[c.surface];
+    if (mesh.temperatures.empty ())
+      return false; // adiabatic surface
+    theta_s = 0.;
+    for (unsigned int a = 0; a < dim; ++a)
+      theta_s += c.weights[a] * mesh.temperatures[mesh.facets[c.facet][a]];
+    return true;
+  }
+
+  template <int dim>
+  void
+  ThermalModel<dim>::give_to_surface (const SurfaceContact<dim> &c,
+                                      const double               energy)
+  {
+    SurfaceHeat h{c.surface, c.facet, {{0., 0., 0.}}, energy};
+    for (unsigned int a = 0; a < dim; ++a)
+      h.weights[a] = c.weights[a];
+    surface_heat.push_back (h);
+  }
+
+  template <int dim>
+  std::vector<SurfaceHeat>
+  ThermalModel<dim>::take_surface_heat ()
+  {
+    std::vector<SurfaceHeat> taken;
+    taken.swap (surface_heat);
+    return taken;
+  }
+
+  template <int dim>
+  std::vector<SurfaceContact<dim>>
+  ThermalModel<dim>::initial_surface_contacts (const Particles<dim> &p) const
+  {
+    std::vector<SurfaceContact<dim>> c;
+    if (surfaces == nullptr)
+      return c;
+    SurfaceContactDetector<dim>      detector;
+    std::vector<FacetProximity<dim>> found;
+    detector.find (p.position, p.radius, *surfaces, found);
+    for (const FacetProximity<dim> &f : found)
+      c.push_back (
+        {f.particle, f.surface, f.facet, f.weights, f.point, {}, {}, 0.});
+    return c;
   }
 
   template <int dim>
@@ -124,11 +190,17 @@ namespace demfe::dem
   template <int dim>
   double
   ThermalModel<dim>::critical_time_step (
-    const Particles<dim>          &p,
-    const std::vector<HeatRecord> &contacts,
-    unsigned int                  &particle) const
+    const Particles<dim>                   &p,
+    const std::vector<HeatRecord>          &contacts,
+    const std::vector<SurfaceContact<dim>> &surface_contacts,
+    unsigned int                           &particle) const
   {
     std::vector<double> row (p.size (), 0.);
+    double              theta_s;
+    for (const SurfaceContact<dim> &c : surface_contacts)
+      if (surface_temperature (c, theta_s))
+        row[c.particle] +=
+          conductance (p.radius[c.particle], theta[c.particle]);
     for (const HeatRecord &c : contacts)
     {
       const double h = conductance (c);
@@ -173,10 +245,25 @@ namespace demfe::dem
 
   template <int dim>
   void
-  ThermalModel<dim>::collect_friction (const std::vector<HeatRecord> &contacts)
+  ThermalModel<dim>::collect_friction (
+    const std::vector<HeatRecord>          &contacts,
+    const std::vector<SurfaceContact<dim>> &surface_contacts)
   {
     if (input.friction_heat_fraction == 0.)
       return;
+    for (const SurfaceContact<dim> &c : surface_contacts)
+    {
+      if (c.slip_work == 0.)
+        continue;
+      const double q   = input.friction_heat_fraction * c.slip_work; // eq. 134
+      const double e_i = effusivity[c.particle];
+      const double alpha =
+        e_i /
+        (e_i + material_effusivity[(*surfaces)[c.surface].material]); // eq. 139
+      friction_heat[c.particle] += alpha * q;                         // eq. 137
+      friction_surfaces += (1. - alpha) * q;
+      give_to_surface (c, (1. - alpha) * q);
+    }
     for (const HeatRecord &c : contacts)
     {
       if (c.slip_work == 0.)
@@ -194,15 +281,18 @@ namespace demfe::dem
 
   template <int dim>
   void
-  ThermalModel<dim>::update (const double                   time,
-                             const double                   dt,
-                             Particles<dim>                &p,
-                             const std::vector<HeatRecord> &contacts)
+  ThermalModel<dim>::update (
+    const double                            time,
+    const double                            dt,
+    Particles<dim>                         &p,
+    const std::vector<HeatRecord>          &contacts,
+    const std::vector<SurfaceContact<dim>> &surface_contacts)
   {
     unsigned int worst = 0;
-    const double limit = critical_time_step (p, contacts, worst);
-    smallest_critical  = std::min (smallest_critical, limit);
-    time_step_used     = dt;
+    const double limit =
+      critical_time_step (p, contacts, surface_contacts, worst);
+    smallest_critical = std::min (smallest_critical, limit);
+    time_step_used    = dt;
     AssertThrow (
       input.allow_step_above_critical || dt <= limit,
       dealii::ExcMessage (
@@ -259,6 +349,17 @@ namespace demfe::dem
         q[c.j] -= flow;
       }
     }
+    double theta_s;
+    for (const SurfaceContact<dim> &c : surface_contacts)
+      if (surface_temperature (c, theta_s))
+      {
+        const unsigned int i    = c.particle;
+        const double       flow = -conductance (p.radius[i], theta[i]) *
+                            (theta[i] - theta_s); // eq. 127
+        q[i] += flow;
+        heat_from_surfaces += flow * dt;
+        give_to_surface (c, -flow * dt);
+      }
     for (unsigned int i = 0; i < n; ++i)
     {
       const double change =
@@ -323,10 +424,12 @@ namespace demfe::dem
     return {"heat_stored",
             "heat_sources",
             "heat_from_walls",
+            "heat_from_surfaces",
             "heat_convected",
             "heat_radiated",
             "heat_friction_particles",
             "heat_friction_walls",
+            "heat_friction_surfaces",
             "heat_balance_error"};
   }
 
@@ -340,12 +443,14 @@ namespace demfe::dem
     return {stored,
             heat_sources,
             heat_from_walls,
+            heat_from_surfaces,
             heat_convected,
             heat_radiated,
             friction_particles,
             friction_walls,
-            stored - (heat_sources + heat_from_walls - heat_convected -
-                      heat_radiated + friction_particles)};
+            friction_surfaces,
+            stored - (heat_sources + heat_from_walls + heat_from_surfaces -
+                      heat_convected - heat_radiated + friction_particles)};
   }
 
   template <int dim>

@@ -55,6 +55,9 @@ namespace demfe::dem
     double tangential     = 0.;
     double rolling        = 0.;
     double bond           = 0.;
+    /// Power moving surfaces deliver through their contacts, F_i . v_wall
+    /// with F_i the force on the particle (part of the external work).
+    double surfaces = 0.;
   };
 } // namespace demfe::dem
 

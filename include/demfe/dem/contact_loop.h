@@ -9,10 +9,13 @@
 #include <demfe/dem/laws/brittle_bond.h>
 #include <demfe/dem/neighbour_list.h>
 #include <demfe/dem/particles.h>
+#include <demfe/dem/surface_detection.h>
 #include <demfe/dem/walls.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <set>
 #include <tuple>
 #include <vector>
 
@@ -35,6 +38,13 @@ namespace demfe::dem
    * Candidate pairs come from a Verlet list built by linked cells
    * (NeighbourList), row by row in (i, j) order; pairs with an intact bond
    * are added to it, so a bond acting beyond contact is still visited.
+   *
+   * Surface contacts (SurfaceContactDetector) are evaluated like plane
+   * walls at the closest point of the facet, moving with the interpolated
+   * vertex velocity. A surface contact's history is carried over from the
+   * contact of the same particle and surface in the previous step whose
+   * normal is closest to the new one (within 30 degrees), so that rolling
+   * across an edge keeps the tangential spring.
    */
   template <int dim, typename Law>
   class ContactLoop final : public ContactModel<dim>
@@ -269,6 +279,25 @@ namespace demfe::dem
           record_if_probed (wall_probe_order, probe_cursor, i, w, f);
         }
       wall_contacts.swap (next_walls);
+      if (surfaces != nullptr && !surfaces->empty ())
+        compute_surfaces (p, dt);
+      else if (!surface_states.empty ())
+      {
+        surface_out.clear ();
+        surface_states.clear ();
+      }
+    }
+
+    void
+    set_surfaces (const std::vector<SurfaceMesh<dim>> *s) override
+    {
+      surfaces = s;
+    }
+
+    const std::vector<SurfaceContact<dim>> &
+    surface_contacts () const override
+    {
+      return surface_out;
     }
 
     void
@@ -357,9 +386,10 @@ namespace demfe::dem
       ContactPower power;
       for (const EnergyRecord &r : energy_records)
       {
-        // v_r at the contact point (eq. 25), the wall at rest.
+        // v_r at the contact point (eq. 25).
         dealii::Tensor<1, dim> v_r =
-          -(v[r.i] + rotational_velocity (omega[r.i], r.arm_i));
+          r.wall_velocity -
+          (v[r.i] + rotational_velocity (omega[r.i], r.arm_i));
         AngularVector<dim> omega_r = omega[r.i];
         if (!r.wall)
         {
@@ -376,6 +406,8 @@ namespace demfe::dem
           power.tangential += r.force.tangential * v_r;
           power.rolling -= r.force.moment * omega_r;
         }
+        if (r.wall)
+          power.surfaces += r.force.on_i (r.normal) * r.wall_velocity;
       }
       return power;
     }
@@ -428,9 +460,15 @@ namespace demfe::dem
                         const std::vector<PlaneWall<dim>> &walls,
                         const double impact_velocity) const override
     {
+      std::set<unsigned int> wall_materials;
+      for (const PlaneWall<dim> &w : walls)
+        wall_materials.insert (w.material);
+      if (surfaces != nullptr)
+        for (const SurfaceMesh<dim> &s : *surfaces)
+          wall_materials.insert (s.material);
       return estimate_critical_time_step<dim, Law> (
         p,
-        walls,
+        wall_materials,
         [this] (const unsigned int a, const unsigned int b)
         { return parameters (a, b); },
         impact_velocity);
@@ -503,6 +541,8 @@ namespace demfe::dem
       dealii::Tensor<1, dim> arm_i;
       dealii::Tensor<1, dim> arm_j;
       ContactForce<dim>      force;
+      /// Velocity of the wall at the contact point (zero but for surfaces).
+      dealii::Tensor<1, dim> wall_velocity;
     };
 
     void
@@ -511,10 +551,11 @@ namespace demfe::dem
                    const unsigned int            j,
                    const bool                    wall,
                    const bool                    bond,
-                   const ContactForce<dim>      &f)
+                   const ContactForce<dim>      &f,
+                   const dealii::Tensor<1, dim> &wall_velocity = {})
     {
       energy_records.push_back (
-        {i, j, wall, bond, k.normal, k.arm_i, k.arm_j, f});
+        {i, j, wall, bond, k.normal, k.arm_i, k.arm_j, f, wall_velocity});
       slip_work_step += f.slip_dissipation;
     }
 
@@ -560,6 +601,91 @@ namespace demfe::dem
       p.force[i] += f_ij;
       p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
       wall_force[w] -= f_ij;
+    }
+
+    /// A surface contact's state: its normal identifies it in the next step.
+    struct SurfaceState
+    {
+      unsigned int           i;
+      unsigned int           surface;
+      dealii::Tensor<1, dim> normal;
+      History                history;
+    };
+
+    /// The contacts of the particles with the surfaces (see the class
+    /// documentation).
+    void
+    compute_surfaces (Particles<dim> &p, const double dt)
+    {
+      // cos 30 degrees: the least alignment of the normals of one contact
+      // in consecutive steps.
+      const double same_contact = std::sqrt (3.) / 2.;
+      detector.find (p.position, p.radius, *surfaces, proximity);
+      surface_out.clear ();
+      next_surface_states.clear ();
+      taken.assign (surface_states.size (), false);
+      std::size_t old = 0;
+      for (const FacetProximity<dim> &c : proximity)
+      {
+        const unsigned int i = c.particle;
+        while (old < surface_states.size () &&
+               std::tie (surface_states[old].i, surface_states[old].surface) <
+                 std::tie (i, c.surface))
+          ++old;
+        // c.normal points to the particle; the kinematics' n_ij away from it.
+        std::size_t best      = surface_states.size ();
+        double      alignment = same_contact;
+        for (std::size_t o = old;
+             o < surface_states.size () && surface_states[o].i == i &&
+             surface_states[o].surface == c.surface;
+             ++o)
+          if (!taken[o] && -(surface_states[o].normal * c.normal) > alignment)
+          {
+            alignment = -(surface_states[o].normal * c.normal);
+            best      = o;
+          }
+        History h{};
+        if (best < surface_states.size ())
+        {
+          taken[best] = true;
+          h           = surface_states[best].history;
+        }
+        const unsigned int           material = (*surfaces)[c.surface].material;
+        const ContactKinematics<dim> k =
+          plane_kinematics (p.position[i],
+                            p.velocity[i],
+                            p.angular_velocity[i],
+                            p.radius[i],
+                            p.mass[i],
+                            c.point,
+                            c.normal,
+                            c.velocity);
+        const Parameters &law =
+          temperature ? at_temperature (
+                          p.material[i], material, (*temperature)[i], scaled)
+                      : parameters (p.material[i], material);
+        NormalElasticResult     elastic;
+        const ContactForce<dim> f =
+          Law::evaluate (k, law, h, dt, tracking_energy ? &elastic : nullptr);
+        if (tracking_energy)
+        {
+          record_energy (k, i, c.surface, true, false, f, c.velocity);
+          stored += Law::stored_energy (k, law, h, elastic);
+        }
+        const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+        p.force[i] += f_ij;
+        p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
+        surface_out.push_back ({i,
+                                c.surface,
+                                c.facet,
+                                c.weights,
+                                c.point,
+                                -f_ij,
+                                -f.moment,
+                                f.slip_dissipation});
+        next_surface_states.push_back ({i, c.surface, k.normal, h});
+      }
+      surface_states.swap (next_surface_states);
     }
 
     /// The intact bond of (i, j) in the (i, j)-sorted list @p bonds, or
@@ -645,6 +771,13 @@ namespace demfe::dem
     std::vector<Contact>                               pairs;
     std::vector<Contact>                               next_pairs;
     std::vector<Contact>                               wall_contacts;
+    const std::vector<SurfaceMesh<dim>>               *surfaces = nullptr;
+    SurfaceContactDetector<dim>                        detector;
+    std::vector<FacetProximity<dim>>                   proximity;
+    std::vector<SurfaceContact<dim>>                   surface_out;
+    std::vector<SurfaceState>                          surface_states;
+    std::vector<SurfaceState>                          next_surface_states;
+    std::vector<bool>                                  taken;
     std::vector<Contact>                               next_walls;
     std::vector<dealii::Tensor<1, dim>>                wall_force;
     std::vector<Probe>                                 probes;

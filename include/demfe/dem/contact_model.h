@@ -7,6 +7,7 @@
 #include <demfe/dem/contact_side.h>
 #include <demfe/dem/material.h>
 #include <demfe/dem/particles.h>
+#include <demfe/dem/surface_mesh.h>
 #include <demfe/dem/walls.h>
 
 #include <memory>
@@ -53,6 +54,17 @@ namespace demfe::dem
     compute (Particles<dim>                    &p,
              const std::vector<PlaneWall<dim>> &walls,
              const double                       dt) = 0;
+
+    /// Contact the particles with @p surfaces from now on (nullptr: none).
+    /// The model keeps the pointer; the owner may change vertex data
+    /// between compute() calls, but not the facet topology.
+    virtual void
+    set_surfaces (const std::vector<SurfaceMesh<dim>> *surfaces) = 0;
+
+    /// The particle-surface contacts of this step, sorted by (particle,
+    /// surface, facet).
+    virtual const std::vector<SurfaceContact<dim>> &
+    surface_contacts () const = 0;
 
     /// Bond every pair of particles, and every particle and wall, whose gap
     /// is at most the prm's bond gap (section 4.6); call once before the
@@ -131,8 +143,8 @@ namespace demfe::dem
     force_on_wall (const unsigned int w) const = 0;
 
     /// Critical time step of eqs. 14-16 over the scene's particle kinds and
-    /// walls (critical_time_step.h), after refusing parameters the law
-    /// cannot serve.
+    /// the materials of its walls and surfaces (critical_time_step.h), after
+    /// refusing parameters the law cannot serve.
     virtual double
     critical_time_step (const Particles<dim>              &p,
                         const std::vector<PlaneWall<dim>> &walls,

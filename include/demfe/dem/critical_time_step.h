@@ -3,7 +3,6 @@
 
 #include <demfe/dem/contact_law.h>
 #include <demfe/dem/particles.h>
-#include <demfe/dem/walls.h>
 
 #include <algorithm>
 #include <iterator>
@@ -27,19 +26,16 @@ namespace demfe::dem
    */
   template <int dim, typename Law, typename ParameterLookup>
   double
-  estimate_critical_time_step (const Particles<dim>              &p,
-                               const std::vector<PlaneWall<dim>> &walls,
-                               const ParameterLookup             &parameters,
-                               const double impact_velocity)
+  estimate_critical_time_step (const Particles<dim>         &p,
+                               const std::set<unsigned int> &wall_materials,
+                               const ParameterLookup        &parameters,
+                               const double                  impact_velocity)
   {
     // Each kind with the number of its particles: a kind meets itself only
     // when it has two.
     std::map<std::tuple<unsigned int, double, double>, unsigned int> kinds;
     for (unsigned int i = 0; i < p.size (); ++i)
       ++kinds[{p.material[i], p.radius[i], p.mass[i]}];
-    std::set<unsigned int> wall_materials;
-    for (const PlaneWall<dim> &w : walls)
-      wall_materials.insert (w.material);
 
     const auto side = [] (const double r, const double m) {
       return ContactSide{r, 1. / m, 1. / (inertia_factor<dim> * m)};

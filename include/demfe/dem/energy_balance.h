@@ -30,14 +30,14 @@ namespace demfe::dem
    * @brief Energy bookkeeping of a run: kinetic energy, the elastic energy
    * the contacts store, the energy each mechanism dissipated (normal
    * damping, friction, plasticity, rolling resistance, bond breakage,
-   * background damping) and the work of the external loads and prescribed
-   * motions. Powers are evaluated at the integer steps with the velocities
-   * synchronized with the forces, u'^n = u'^{n-1/2} + dt/2 F^n/m, and
-   * integrated by the trapezoidal rule, so the balance
-   *   E_kin + E_stored + E_dissipated = E_kin^0 + E_stored^0 + W_external
-   * holds to the second order of the step. A component's dissipation is its
-   * work minus the change of what it stores; the friction return mapping's
-   * own slip work is summed beside it as a check.
+   * background damping) and the work of the external loads, prescribed
+   * motions and moving surfaces. Powers are evaluated at the integer steps with
+   * the velocities synchronized with the forces, u'^n = u'^{n-1/2} + dt/2
+   * F^n/m, and integrated by the trapezoidal rule, so the balance E_kin +
+   * E_stored + E_dissipated = E_kin^0 + E_stored^0 + W_external holds to the
+   * second order of the step. A component's dissipation is its work minus the
+   * change of what it stores; the friction return mapping's own slip work is
+   * summed beside it as a check.
    */
   template <int dim> class EnergyBalance
   {
@@ -88,6 +88,8 @@ namespace demfe::dem
       double bond           = 0.;
       double external       = 0.;
       double background     = 0.;
+      /// The part of external that moving surfaces did.
+      double surfaces = 0.;
     };
 
     double

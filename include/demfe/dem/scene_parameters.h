@@ -6,6 +6,7 @@
 
 #include <demfe/dem/contact_law_input.h>
 #include <demfe/dem/material.h>
+#include <demfe/dem/surface_mesh.h>
 #include <demfe/dem/vector_ops.h>
 #include <demfe/dem/walls.h>
 
@@ -26,6 +27,7 @@ namespace demfe::dem
     unsigned int n_materials = 1;
     unsigned int n_particles = 0;
     unsigned int n_walls     = 0;
+    unsigned int n_surfaces  = 0;
 
     static SceneCounts
     read (const std::string &prm_file);
@@ -69,6 +71,18 @@ namespace demfe::dem
   {
     bool        adiabatic;
     std::string temperature;
+  };
+
+  /// A surface wall of the prm: its mesh at t = 0 and a rigid motion, the
+  /// translation velocity and the angular velocity about the moving
+  /// centre as muparser functions of t.
+  template <int dim> struct SurfaceInput
+  {
+    SurfaceMesh<dim>   mesh;
+    std::string        velocity;
+    std::string        angular_velocity;
+    dealii::Point<dim> centre;
+    WallThermalInput   thermal;
   };
 
   /// Thermal physics of section 6, off unless enabled.
@@ -144,6 +158,7 @@ namespace demfe::dem
     std::vector<ParticleInput<dim>> particles;
     std::vector<PlaneWall<dim>>     walls;
     std::vector<WallThermalInput>   wall_thermal;
+    std::vector<SurfaceInput<dim>>  surfaces;
     ThermalInput                    thermal;
   };
 

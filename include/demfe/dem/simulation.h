@@ -5,10 +5,13 @@
 #include <demfe/dem/external_loads.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
+#include <demfe/dem/surface_mesh.h>
+#include <demfe/dem/surface_motion.h>
 #include <demfe/dem/thermal_model.h>
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -20,6 +23,12 @@ namespace demfe::dem
    * checked before the run (including the time step against the critical
    * one) and writes nothing; run() creates the output directory, steps to the
    * end time and writes history.csv, summary.json and the VTU/PVD snapshots.
+   *
+   * A coupling drives it through the accessors and the two hooks: each step
+   * (step 0 included) the surfaces are moved to the step time, then
+   * before_forces(step, t) runs, the forces are computed, and
+   * after_forces(step, t) runs; when it returns false, the run ends after
+   * this step (status "completed", end time t).
    */
   template <int dim> class Simulation
   {
@@ -43,14 +52,34 @@ namespace demfe::dem
     std::string
     description () const;
 
+    /// The surface walls (the prm's first, then any the owner appends
+    /// before run(); the contact and thermal models keep a pointer to it).
+    std::vector<SurfaceMesh<dim>> &
+    surface_meshes ();
+
+    ContactModel<dim> &
+    contact_model ();
+
+    Particles<dim> &
+    particle_data ();
+
+    /// nullptr unless the scene enables thermal physics.
+    ThermalModel<dim> *
+    thermal_model ();
+
+    std::function<void (unsigned long step, double time)> before_forces;
+    std::function<bool (unsigned long step, double time)> after_forces;
+
   private:
     nlohmann::json
     run_engine ();
 
-    SceneParameters<dim>   parameters;
-    Particles<dim>         particles;
-    ExternalLoads<dim>     loads;
-    PrescribedMotions<dim> prescribed;
+    SceneParameters<dim>          parameters;
+    Particles<dim>                particles;
+    ExternalLoads<dim>            loads;
+    PrescribedMotions<dim>        prescribed;
+    std::vector<SurfaceMesh<dim>> surfaces;
+    SurfaceMotions<dim>           surface_motions;
     /// Relative speed the critical step of Hertz-type laws assumes.
     double                             impact_velocity;
     std::unique_ptr<ContactModel<dim>> contacts;

@@ -5,6 +5,7 @@
 #include <demfe/dem/contact_energy.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
+#include <demfe/dem/surface_mesh.h>
 
 #include <nlohmann/json.hpp>
 
@@ -24,6 +25,13 @@ namespace demfe::dem
    * of the mechanical step (staggered scheme of section 6.5). Thermal
    * expansion updates the radii, mass conserved. Exists only when the scene
    * enables thermal physics.
+   *
+   * A surface contact conducts like a wall at a prescribed temperature
+   * (eq. 127), the surface side at the weights-interpolated vertex
+   * temperature (a surface without temperatures is adiabatic); it takes
+   * its share of frictional heat by the surface material's effusivity
+   * (eq. 139). What the surfaces receive is kept per contact until
+   * take_surface_heat().
    */
   template <int dim> class ThermalModel
   {
@@ -38,9 +46,16 @@ namespace demfe::dem
      * network of particles alone. Infinite when nothing conducts.
      */
     double
-    critical_time_step (const Particles<dim>          &p,
-                        const std::vector<HeatRecord> &contacts,
-                        unsigned int                  &particle) const;
+    critical_time_step (
+      const Particles<dim>                   &p,
+      const std::vector<HeatRecord>          &contacts,
+      const std::vector<SurfaceContact<dim>> &surface_contacts,
+      unsigned int                           &particle) const;
+
+    /// Conduct with @p surfaces from now on (the model keeps the pointer;
+    /// vertex temperatures are read at each update).
+    void
+    set_surfaces (const std::vector<SurfaceMesh<dim>> *surfaces);
 
     /// The continuum estimate l_min^2 / (2 a) (eq. 129 corrected, eq. 130),
     /// with l_min = 2 R_min.
@@ -51,10 +66,15 @@ namespace demfe::dem
     std::vector<HeatRecord>
     initial_contacts (const Particles<dim> &p) const;
 
+    /// The surface contacts at the initial positions.
+    std::vector<SurfaceContact<dim>>
+    initial_surface_contacts (const Particles<dim> &p) const;
+
     /// Keep this step's frictional heat, chi times the slip work, split by
     /// effusivity (eqs. 134-139).
     void
-    collect_friction (const std::vector<HeatRecord> &contacts);
+    collect_friction (const std::vector<HeatRecord>          &contacts,
+                      const std::vector<SurfaceContact<dim>> &surface_contacts);
 
     /// Give the particles the frictional heat collected since the last
     /// update (at the end of a run; no expansion follows).
@@ -64,10 +84,17 @@ namespace demfe::dem
     /// Advance the temperatures from @p time by @p dt (eq. 128) with the
     /// contacts of this step; then expand the particles.
     void
-    update (const double                   time,
-            const double                   dt,
-            Particles<dim>                &p,
-            const std::vector<HeatRecord> &contacts);
+    update (const double                            time,
+            const double                            dt,
+            Particles<dim>                         &p,
+            const std::vector<HeatRecord>          &contacts,
+            const std::vector<SurfaceContact<dim>> &surface_contacts);
+
+    /// The heat each surface contact gave its surface since the last call
+    /// (conduction and frictional heat), in the order it was given; clears
+    /// the list.
+    std::vector<SurfaceHeat>
+    take_surface_heat ();
 
     double
     temperature (const unsigned int i) const
@@ -94,6 +121,19 @@ namespace demfe::dem
     double
     conductance (const HeatRecord &c) const;
 
+    /// H of a contact (eqs. 125-127) of R* @p effective_radius at the
+    /// contact temperature @p theta.
+    double
+    conductance (const double effective_radius, const double theta) const;
+
+    /// The surface side of a surface contact: conducting, and its
+    /// temperature.
+    bool
+    surface_temperature (const SurfaceContact<dim> &c, double &theta) const;
+
+    void
+    give_to_surface (const SurfaceContact<dim> &c, const double energy);
+
     double
     surface_area (const double radius) const;
 
@@ -118,6 +158,9 @@ namespace demfe::dem
     std::vector<double>                              wall_effusivity;
     std::vector<PlaneWall<dim>>                      walls;
     std::unique_ptr<core::TimeFunction>              conductance_factor;
+    std::vector<double>                              material_effusivity;
+    const std::vector<SurfaceMesh<dim>>             *surfaces = nullptr;
+    std::vector<SurfaceHeat>                         surface_heat;
 
     /// Heat balance [J].
     double        heat_sources        = 0.;
@@ -127,6 +170,8 @@ namespace demfe::dem
     double        friction_particles  = 0.;
     double        friction_walls      = 0.;
     double        friction_heat_walls = 0.;
+    double        heat_from_surfaces  = 0.;
+    double        friction_surfaces   = 0.;
     double        smallest_critical = std::numeric_limits<double>::infinity ();
     double        time_step_used    = 0.;
     unsigned long n_updates         = 0;

@@ -1,0 +1,89 @@
+#ifndef demfe_dem_surface_detection_h
+#define demfe_dem_surface_detection_h
+
+#include <deal.II/base/point.h>
+
+#include <demfe/dem/surface_mesh.h>
+
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace demfe::dem
+{
+  /// A particle closer to a facet than its radius: the geometry of the
+  /// contact the law then evaluates.
+  template <int dim> struct FacetProximity
+  {
+    unsigned int            particle;
+    unsigned int            surface;
+    unsigned int            facet;
+    std::array<double, dim> weights;
+    dealii::Point<dim>      point;
+    /// Unit vector from the contact point to the particle centre.
+    dealii::Tensor<1, dim> normal;
+    double                 distance;
+    /// The weights-interpolated vertex velocity at the contact point.
+    dealii::Tensor<1, dim> velocity;
+  };
+
+  /**
+   * @brief Contacts of spheres (discs) with surface meshes: candidate facets
+   * from a uniform grid of facet bounding boxes (rebuilt when vertices
+   * moved), the closest point of each facet, then de-duplication across
+   * edges and vertices. A contact whose closest point lies on an edge or a
+   * vertex of its facet (within a length tolerance relative to R) is
+   * dropped when another facet containing that edge or vertex is closer to
+   * the particle, or as close (within a round-off tolerance relative to R)
+   * and of lower index. A flat surface thus gives one contact, a convex
+   * ridge one, a concave valley two. The result is sorted by (particle,
+   * surface, facet) and does not depend on anything but the input.
+   */
+  template <int dim> class SurfaceContactDetector
+  {
+  public:
+    /// The contacts of the particles at @p x with radii @p r.
+    void
+    find (const std::vector<dealii::Point<dim>> &x,
+          const std::vector<double>             &r,
+          const std::vector<SurfaceMesh<dim>>   &surfaces,
+          std::vector<FacetProximity<dim>>      &contacts);
+
+    /// Grid builds so far (for tests).
+    std::size_t
+    n_builds () const
+    {
+      return builds;
+    }
+
+  private:
+    /// Facets per grid cell, as (cell key, facet) pairs sorted by key.
+    struct Grid
+    {
+      std::vector<dealii::Point<dim>>                 vertices;
+      std::size_t                                     n_facets = 0;
+      dealii::Point<dim>                              lower;
+      double                                          cell = 1.;
+      std::array<std::int64_t, dim>                   n_cells;
+      std::vector<std::pair<std::uint64_t, unsigned>> entries;
+    };
+
+    void
+    update_grid (Grid &g, const SurfaceMesh<dim> &s, const double r_max);
+
+    void
+    candidates (const Grid                &g,
+                const dealii::Point<dim>  &x,
+                const double               r,
+                std::vector<unsigned int> &facets) const;
+
+    std::vector<Grid>                grids;
+    std::vector<unsigned int>        scratch;
+    std::vector<FacetProximity<dim>> group;
+    std::vector<unsigned char>       feature;
+    std::size_t                      builds = 0;
+  };
+} // namespace demfe::dem
+
+#endif

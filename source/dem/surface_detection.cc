@@ -1,0 +1,234 @@
+#include <demfe/dem/facet_geometry.h>
+#include <demfe/dem/surface_detection.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace demfe::dem
+{
+  namespace
+  {
+    /// A closest point nearer than this (times R) to an edge of its facet
+    /// lies on that edge: the square of it, 5e-11 R, separates the
+    /// distances of neighbouring facets well above round-off.
+    constexpr double feature_tolerance = 1e-5;
+
+    /// Distances to two facets closer than this (times R) are equal.
+    constexpr double distance_tolerance = 1e-12;
+
+    /// Cells per direction stay below this, so that keys fit 64 bits.
+    constexpr double max_cells = 1 << 20;
+
+    template <int dim>
+    std::array<dealii::Point<dim>, dim>
+    corners (const SurfaceMesh<dim> &s, const unsigned int f)
+    {
+      std::array<dealii::Point<dim>, dim> v;
+      for (unsigned int a = 0; a < dim; ++a)
+        v[a] = s.vertices[s.facets[f][a]];
+      return v;
+    }
+  } // namespace
+
+  template <int dim>
+  void
+  SurfaceContactDetector<dim>::update_grid (Grid                   &g,
+                                            const SurfaceMesh<dim> &s,
+                                            const double            r_max)
+  {
+    if (g.n_facets == s.facets.size () && g.vertices == s.vertices)
+      return;
+    ++builds;
+    g.vertices = s.vertices;
+    g.n_facets = s.facets.size ();
+    g.entries.clear ();
+    if (s.vertices.empty ())
+      return;
+    dealii::Point<dim> upper = s.vertices[0];
+    g.lower                  = upper;
+    for (const dealii::Point<dim> &v : s.vertices)
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        g.lower[d] = std::min (g.lower[d], v[d]);
+        upper[d]   = std::max (upper[d], v[d]);
+      }
+    double mean_extent = 0., extent = 0.;
+    for (unsigned int f = 0; f < s.facets.size (); ++f)
+    {
+      const auto v = corners (s, f);
+      double     e = 0.;
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        const auto [lo, hi] = std::minmax ({v[0][d], v[1][d], v[dim - 1][d]});
+        e                   = std::max (e, hi - lo);
+      }
+      mean_extent += e / s.facets.size ();
+    }
+    for (unsigned int d = 0; d < dim; ++d)
+      extent = std::max (extent, upper[d] - g.lower[d]);
+    g.cell = std::max ({mean_extent, 2. * r_max, extent / max_cells});
+    if (g.cell == 0.)
+      g.cell = 1.;
+    for (unsigned int d = 0; d < dim; ++d)
+      g.n_cells[d] =
+        static_cast<std::int64_t> ((upper[d] - g.lower[d]) / g.cell) + 1;
+
+    for (unsigned int f = 0; f < s.facets.size (); ++f)
+    {
+      const auto                    v = corners (s, f);
+      std::array<std::int64_t, dim> lo, hi;
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        const auto [a, b] = std::minmax ({v[0][d], v[1][d], v[dim - 1][d]});
+        lo[d] =
+          std::min<std::int64_t> ((a - g.lower[d]) / g.cell, g.n_cells[d] - 1);
+        hi[d] =
+          std::min<std::int64_t> ((b - g.lower[d]) / g.cell, g.n_cells[d] - 1);
+      }
+      std::array<std::int64_t, dim> c = lo;
+      while (true)
+      {
+        std::uint64_t key = 0;
+        for (int d = dim - 1; d >= 0; --d)
+          key = key * g.n_cells[d] + c[d];
+        g.entries.emplace_back (key, f);
+        unsigned int d = 0;
+        for (; d < dim && ++c[d] > hi[d]; ++d)
+          c[d] = lo[d];
+        if (d == dim)
+          break;
+      }
+    }
+    std::sort (g.entries.begin (), g.entries.end ());
+  }
+
+  template <int dim>
+  void
+  SurfaceContactDetector<dim>::candidates (
+    const Grid                &g,
+    const dealii::Point<dim>  &x,
+    const double               r,
+    std::vector<unsigned int> &facets) const
+  {
+    facets.clear ();
+    if (g.entries.empty ())
+      return;
+    std::array<std::int64_t, dim> lo, hi;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      const double a = std::floor ((x[d] - r - g.lower[d]) / g.cell);
+      const double b = std::floor ((x[d] + r - g.lower[d]) / g.cell);
+      if (b < 0. || a >= g.n_cells[d])
+        return;
+      lo[d] = std::max (0., a);
+      hi[d] = std::min<double> (b, g.n_cells[d] - 1);
+    }
+    std::array<std::int64_t, dim> c = lo;
+    while (true)
+    {
+      std::uint64_t key = 0;
+      for (int d = dim - 1; d >= 0; --d)
+        key = key * g.n_cells[d] + c[d];
+      for (auto e = std::lower_bound (
+             g.entries.begin (), g.entries.end (), std::make_pair (key, 0u));
+           e != g.entries.end () && e->first == key;
+           ++e)
+        facets.push_back (e->second);
+      unsigned int d = 0;
+      for (; d < dim && ++c[d] > hi[d]; ++d)
+        c[d] = lo[d];
+      if (d == dim)
+        break;
+    }
+    std::sort (facets.begin (), facets.end ());
+    facets.erase (std::unique (facets.begin (), facets.end ()), facets.end ());
+  }
+
+  template <int dim>
+  void
+  SurfaceContactDetector<dim>::find (
+    const std::vector<dealii::Point<dim>> &x,
+    const std::vector<double>             &r,
+    const std::vector<SurfaceMesh<dim>>   &surfaces,
+    std::vector<FacetProximity<dim>>      &contacts)
+  {
+    contacts.clear ();
+    grids.resize (surfaces.size ());
+    const double r_max =
+      r.empty () ? 0. : *std::max_element (r.begin (), r.end ());
+    for (unsigned int s = 0; s < surfaces.size (); ++s)
+      update_grid (grids[s], surfaces[s], r_max);
+
+    constexpr unsigned char interior = (1u << dim) - 1;
+    for (unsigned int i = 0; i < x.size (); ++i)
+      for (unsigned int s = 0; s < surfaces.size (); ++s)
+      {
+        const SurfaceMesh<dim> &mesh = surfaces[s];
+        candidates (grids[s], x[i], r[i], scratch);
+        group.clear ();
+        feature.clear ();
+        for (const unsigned int f : scratch)
+        {
+          const auto             v        = corners (mesh, f);
+          const FacetPoint<dim>  fp       = closest_point (v, x[i]);
+          dealii::Tensor<1, dim> d        = x[i] - fp.point;
+          const double           distance = d.norm ();
+          if (distance >= r[i])
+            continue;
+          dealii::Tensor<1, dim> velocity;
+          if (!mesh.velocities.empty ())
+            for (unsigned int a = 0; a < dim; ++a)
+              velocity += fp.weights[a] * mesh.velocities[mesh.facets[f][a]];
+          group.push_back ({i,
+                            s,
+                            f,
+                            fp.weights,
+                            fp.point,
+                            distance > 0. ? d / distance : facet_normal (v),
+                            distance,
+                            velocity});
+          // The vertices whose weight is not negligible span the feature
+          // (facet, edge or vertex) the closest point lies on.
+          const auto    h    = vertex_heights (v);
+          unsigned char mask = 0;
+          for (unsigned int a = 0; a < dim; ++a)
+            if (fp.weights[a] * h[a] > feature_tolerance * r[i])
+              mask |= 1u << a;
+          feature.push_back (mask);
+        }
+        for (unsigned int c = 0; c < group.size (); ++c)
+        {
+          const FacetProximity<dim> &self    = group[c];
+          bool                       dropped = false;
+          for (unsigned int o = 0; o < group.size () && !dropped; ++o)
+          {
+            if (feature[c] == interior)
+              break;
+            const FacetProximity<dim> &other = group[o];
+            if (o == c)
+              continue;
+            bool shares = true;
+            for (unsigned int a = 0; a < dim; ++a)
+              if (feature[c] & (1u << a))
+              {
+                const auto &of = mesh.facets[other.facet];
+                shares &= std::find (of.begin (),
+                                     of.end (),
+                                     mesh.facets[self.facet][a]) != of.end ();
+              }
+            const double tolerance = distance_tolerance * r[i];
+            dropped =
+              shares &&
+              (other.distance < self.distance - tolerance ||
+               (std::abs (other.distance - self.distance) <= tolerance &&
+                other.facet < self.facet));
+          }
+          if (!dropped)
+            contacts.push_back (self);
+        }
+      }
+  }
+
+  template class SurfaceContactDetector<2>;
+  template class SurfaceContactDetector<3>;
+} // namespace demfe::dem

@@ -1,0 +1,130 @@
+#include <demfe/dem/surface_motion.h>
+
+#include <cmath>
+
+namespace demfe::dem
+{
+  namespace
+  {
+    /// The rotation by the angle |phi| about phi (Rodrigues), about z in 2D.
+    dealii::Tensor<2, 2>
+    rotation_by (const AngularVector<2> &phi)
+    {
+      const double         c = std::cos (phi[0]), s = std::sin (phi[0]);
+      dealii::Tensor<2, 2> q;
+      q[0][0] = c;
+      q[0][1] = -s;
+      q[1][0] = s;
+      q[1][1] = c;
+      return q;
+    }
+
+    dealii::Tensor<2, 3>
+    rotation_by (const AngularVector<3> &phi)
+    {
+      const double         angle = phi.norm ();
+      dealii::Tensor<2, 3> q;
+      for (unsigned int d = 0; d < 3; ++d)
+        q[d][d] = 1.;
+      if (angle == 0.)
+        return q;
+      const dealii::Tensor<1, 3> a = phi / angle;
+      dealii::Tensor<2, 3>       k;
+      k[0][1] = -a[2];
+      k[0][2] = a[1];
+      k[1][0] = a[2];
+      k[1][2] = -a[0];
+      k[2][0] = -a[1];
+      k[2][1] = a[0];
+      return q + std::sin (angle) * k + (1. - std::cos (angle)) * (k * k);
+    }
+
+    template <int n>
+    dealii::Tensor<1, n>
+    value (const core::TimeFunction &f, const double t)
+    {
+      dealii::Tensor<1, n> v;
+      for (unsigned int d = 0; d < n; ++d)
+        v[d] = f.value (t, d);
+      return v;
+    }
+  } // namespace
+
+  template <int dim>
+  SurfaceMotions<dim>::SurfaceMotions (const SceneParameters<dim> &scene)
+  {
+    for (unsigned int k = 0; k < scene.surfaces.size (); ++k)
+    {
+      const SurfaceInput<dim> &in = scene.surfaces[k];
+      const std::string key       = "Walls/Surface " + std::to_string (k) + "/";
+      Motion            m;
+      m.reference = in.mesh.vertices;
+      m.centre_0  = in.centre;
+      m.centre    = in.centre;
+      for (unsigned int d = 0; d < dim; ++d)
+        m.rotation[d][d] = 1.;
+      auto v = std::make_unique<core::TimeFunction> (
+        key + "Velocity", in.velocity, dim);
+      auto w = std::make_unique<core::TimeFunction> (
+        key + "Angular velocity", in.angular_velocity, rotation_dim<dim>);
+      if (!v->is_zero () || !w->is_zero ())
+      {
+        m.velocity         = std::move (v);
+        m.angular_velocity = std::move (w);
+      }
+      if (scene.thermal.enabled && !in.thermal.adiabatic)
+        m.temperature = std::make_unique<core::TimeFunction> (
+          key + "Temperature", in.thermal.temperature, 1);
+      motions.push_back (std::move (m));
+    }
+  }
+
+  template <int dim>
+  void
+  SurfaceMotions<dim>::set_state (const double                   time,
+                                  std::vector<SurfaceMesh<dim>> &s) const
+  {
+    for (unsigned int k = 0; k < motions.size (); ++k)
+    {
+      const Motion     &m    = motions[k];
+      SurfaceMesh<dim> &mesh = s[k];
+      if (m.temperature)
+        mesh.temperatures.assign (mesh.vertices.size (),
+                                  m.temperature->value (time, 0));
+      if (!m.velocity)
+        continue;
+      const dealii::Tensor<1, dim> v = value<dim> (*m.velocity, time);
+      const AngularVector<dim>     w =
+        value<rotation_dim<dim>> (*m.angular_velocity, time);
+      mesh.velocities.resize (mesh.vertices.size ());
+      for (unsigned int a = 0; a < mesh.vertices.size (); ++a)
+        mesh.velocities[a] =
+          v + rotational_velocity (w, mesh.vertices[a] - m.centre);
+    }
+  }
+
+  template <int dim>
+  void
+  SurfaceMotions<dim>::advance (const double                   time,
+                                const double                   dt,
+                                std::vector<SurfaceMesh<dim>> &s)
+  {
+    const double half = time + 0.5 * dt;
+    for (unsigned int k = 0; k < motions.size (); ++k)
+    {
+      Motion &m = motions[k];
+      if (!m.velocity)
+        continue;
+      m.centre += dt * value<dim> (*m.velocity, half);
+      m.rotation = rotation_by (dt * value<rotation_dim<dim>> (
+                                       *m.angular_velocity, half)) *
+                   m.rotation;
+      for (unsigned int a = 0; a < m.reference.size (); ++a)
+        s[k].vertices[a] =
+          m.centre + m.rotation * (m.reference[a] - m.centre_0);
+    }
+  }
+
+  template class SurfaceMotions<2>;
+  template class SurfaceMotions<3>;
+} // namespace demfe::dem
