@@ -174,10 +174,12 @@ add_executable(test_coupling coupling/coupling_verification.cc)
 deal_ii_setup_target(test_coupling)
 target_link_libraries(test_coupling demfe_coupling)
 target_include_directories(test_coupling PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(name impact beam)
+foreach(name impact beam heat)
   add_test(NAME verification.coupling.${name}
     COMMAND test_coupling ${name} ${PRM_DIR} ${TEST_OUTPUT}/coupling)
   set_tests_properties(verification.coupling.${name} PROPERTIES LABELS "verification;coupling")
+endforeach()
+foreach(name impact beam)
   add_test(NAME mpi.coupling.${name}
     COMMAND ${DEMFE_MPIEXEC} -np ${DEMFE_MPI_RANKS} $<TARGET_FILE:test_coupling> ${name}
             ${PRM_DIR} ${TEST_OUTPUT}/coupling_mpi --compare-serial)

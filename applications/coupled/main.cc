@@ -10,6 +10,5 @@ main (int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi (argc, argv, 1);
   const std::vector<std::string>           arguments (argv + 1, argv + argc);
   return demfe::core::run_guarded (
-    "demfe-coupled",
-    [&] () { demfe::coupling::run_application (arguments); });
+    "demfe-coupled", [&] () { demfe::coupling::run_application (arguments); });
 }

@@ -11,10 +11,10 @@ namespace demfe::coupling
   void
   run_application (const std::vector<std::string> &arguments)
   {
-    AssertThrow (arguments.size () == 1,
-                 dealii::ExcMessage (
-                   "usage: demfe-coupled file.prm | demfe-coupled "
-                   "--print-parameters"));
+    AssertThrow (
+      arguments.size () == 1,
+      dealii::ExcMessage ("usage: demfe-coupled file.prm | demfe-coupled "
+                          "--print-parameters"));
     if (arguments[0] == "--print-parameters")
     {
       dealii::ParameterHandler prm;

@@ -194,13 +194,12 @@ namespace demfe::coupling
       for (const std::string &x :
            dealii::Utilities::split_string_list (o.get ("Probe point")))
         p.probe_point.push_back (dealii::Utilities::string_to_double (x));
-      AssertThrow (p.probe_point.empty () ||
-                     p.probe_point.size () == p.dimension,
-                   dealii::ExcMessage (
-                     "parameter '" + o.path ("Probe point") + "' has " +
-                     std::to_string (p.probe_point.size ()) +
-                     " components; it needs exactly " +
-                     std::to_string (p.dimension)));
+      AssertThrow (
+        p.probe_point.empty () || p.probe_point.size () == p.dimension,
+        dealii::ExcMessage ("parameter '" + o.path ("Probe point") + "' has " +
+                            std::to_string (p.probe_point.size ()) +
+                            " components; it needs exactly " +
+                            std::to_string (p.dimension)));
     }
     return p;
   }

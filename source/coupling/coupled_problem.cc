@@ -40,22 +40,22 @@ namespace demfe::coupling
     {
       switch (s)
       {
-        case Scheme::dynamic:
-          return "dynamic";
-        case Scheme::relaxation:
-          return "dynamic_relaxation";
-        case Scheme::static_iteration:
-          return "static_iteration";
-        default:
-          return "rigid";
+      case Scheme::dynamic:
+        return "dynamic";
+      case Scheme::relaxation:
+        return "dynamic_relaxation";
+      case Scheme::static_iteration:
+        return "static_iteration";
+      default:
+        return "rigid";
       }
     }
 
     /// One ParaView time series of datasets that share time steps.
     void
-    write_pvd (const std::string &file,
-               const std::vector<std::pair<double, std::vector<std::string>>>
-                 &records)
+    write_pvd (
+      const std::string                                              &file,
+      const std::vector<std::pair<double, std::vector<std::string>>> &records)
     {
       std::ofstream out (file);
       out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" "
@@ -68,8 +68,7 @@ namespace demfe::coupling
       out << "</Collection>\n</VTKFile>\n";
     }
 
-    template <int dim>
-    class Problem
+    template <int dim> class Problem
     {
     public:
       Problem (const CoupledParameters &p, const MPI_Comm comm);
@@ -138,15 +137,15 @@ namespace demfe::coupling
       double                 heat_to_body       = 0.;
 
       // Quasi-static convergence.
-      double        fe_residual  = 1.;
-      double        dem_residual = 1.;
+      double        fe_residual   = 1.;
+      double        dem_residual  = 1.;
       double        previous_norm = 0.;
       bool          converged     = false;
       unsigned long fe_steps      = 0;
 
-      std::unique_ptr<core::CsvWriter>                          history;
+      std::unique_ptr<core::CsvWriter>                         history;
       std::vector<std::pair<double, std::vector<std::string>>> snapshots;
-      unsigned int                                              n_snapshots = 0;
+      unsigned int                                             n_snapshots = 0;
     };
 
     template <int dim>
@@ -165,16 +164,17 @@ namespace demfe::coupling
         AssertThrow (fp.dimension == dim && fp.problem != fem::Problem::heat,
                      dealii::ExcMessage (
                        "parameter 'Coupling/Mechanics parameter file' = '" +
-                       cp.mechanics_file +
-                       "' must be a " + std::to_string (dim) +
+                       cp.mechanics_file + "' must be a " +
+                       std::to_string (dim) +
                        "D elasticity, elastodynamics or dynamic_relaxation "
                        "problem"));
-        AssertThrow (fp.rayleigh_stiffness == 0.,
-                     dealii::ExcMessage (
-                       "parameter 'Material/Rayleigh stiffness coefficient' of '" +
-                       cp.mechanics_file +
-                       "' must be 0 in a coupled run (mass-proportional "
-                       "damping only); allowed range: [0, 0]"));
+        AssertThrow (
+          fp.rayleigh_stiffness == 0.,
+          dealii::ExcMessage (
+            "parameter 'Material/Rayleigh stiffness coefficient' of '" +
+            cp.mechanics_file +
+            "' must be 0 in a coupled run (mass-proportional "
+            "damping only); allowed range: [0, 0]"));
         scheme = fp.problem == fem::Problem::elastodynamics ? Scheme::dynamic
                  : fp.problem == fem::Problem::dynamic_relaxation
                    ? Scheme::relaxation
@@ -190,14 +190,14 @@ namespace demfe::coupling
       {
         Overrides o = cp.heat_overrides;
         o.emplace_back ("Output/Directory", dir + "/heat");
-        const fem::FemParameters hp = fem::read_fem_parameters (cp.heat_file, o);
-        AssertThrow (hp.dimension == dim && hp.problem == fem::Problem::heat,
-                     dealii::ExcMessage (
-                       "parameter 'Coupling/Heat parameter file' = '" +
-                       cp.heat_file + "' must be a " + std::to_string (dim) +
-                       "D heat problem"));
-        AssertThrow (hp.heat_scheme == fem::HeatScheme::theta &&
-                       hp.theta == 1.,
+        const fem::FemParameters hp =
+          fem::read_fem_parameters (cp.heat_file, o);
+        AssertThrow (
+          hp.dimension == dim && hp.problem == fem::Problem::heat,
+          dealii::ExcMessage ("parameter 'Coupling/Heat parameter file' = '" +
+                              cp.heat_file + "' must be a " +
+                              std::to_string (dim) + "D heat problem"));
+        AssertThrow (hp.heat_scheme == fem::HeatScheme::theta && hp.theta == 1.,
                      dealii::ExcMessage (
                        "the heat problem '" + cp.heat_file +
                        "' must use Scheme = theta with Theta = 1 (implicit "
@@ -222,36 +222,38 @@ namespace demfe::coupling
 
       // The DEM, identical on every rank; only rank 0 keeps its output.
       Overrides o = cp.dem_overrides;
-      o.emplace_back ("Output/Directory",
-                      root ? dir + "/dem"
-                           : dir + "/.rank" +
-                               std::to_string (
-                                 dealii::Utilities::MPI::this_mpi_process (
-                                   comm)));
+      o.emplace_back (
+        "Output/Directory",
+        root
+          ? dir + "/dem"
+          : dir + "/.rank" +
+              std::to_string (dealii::Utilities::MPI::this_mpi_process (comm)));
       if (cp.end_time > 0.)
         o.emplace_back ("Time/End time", core::format_number (cp.end_time));
       dem::SceneParameters<dim> scene =
         dem::read_scene_parameters<dim> (cp.dem_file, o);
-      core::check_parameter ("Coupling/Surface material",
-                             cp.surface_material,
-                             core::Range::closed (0, scene.materials.size () - 1),
-                             "a material of the DEM scene");
+      core::check_parameter (
+        "Coupling/Surface material",
+        cp.surface_material,
+        core::Range::closed (0, scene.materials.size () - 1),
+        "a material of the DEM scene");
       const dem::Material &material = scene.materials[cp.surface_material];
       if (elasticity)
       {
         const fem::FemParameters &fp = elasticity->parameters ();
-        AssertThrow (std::abs (material.youngs_modulus - fp.youngs_modulus) <=
-                         1e-12 * fp.youngs_modulus &&
-                       material.poisson_ratio == fp.poisson_ratio,
-                     dealii::ExcMessage (
-                       "DEM material " + std::to_string (cp.surface_material) +
-                       " (Coupling/Surface material) has E = " +
-                       core::format_number (material.youngs_modulus) +
-                       ", nu = " + core::format_number (material.poisson_ratio) +
-                       " but the FE body has E = " +
-                       core::format_number (fp.youngs_modulus) + ", nu = " +
-                       core::format_number (fp.poisson_ratio) +
-                       "; the contact must see the body's material"));
+        AssertThrow (
+          std::abs (material.youngs_modulus - fp.youngs_modulus) <=
+              1e-12 * fp.youngs_modulus &&
+            material.poisson_ratio == fp.poisson_ratio,
+          dealii::ExcMessage (
+            "DEM material " + std::to_string (cp.surface_material) +
+            " (Coupling/Surface material) has E = " +
+            core::format_number (material.youngs_modulus) +
+            ", nu = " + core::format_number (material.poisson_ratio) +
+            " but the FE body has E = " +
+            core::format_number (fp.youngs_modulus) +
+            ", nu = " + core::format_number (fp.poisson_ratio) +
+            "; the contact must see the body's material"));
       }
       AssertThrow (dim == 3 || scene.cylinder_length == 1.,
                    dealii::ExcMessage (
@@ -260,43 +262,46 @@ namespace demfe::coupling
                      " of the DEM scene; a 2D coupled run needs 1 (the FE "
                      "body is per unit thickness); allowed range: [1, 1]"));
       if (heat)
-        AssertThrow (scene.thermal.enabled,
-                     dealii::ExcMessage (
-                       "the coupled run has a heat problem but the DEM scene '" +
-                       cp.dem_file +
-                       "' does not enable thermal physics (Thermal/Enabled)"));
+        AssertThrow (
+          scene.thermal.enabled,
+          dealii::ExcMessage (
+            "the coupled run has a heat problem but the DEM scene '" +
+            cp.dem_file +
+            "' does not enable thermal physics (Thermal/Enabled)"));
 
       // Sub-steps and the FE step: the DEM step is the scene's (automatic
       // or given), the FE step a whole number of them.
-      gravity             = scene.gravity.norm ();
-      const double dem_dt = dem::Simulation<dim> (scene).time_step ();
+      gravity = scene.gravity.norm ();
+      const double dem_dt =
+        dem::Simulation<dim> (scene, {surface->mesh ()}).time_step ();
       if (scheme == Scheme::dynamic || scheme == Scheme::relaxation)
       {
         const double limit = elasticity->parameters ().courant_number *
                              elasticity->critical_time_step ();
         if (scheme == Scheme::relaxation && cp.mass_scaling)
         {
-          sub_steps  = std::max (1u, cp.sub_steps);
+          sub_steps = std::max (1u, cp.sub_steps);
           // Critical step scales with sqrt(mass): make it the FE step.
           mass_scale = std::pow (sub_steps * dem_dt / limit, 2);
         }
         else
         {
-          sub_steps = cp.sub_steps > 0 ? cp.sub_steps
-                                       : static_cast<unsigned int> (
-                                           std::floor (limit / dem_dt));
-          AssertThrow (sub_steps >= 1 && sub_steps * dem_dt <= limit,
-                       dealii::ExcMessage (
-                         "the FE step " + std::to_string (sub_steps) +
-                         " x DEM step " + core::format_number (dem_dt) +
-                         " s exceeds the FE step limit " +
-                         core::format_number (limit) +
-                         " s (Courant number x critical step of the mesh); "
-                         "allowed range of 'Coupling/Sub-steps': [1, " +
-                         std::to_string (static_cast<unsigned long> (
-                           std::floor (limit / dem_dt))) +
-                         "], and if that is empty set the DEM 'Time/Time step' "
-                         "below the FE limit"));
+          sub_steps =
+            cp.sub_steps > 0
+              ? cp.sub_steps
+              : static_cast<unsigned int> (std::floor (limit / dem_dt));
+          AssertThrow (
+            sub_steps >= 1 && sub_steps * dem_dt <= limit,
+            dealii::ExcMessage (
+              "the FE step " + std::to_string (sub_steps) + " x DEM step " +
+              core::format_number (dem_dt) + " s exceeds the FE step limit " +
+              core::format_number (limit) +
+              " s (Courant number x critical step of the mesh); "
+              "allowed range of 'Coupling/Sub-steps': [1, " +
+              std::to_string (
+                static_cast<unsigned long> (std::floor (limit / dem_dt))) +
+              "], and if that is empty set the DEM 'Time/Time step' "
+              "below the FE limit"));
         }
       }
       else
@@ -307,14 +312,14 @@ namespace demfe::coupling
       // only: every n_steps).
       const unsigned long dem_steps =
         static_cast<unsigned long> (std::ceil (scene.end_time / dem_dt - 1e-9));
-      scene.snapshot_interval =
-        !root                     ? 0
-        : cp.snapshot_interval > 0 ? sub_steps * cp.snapshot_interval
-                                   : std::max (1ul, dem_steps);
-      dem = std::make_unique<dem::Simulation<dim>> (scene);
+      scene.snapshot_interval = !root ? 0
+                                : cp.snapshot_interval > 0
+                                  ? sub_steps * cp.snapshot_interval
+                                  : std::max (1ul, dem_steps);
+      dem                     = std::make_unique<dem::Simulation<dim>> (
+        scene, std::vector<dem::SurfaceMesh<dim>>{surface->mesh ()});
 
-      surface_index = dem->surface_meshes ().size ();
-      dem->surface_meshes ().push_back (surface->mesh ());
+      surface_index = dem->surface_meshes ().size () - 1;
       if (elasticity)
       {
         forces = std::make_unique<NodalTransfer<dim>> (
@@ -323,8 +328,8 @@ namespace demfe::coupling
         // The static solves see the contact load through the nodal-load
         // hook; the explicit schemes add it themselves.
         if (scheme == Scheme::static_iteration)
-          elasticity->set_nodal_load (
-            [this] (const double, VectorType &load) { load += contact_load; });
+          elasticity->set_nodal_load ([this] (const double, VectorType &load)
+                                      { load += contact_load; });
         const fem::FemParameters &fp = elasticity->parameters ();
         surface->set_motion (
           elasticity->dof_handler (),
@@ -336,20 +341,19 @@ namespace demfe::coupling
                    mechanics_relevant));
         if (scheme == Scheme::dynamic || scheme == Scheme::relaxation)
         {
-          dynamics = std::make_unique<fem::ExplicitDynamics<dim>> (*elasticity,
-                                                                   dt,
-                                                                   mass_scale);
+          dynamics = std::make_unique<fem::ExplicitDynamics<dim>> (
+            *elasticity, dt, mass_scale);
           dynamics->set_damping (fp.rayleigh_mass);
         }
       }
       if (heat)
       {
-        heat_input = std::make_unique<NodalTransfer<dim>> (
-          *surface, heat->dof_handler ());
+        heat_input =
+          std::make_unique<NodalTransfer<dim>> (*surface, heat->dof_handler ());
         heat->start_transient (dt);
         contact_heat.reinit (heat->dof_handler ().locally_owned_dofs (), comm);
-        heat->set_nodal_heat (
-          [this] (const double, VectorType &q) { q += contact_heat; });
+        heat->set_nodal_heat ([this] (const double, VectorType &q)
+                              { q += contact_heat; });
         surface->set_temperatures (heat->dof_handler (),
                                    ghosted (heat->solution (), heat_relevant));
       }
@@ -398,7 +402,7 @@ namespace demfe::coupling
     {
       // Impulse average: the sub-steps (t^{n-1}, t^n] with weight 1/m, the
       // start with weight 1.
-      const double w = step == 0 ? 1. : weight;
+      const double w        = step == 0 ? 1. : weight;
       const auto  &contacts = dem->contact_model ().surface_contacts ();
       for (const auto &c : contacts)
         if (c.surface == surface_index)
@@ -464,7 +468,7 @@ namespace demfe::coupling
           elasticity->dof_handler (),
           ghosted (dynamics->displacement (), mechanics_relevant),
           ghosted (dynamics->half_step_velocity (), mechanics_relevant));
-        surface_time = t;
+        surface_time            = t;
         const auto [r, applied] = dynamics->residual ();
         fe_residual             = applied > 0. ? r / applied : 0.;
       }
@@ -472,13 +476,12 @@ namespace demfe::coupling
       {
         elasticity->solve_static (t);
         const VectorType &u = elasticity->solution ();
-        surface->set_motion (elasticity->dof_handler (),
-                             ghosted (u, mechanics_relevant),
-                             ghosted (elasticity->make_vector (),
-                                      mechanics_relevant));
+        surface->set_motion (
+          elasticity->dof_handler (),
+          ghosted (u, mechanics_relevant),
+          ghosted (elasticity->make_vector (), mechanics_relevant));
         const double norm = u.l2_norm ();
-        fe_residual =
-          norm > 0. ? std::abs (norm - previous_norm) / norm : 0.;
+        fe_residual   = norm > 0. ? std::abs (norm - previous_norm) / norm : 0.;
         previous_norm = norm;
       }
       copy_surface ();
@@ -486,8 +489,8 @@ namespace demfe::coupling
       // Unbalanced force of the particles against their weight.
       if (scheme == Scheme::relaxation || scheme == Scheme::static_iteration)
       {
-        const dem::Particles<dim> &p = dem->particle_data ();
-        double unbalanced = 0., weight_sum = 0.;
+        const dem::Particles<dim> &p          = dem->particle_data ();
+        double                     unbalanced = 0., weight_sum = 0.;
         for (unsigned int i = 0; i < p.size (); ++i)
         {
           unbalanced += p.force[i].norm ();
@@ -496,8 +499,8 @@ namespace demfe::coupling
         dem_residual = weight_sum * gravity > 0.
                          ? unbalanced / (weight_sum * gravity)
                          : unbalanced;
-        converged = n > 1 && fe_residual < cp.tolerance &&
-                    dem_residual < cp.tolerance;
+        converged =
+          n > 1 && fe_residual < cp.tolerance && dem_residual < cp.tolerance;
       }
 
       if (n % cp.history_interval == 0 || converged)
@@ -590,13 +593,13 @@ namespace demfe::coupling
 
     template <int dim>
     std::vector<std::string>
-    history_columns (const bool                 mechanics,
-                     const bool                 dynamic,
-                     const bool                 probe,
-                     const unsigned int         n_conditions,
-                     const bool                 heat,
-                     const unsigned int         n_heat_conditions,
-                     const bool                 quasi_static)
+    history_columns (const bool         mechanics,
+                     const bool         dynamic,
+                     const bool         probe,
+                     const unsigned int n_conditions,
+                     const bool         heat,
+                     const unsigned int n_heat_conditions,
+                     const bool         quasi_static)
     {
       const char *const        axis[3] = {"x", "y", "z"};
       std::vector<std::string> c       = {"time", "fe_step"};
@@ -625,10 +628,8 @@ namespace demfe::coupling
       }
       if (heat)
       {
-        for (const std::string q : {"contact_heat",
-                                    "nodal_heat",
-                                    "heat_to_body",
-                                    "fe_heat_content"})
+        for (const std::string q :
+             {"contact_heat", "nodal_heat", "heat_to_body", "fe_heat_content"})
           c.push_back (q);
         for (unsigned int b = 0; b < n_heat_conditions; ++b)
           c.push_back ("fe_heat_flow_" + std::to_string (b));
@@ -647,8 +648,8 @@ namespace demfe::coupling
     Problem<dim>::snapshot (const double t)
     {
       std::vector<std::string> files = {
-        "dem/particles_" +
-        dealii::Utilities::int_to_string (n_snapshots, 6) + ".vtu"};
+        "dem/particles_" + dealii::Utilities::int_to_string (n_snapshots, 6) +
+        ".vtu"};
       if (elasticity)
         files.push_back (
           "fem/" + elasticity->write_vtu (dynamics ? dynamics->displacement ()
@@ -656,10 +657,10 @@ namespace demfe::coupling
                                           cp.output_directory + "/fem",
                                           n_snapshots));
       if (heat)
-        files.push_back ("heat/" + heat->write_vtu (heat->solution (),
-                                                    cp.output_directory +
-                                                      "/heat",
-                                                    n_snapshots));
+        files.push_back ("heat/" +
+                         heat->write_vtu (heat->solution (),
+                                          cp.output_directory + "/heat",
+                                          n_snapshots));
       snapshots.emplace_back (t, files);
       ++n_snapshots;
     }
@@ -700,27 +701,27 @@ namespace demfe::coupling
           std::to_string (dealii::Utilities::MPI::this_mpi_process (comm)));
 
       nlohmann::json summary;
-      summary["application"]  = "coupled";
-      summary["prm_file"]     = cp.prm_file;
-      summary["scheme"]       = name_of (scheme);
-      summary["dimension"]    = dim;
-      summary["ranks"]        = dealii::Utilities::MPI::n_mpi_processes (comm);
+      summary["application"]   = "coupled";
+      summary["prm_file"]      = cp.prm_file;
+      summary["scheme"]        = name_of (scheme);
+      summary["dimension"]     = dim;
+      summary["ranks"]         = dealii::Utilities::MPI::n_mpi_processes (comm);
       summary["dem_time_step"] = dt / sub_steps;
-      summary["dem_critical_time_step"] = dem->critical_time_step ();
-      summary["fe_time_step"]          = dt;
-      summary["sub_steps"]             = sub_steps;
-      summary["fe_steps"]              = fe_steps;
-      summary["surface_facets"]        = surface->n_facets ();
-      summary["end_time"]              = end;
-      summary["dem_status"]            = dem_summary.value ("status", "");
+      summary["dem_critical_time_step"]  = dem->critical_time_step ();
+      summary["fe_time_step"]            = dt;
+      summary["sub_steps"]               = sub_steps;
+      summary["fe_steps"]                = fe_steps;
+      summary["surface_facets"]          = surface->n_facets ();
+      summary["end_time"]                = end;
+      summary["dem_status"]              = dem_summary.value ("status", "");
       summary["max_force_balance_error"] = max_force_mismatch;
       if (elasticity)
       {
-        summary["fe_dofs"] = elasticity->dof_handler ().n_dofs ();
+        summary["fe_dofs"]               = elasticity->dof_handler ().n_dofs ();
         summary["fe_critical_time_step"] = elasticity->critical_time_step ();
         summary["fe_step_limit"] = elasticity->parameters ().courant_number *
                                    elasticity->critical_time_step ();
-        summary["mass_scale"]    = mass_scale;
+        summary["mass_scale"] = mass_scale;
       }
       if (heat)
       {
@@ -758,5 +759,4 @@ namespace demfe::coupling
       return Problem<2> (parameters, comm).run ();
     return Problem<3> (parameters, comm).run ();
   }
-} // namespace
 } // namespace demfe::coupling

@@ -12,7 +12,8 @@ namespace demfe::coupling
   {
     template <int dim>
     bool
-    lexicographic_less (const dealii::Point<dim> &a, const dealii::Point<dim> &b)
+    lexicographic_less (const dealii::Point<dim> &a,
+                        const dealii::Point<dim> &b)
     {
       for (unsigned int d = 0; d < dim; ++d)
         if (a[d] != b[d])
@@ -43,8 +44,9 @@ namespace demfe::coupling
 
   template <int dim>
   typename dealii::DoFHandler<dim>::active_cell_iterator
-  dof_cell (const dealii::DoFHandler<dim> &dofs,
-            const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
+  dof_cell (
+    const dealii::DoFHandler<dim>                                   &dofs,
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
   {
     // Through the cell id: the field may live on another Triangulation
     // object of the same mesh (the heat and the elasticity problem).
@@ -73,7 +75,8 @@ namespace demfe::coupling
               boundary_ids.count (cell->face (f)->boundary_id ()) > 0)
           {
             const auto face = cell->face (f);
-            std::array<unsigned int, dealii::GeometryInfo<dim>::vertices_per_face>
+            std::array<unsigned int,
+                       dealii::GeometryInfo<dim>::vertices_per_face>
               cell_vertex;
             for (unsigned int v = 0; v < face->n_vertices (); ++v)
               for (const unsigned int c : cell->vertex_indices ())
@@ -94,9 +97,9 @@ namespace demfe::coupling
 
     struct Entry
     {
-      Facet                                   facet;
-      std::array<dealii::Point<dim>, dim>     corner;
-      dealii::Point<dim>                      centre;
+      Facet                               facet;
+      std::array<dealii::Point<dim>, dim> corner;
+      dealii::Point<dim>                  centre;
     };
     std::vector<Entry> entries;
     for (const std::vector<double> &from :
@@ -229,7 +232,7 @@ namespace demfe::coupling
     for (unsigned int i = 0; i < reference.size (); ++i)
       for (unsigned int d = 0; d < dim; ++d)
       {
-        displacement[i][d]        = gu[i * dim + d];
+        displacement[i][d]       = gu[i * dim + d];
         surface.velocities[i][d] = gv[i * dim + d];
       }
     interpolate (0.);

@@ -33,7 +33,7 @@ namespace demfe::coupling
     dealii::DoFTools::extract_locally_relevant_dofs (dofs, relevant);
     buffer.reinit (relevant.n_elements ());
     component.assign (relevant.n_elements (), 0);
-    const auto &fe = dofs.get_fe ();
+    const auto                                  &fe = dofs.get_fe ();
     std::vector<dealii::types::global_dof_index> local (fe.n_dofs_per_cell ());
     for (const auto &cell : dofs.active_cell_iterators ())
       if (cell->is_locally_owned ())
@@ -55,9 +55,9 @@ namespace demfe::coupling
     const auto location = surface.locate (facet, weights);
     if (!location.owned)
       return;
-    const auto  cell = dof_cell (dofs, location.cell);
-    const auto &fe   = cell->get_fe ();
-    const dealii::Point<dim> &xi = location.unit_point;
+    const auto                cell = dof_cell (dofs, location.cell);
+    const auto               &fe   = cell->get_fe ();
+    const dealii::Point<dim> &xi   = location.unit_point;
     std::vector<dealii::types::global_dof_index> local (fe.n_dofs_per_cell ());
     cell->get_dof_indices (local);
 
@@ -77,9 +77,8 @@ namespace demfe::coupling
       const unsigned int c     = fe.system_to_component_index (i).first;
       double             nodal = fe.shape_value_component (i, xi, c) * value[c];
       if (moment != nullptr)
-        nodal += moment_force (moment,
-                               inverse_transpose *
-                                 fe.shape_grad_component (i, xi, c))[c];
+        nodal += moment_force (
+          moment, inverse_transpose * fe.shape_grad_component (i, xi, c))[c];
       buffer[relevant.index_within_set (local[i])] += nodal;
     }
   }

@@ -124,7 +124,8 @@ namespace demfe::dem
   } // namespace
 
   template <int dim>
-  Simulation<dim>::Simulation (const SceneParameters<dim> &p)
+  Simulation<dim>::Simulation (const SceneParameters<dim>          &p,
+                               const std::vector<SurfaceMesh<dim>> &extra)
       : parameters (p)
       , loads (p)
       , prescribed (p)
@@ -132,6 +133,7 @@ namespace demfe::dem
   {
     for (const SurfaceInput<dim> &in : p.surfaces)
       surfaces.push_back (in.mesh);
+    surfaces.insert (surfaces.end (), extra.begin (), extra.end ());
     for (const ParticleInput<dim> &in : p.particles)
       particles.add (in.position,
                      in.radius,

@@ -30,8 +30,12 @@ namespace demfe::fem
       e.compress (dealii::VectorOperation::insert);
       component.push_back (e);
     }
-    free = elasticity.make_vector ();
-    free = 1.;
+    f_int     = elasticity.make_vector ();
+    a         = elasticity.make_vector ();
+    load      = elasticity.make_vector ();
+    base_load = elasticity.make_vector ();
+    free      = elasticity.make_vector ();
+    free      = 1.;
     elasticity.dirichlet_nodes ().set_zero (free);
   }
 
@@ -74,17 +78,14 @@ namespace demfe::fem
     elasticity.internal_force (u, f_int);
     a = load;
     a -= f_int;
-    if (alpha > 0.)
-    {
-      VectorType damping (v_half);
-      damping.scale (mass);
-      a.add (-alpha, damping);
-    }
     elasticity.dirichlet_nodes ().set_zero (a);
     auto m = mass.begin ();
     for (auto x = a.begin (); x != a.end (); ++x, ++m)
       *x /= *m;
-    v_half.add (dt, a);
+    // Damping on the mean of the two half-step velocities: stable for any
+    // alpha (alpha dt < 2 would bound damping on v^{n-1/2} alone).
+    v_half.sadd (
+      (2. - alpha * dt) / (2. + alpha * dt), 2. * dt / (2. + alpha * dt), a);
     if (t > 0.)
       elasticity.dirichlet_nodes ().prescribe_velocity (u, t + dt, dt, v_half);
   }
@@ -137,7 +138,7 @@ namespace demfe::fem
   double
   ExplicitDynamics<dim>::kinetic_energy () const
   {
-    VectorType mv = velocity ();
+    VectorType       mv = velocity ();
     const VectorType v (mv);
     mv.scale (mass);
     return 0.5 * (mv * v);

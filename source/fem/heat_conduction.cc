@@ -485,10 +485,10 @@ namespace demfe::fem
   void
   HeatConduction<dim>::start_transient (const double dt)
   {
-    AssertThrow (prm.heat_scheme == HeatScheme::theta,
-                 dealii::ExcMessage (
-                   "parameter 'Time/Scheme' of the heat problem must be "
-                   "theta when a driver steps it (the coupling)"));
+    AssertThrow (
+      prm.heat_scheme == HeatScheme::theta,
+      dealii::ExcMessage ("parameter 'Time/Scheme' of the heat problem must be "
+                          "theta when a driver steps it (the coupling)"));
     step = dt;
     build_system (1, prm.theta * dt);
     auto initial = parse_function<dim> (

@@ -28,10 +28,10 @@ namespace
   void
   check (testing::Checker &checker, const unsigned int degree)
   {
-    const MPI_Comm comm = MPI_COMM_WORLD;
+    const MPI_Comm                                    comm = MPI_COMM_WORLD;
     dealii::parallel::distributed::Triangulation<dim> tria (comm);
-    dealii::Point<dim>        lower, upper;
-    std::vector<unsigned int> cells (dim, 3);
+    dealii::Point<dim>                                lower, upper;
+    std::vector<unsigned int>                         cells (dim, 3);
     for (unsigned int d = 0; d < dim; ++d)
       upper[d] = 1. + 0.5 * d;
     cells[0] = 8;
@@ -41,13 +41,12 @@ namespace
     tria.refine_global (1);
 
     coupling::FeSurface<dim> surface (tria, {3, 1}, 0, comm);
-    const unsigned int n_faces_top  = dim == 2 ? 16 : 16 * 6;
-    const unsigned int n_faces_side = dim == 2 ? 6 : 6 * 6;
-    checker.is_true (std::to_string (dim) + "D: " +
-                       std::to_string (surface.n_facets ()) +
-                       " facets for the faces of ids 1 and 3",
-                     surface.n_facets () ==
-                       (dim == 2 ? 1 : 2) * (n_faces_top + n_faces_side));
+    const unsigned int       n_faces_top  = dim == 2 ? 16 : 16 * 6;
+    const unsigned int       n_faces_side = dim == 2 ? 6 : 6 * 6;
+    checker.is_true (
+      std::to_string (dim) + "D: " + std::to_string (surface.n_facets ()) +
+        " facets for the faces of ids 1 and 3",
+      surface.n_facets () == (dim == 2 ? 1 : 2) * (n_faces_top + n_faces_side));
 
     dealii::FESystem<dim>   vector_fe (dealii::FE_Q<dim> (degree), dim);
     dealii::FE_Q<dim>       scalar_fe (degree);
@@ -69,9 +68,9 @@ namespace
     for (unsigned int k = 0; k < 200; ++k)
     {
       dem::SurfaceContact<dim> c;
-      c.particle = k;
-      c.surface  = k % 3 == 0 ? 1 : 0; // some on another surface: skipped
-      c.facet    = random () % surface.n_facets ();
+      c.particle   = k;
+      c.surface    = k % 3 == 0 ? 1 : 0; // some on another surface: skipped
+      c.facet      = random () % surface.n_facets ();
       double total = 0.;
       for (unsigned int v = 0; v < dim; ++v)
         total += (c.weights[v] = unit (random));
@@ -83,14 +82,14 @@ namespace
         c.moment[d] = signed_unit (random);
       const dealii::Point<dim> x =
         surface.reference_point (c.facet, c.weights.data ());
-      dem::SurfaceHeat h{c.surface, c.facet, {0., 0., 0.}, unit (random)};
+      dem::SurfaceHeat h{c.surface, c.facet, {{0., 0., 0.}}, unit (random)};
       for (unsigned int v = 0; v < dim; ++v)
         h.weights[v] = c.weights[v];
       if (c.surface == 0)
       {
         force_sum += c.force;
-        moment_sum += dem::moment_of (dealii::Tensor<1, dim> (x), c.force) +
-                      c.moment;
+        moment_sum +=
+          dem::moment_of (dealii::Tensor<1, dim> (x), c.force) + c.moment;
         heat_sum += h.energy;
         reference_points.push_back (x);
       }
@@ -127,10 +126,9 @@ namespace
         sums[dim + d] += m[d];
     }
     dealii::Utilities::MPI::sum (sums, comm, sums);
-    const std::string what = std::to_string (dim) + "D Q" +
-                             std::to_string (degree) + ", " +
-                             std::to_string (reference_points.size ()) +
-                             " contacts: ";
+    const std::string what =
+      std::to_string (dim) + "D Q" + std::to_string (degree) + ", " +
+      std::to_string (reference_points.size ()) + " contacts: ";
     for (unsigned int d = 0; d < dim; ++d)
       checker.relative (what + "sum of nodal forces, component " +
                           std::to_string (d),

@@ -18,8 +18,9 @@ namespace demfe::coupling
   /// The cell of @p dofs that is @p cell of a mesh with the same cells.
   template <int dim>
   typename dealii::DoFHandler<dim>::active_cell_iterator
-  dof_cell (const dealii::DoFHandler<dim> &dofs,
-            const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
+  dof_cell (
+    const dealii::DoFHandler<dim>                                   &dofs,
+    const typename dealii::Triangulation<dim>::active_cell_iterator &cell);
 
   /**
    * @brief The faces of an FE body's coupling boundary ids as a DEM surface
@@ -34,10 +35,10 @@ namespace demfe::coupling
   template <int dim> class FeSurface
   {
   public:
-    FeSurface (const dealii::Triangulation<dim>  &triangulation,
-               const std::set<unsigned int>      &boundary_ids,
-               const unsigned int                 material,
-               const MPI_Comm                     comm);
+    FeSurface (const dealii::Triangulation<dim> &triangulation,
+               const std::set<unsigned int>     &boundary_ids,
+               const unsigned int                material,
+               const MPI_Comm                    comm);
 
     dem::SurfaceMesh<dim> &
     mesh ();
@@ -71,9 +72,9 @@ namespace demfe::coupling
     struct Location
     {
       /// False on ranks that do not own the facet's cell.
-      bool                                     owned;
+      bool                                                      owned;
       typename dealii::Triangulation<dim>::active_cell_iterator cell;
-      dealii::Point<dim>                                         unit_point;
+      dealii::Point<dim>                                        unit_point;
     };
 
     /// The cell and unit-cell point of the point of @p facet with
@@ -89,7 +90,7 @@ namespace demfe::coupling
   private:
     struct Facet
     {
-      unsigned int                  owner;
+      unsigned int owner;
       /// Index into owned_cells on the owner.
       unsigned int                  local;
       std::array<unsigned int, dim> cell_vertex;
@@ -102,14 +103,14 @@ namespace demfe::coupling
                           const VectorType              &field,
                           const unsigned int             components) const;
 
-    MPI_Comm                                                  comm;
-    unsigned int                                              rank;
-    std::vector<Facet>                                        facets;
+    MPI_Comm           comm;
+    unsigned int       rank;
+    std::vector<Facet> facets;
     std::vector<typename dealii::Triangulation<dim>::active_cell_iterator>
-                                                              owned_cells;
-    std::vector<dealii::Point<dim>>                           reference;
-    std::vector<dealii::Tensor<1, dim>>                       displacement;
-    dem::SurfaceMesh<dim>                                     surface;
+                                        owned_cells;
+    std::vector<dealii::Point<dim>>     reference;
+    std::vector<dealii::Tensor<1, dim>> displacement;
+    dem::SurfaceMesh<dim>               surface;
   };
 } // namespace demfe::coupling
 

@@ -27,7 +27,8 @@ namespace demfe::coupling
   template <int dim> class NodalTransfer
   {
   public:
-    NodalTransfer (const FeSurface<dim> &surface, const dealii::DoFHandler<dim> &dofs);
+    NodalTransfer (const FeSurface<dim>          &surface,
+                   const dealii::DoFHandler<dim> &dofs);
 
     /// Accumulate @p scale times the loads of the @p contacts on surface
     /// @p surface_index (other surfaces are skipped).

@@ -33,7 +33,11 @@ namespace demfe::dem
   template <int dim> class Simulation
   {
   public:
-    explicit Simulation (const SceneParameters<dim> &parameters);
+    /// @p extra_surfaces follow the prm's (a coupling's FE boundaries);
+    /// they count for the critical time step.
+    explicit Simulation (
+      const SceneParameters<dim>          &parameters,
+      const std::vector<SurfaceMesh<dim>> &extra_surfaces = {});
 
     /// Run; returns the content of summary.json.
     nlohmann::json

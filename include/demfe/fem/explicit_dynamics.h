@@ -10,11 +10,13 @@ namespace demfe::fem
   /**
    * @brief Central difference on an Elasticity body, one step at a time, for
    * a driver that adds its own nodal load each step (the coupling):
-   * M a^n = f_ext(t^n) + f_c^n - K u^n - alpha M v^{n-1/2},
-   * v^{n+1/2} = v^{n-1/2} + dt a^n, u^{n+1} = u^n + dt v^{n+1/2}, with the
-   * lumped mass M, optionally scaled (mass scaling for dynamic relaxation),
-   * and mass-proportional damping alpha on the half-step velocity. f_ext is
-   * assembled once unless the FE loads depend on time.
+   * M a^n = f_ext(t^n) + f_c^n - K u^n,
+   * (v^{n+1/2} - v^{n-1/2}) / dt = a^n - alpha (v^{n+1/2} + v^{n-1/2}) / 2,
+   * u^{n+1} = u^n + dt v^{n+1/2}, with the lumped mass M, optionally scaled
+   * (mass scaling for dynamic relaxation), and mass-proportional damping
+   * alpha on the mean velocity (stable for any alpha, as in Underwood's
+   * dynamic relaxation). f_ext is assembled once unless the FE loads depend
+   * on time.
    */
   template <int dim> class ExplicitDynamics
   {
@@ -86,7 +88,7 @@ namespace demfe::fem
   private:
     Elasticity<dim> &elasticity;
     double           dt;
-    double           t = 0.;
+    double           t     = 0.;
     double           alpha = 0.;
     VectorType       mass;
     VectorType       u, v_half, a, f_int, load, base_load;
