@@ -22,6 +22,10 @@ demfe_add_test_program(neighbour_list unit/neighbour_list.cc)
 add_test(NAME unit.neighbour_list COMMAND test_neighbour_list)
 set_tests_properties(unit.neighbour_list PROPERTIES LABELS unit)
 
+demfe_add_test_program(surface_detection unit/surface_detection.cc)
+add_test(NAME unit.surface_detection COMMAND test_surface_detection)
+set_tests_properties(unit.surface_detection PROPERTIES LABELS unit)
+
 demfe_add_test_program(central_difference unit/central_difference.cc)
 add_test(NAME unit.central_difference
   COMMAND test_central_difference ${CMAKE_CURRENT_SOURCE_DIR}/unit/free_flight.prm

@@ -18,6 +18,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 
 using namespace demfe;
 
@@ -162,7 +163,8 @@ main (int argc, char **argv)
          {"vertex of six triangles", {0., 0.}}};
       for (const auto &[where, xy] : places)
       {
-        const std::string at    = point (xy[0], xy[1], R);
+        // Half the static overlap: in contact from step 0 on, then settling.
+        const std::string at    = point (xy[0], xy[1], R - 0.5 * weight / k_n);
         const auto        plane = run<3> (rest,
                                    out + "/rest_plane",
                                    {{"Particles/Particle 0/Position", at},
@@ -313,8 +315,7 @@ main (int argc, char **argv)
         const std::string file = out + (valley ? "/groove.stl" : "/ridge.stl");
         write_binary_stl (file, v);
         std::vector<double> forces;
-        const auto          last_forces =
-          [&] (dem::Simulation<3> &s, const unsigned long step)
+        const auto last_forces = [&] (dem::Simulation<3> &s, unsigned long)
         {
           forces.clear ();
           for (const auto &c : s.contact_model ().surface_contacts ())
@@ -343,6 +344,7 @@ main (int argc, char **argv)
 
       // (d) A surface moving at constant velocity hits a ball.
       {
+        fewest = 1000, most = 0;
         const auto   s = run<3> (scenes + "/surface_moving_3d.prm",
                                out + "/moving",
                                {{"Walls/Surface 0/File", binary}},

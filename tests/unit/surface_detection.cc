@@ -1,0 +1,132 @@
+// Contact detection with surface meshes (doc/walls.md): over a flat
+// triangle mesh and a straight polyline a particle has exactly one contact
+// wherever it is (facet interiors, edges, vertices of six triangles, points
+// within round-off of them), at the analytic foot point and distance; a
+// convex ridge gives one contact, a concave valley two.
+#include "checker.h"
+
+#include <demfe/dem/surface_detection.h>
+
+#include <algorithm>
+#include <random>
+
+using namespace demfe;
+
+namespace
+{
+  /// n x n squares of side a from the origin in z = 0, split along the
+  /// diagonal of increasing x and y.
+  dem::SurfaceMesh<3>
+  flat_mesh (const unsigned int n, const double a)
+  {
+    dem::SurfaceMesh<3> m;
+    m.material = 0;
+    for (unsigned int j = 0; j <= n; ++j)
+      for (unsigned int i = 0; i <= n; ++i)
+        m.vertices.emplace_back (i * a, j * a, 0.);
+    const auto v = [n] (const unsigned int i, const unsigned int j)
+    { return j * (n + 1) + i; };
+    for (unsigned int j = 0; j < n; ++j)
+      for (unsigned int i = 0; i < n; ++i)
+      {
+        m.facets.push_back ({{v (i, j), v (i + 1, j), v (i + 1, j + 1)}});
+        m.facets.push_back ({{v (i, j), v (i + 1, j + 1), v (i, j + 1)}});
+      }
+    return m;
+  }
+} // namespace
+
+int
+main ()
+{
+  return testing::guarded_main (
+    [] ()
+    {
+      testing::Checker                       check;
+      const double                           a = 0.01, R = 0.004, z = 0.0039;
+      const std::vector<dem::SurfaceMesh<3>> flat{flat_mesh (6, a)};
+      std::vector<dealii::Point<3>>          x;
+      // Vertices, edge midpoints, diagonal points, and random points, some
+      // moved by round-off from the edges.
+      for (unsigned int i = 2; i <= 4; ++i)
+        for (unsigned int j = 2; j <= 4; ++j)
+        {
+          x.emplace_back (i * a, j * a, z);
+          x.emplace_back ((i + 0.5) * a, j * a, z);
+          x.emplace_back (i * a, (j + 0.5) * a, z);
+          x.emplace_back ((i + 0.5) * a, (j + 0.5) * a, z);
+          x.emplace_back (i * a * (1. + 1e-15), j * a * (1. - 1e-15), z);
+        }
+      std::mt19937                           random (7);
+      std::uniform_real_distribution<double> u (2. * a, 4. * a);
+      for (unsigned int k = 0; k < 2000; ++k)
+        x.emplace_back (u (random), u (random), z);
+      const std::vector<double>           r (x.size (), R);
+      dem::SurfaceContactDetector<3>      detector;
+      std::vector<dem::FacetProximity<3>> found;
+      detector.find (x, r, flat, found);
+      std::vector<unsigned int> per_particle (x.size (), 0);
+      double                    worst_point = 0., worst_weights = 0.;
+      for (const auto &c : found)
+      {
+        ++per_particle[c.particle];
+        const dealii::Point<3> foot (x[c.particle][0], x[c.particle][1], 0.);
+        worst_point = std::max (worst_point, (c.point - foot).norm ());
+        worst_weights =
+          std::max (worst_weights,
+                    std::abs (c.weights[0] + c.weights[1] + c.weights[2] - 1.));
+      }
+      check.is_true (
+        "flat triangle mesh: one contact for each of " +
+          std::to_string (x.size ()) + " positions",
+        *std::min_element (per_particle.begin (), per_particle.end ()) == 1 &&
+          *std::max_element (per_particle.begin (), per_particle.end ()) == 1);
+      check.absolute ("flat triangle mesh: contact point = foot point [m]",
+                      worst_point,
+                      0.,
+                      1e-16);
+      check.absolute (
+        "flat triangle mesh: weights sum to 1", worst_weights, 0., 1e-15);
+
+      // A straight polyline of unequal segments, and a ridge and a valley.
+      const auto polyline = [] (const std::vector<dealii::Point<2>> &p)
+      {
+        dem::SurfaceMesh<2> m;
+        m.material = 0;
+        m.vertices = p;
+        for (unsigned int k = 0; k + 1 < p.size (); ++k)
+          m.facets.push_back ({{k, k + 1}});
+        return std::vector<dem::SurfaceMesh<2>>{m};
+      };
+      const auto straight =
+        polyline ({{0., 0.}, {0.013, 0.}, {0.02, 0.}, {0.037, 0.}, {0.05, 0.}});
+      std::vector<dealii::Point<2>> y;
+      for (const double s : {0.013, 0.02, 0.037, 0.025, 0.013 + 1e-17})
+        y.emplace_back (s, z);
+      for (unsigned int k = 0; k < 500; ++k)
+        y.emplace_back (0.005 + 0.04 * k / 499., z);
+      dem::SurfaceContactDetector<2>      detector_2d;
+      std::vector<dem::FacetProximity<2>> found_2d;
+      detector_2d.find (
+        y, std::vector<double> (y.size (), R), straight, found_2d);
+      check.is_true ("straight polyline: one contact for each of " +
+                       std::to_string (y.size ()) + " positions",
+                     found_2d.size () == y.size ());
+      const double slope = 0.5;
+      for (const double sign : {1., -1.})
+      {
+        const auto bent = polyline ({{-0.05, sign * 0.05 * slope},
+                                     {0., 0.},
+                                     {0.05, sign * 0.05 * slope}});
+        // Above the kink: touching both faces in the valley, the kink on
+        // the ridge.
+        const double h =
+          sign > 0. ? 0.9 * R * std::sqrt (1. + slope * slope) : 0.9 * R;
+        detector_2d.find ({dealii::Point<2> (0., h)}, {R}, bent, found_2d);
+        check.is_true (sign > 0. ? "valley: two contacts"
+                                 : "ridge: one contact",
+                       found_2d.size () == (sign > 0. ? 2u : 1u));
+      }
+      return check.exit_code ();
+    });
+}
