@@ -131,10 +131,12 @@ main (int argc, char **argv)
   return testing::verification_main (
     argc,
     argv,
-    [] (const std::string &, const std::string &out, testing::Checker &check)
+    [] (const std::string &, const std::string &output, testing::Checker &check)
     {
       const std::string scenes = DEMFE_TEST_SCENES;
-      std::filesystem::create_directories (out);
+      // STL paths in the overrides are absolute: the prm is elsewhere.
+      std::filesystem::create_directories (output);
+      const std::string out = std::filesystem::absolute (output).string ();
       const double      R = 0.01, g = 9.81, k_n = 1e6;
       const double      m = 8000. * 4. / 3. * M_PI * R * R * R, weight = m * g;
       const float       a      = 1.f / 128.f; // exact in float and in decimal
@@ -157,10 +159,10 @@ main (int argc, char **argv)
       // (a) At rest over a facet, an edge, a diagonal and a vertex.
       const std::string rest = scenes + "/surface_rest_3d.prm";
       const std::vector<std::pair<std::string, std::array<double, 2>>> places =
-        {{"facet interior", {0.7 * a, 0.2 * a}},
-         {"edge", {0.5 * a, 0.}},
-         {"diagonal edge", {0.5 * a, 0.5 * a}},
-         {"vertex of six triangles", {0., 0.}}};
+        {{"a facet interior", {{0.7 * a, 0.2 * a}}},
+         {"an edge", {{0.5 * a, 0.}}},
+         {"a diagonal edge", {{0.5 * a, 0.5 * a}}},
+         {"a vertex of six triangles", {{0., 0.}}}};
       for (const auto &[where, xy] : places)
       {
         // Half the static overlap: in contact from step 0 on, then settling.
@@ -177,23 +179,23 @@ main (int argc, char **argv)
                                    {"Walls/Surface 0/File", ascii},
                                    {"Walls/Wall 0/Point", "0, 0, -1"}},
                                   count);
-        check.is_true ("rest over a " + where + ": one contact in every step",
+        check.is_true ("rest over " + where + ": one contact in every step",
                        fewest == 1 && most == 1);
-        check.relative ("rest over a " + where + ": surface force m g [N]",
+        check.relative ("rest over " + where + ": surface force m g [N]",
                         -mesh["surfaces"]["0"]["force"][2].get<double> (),
                         weight,
                         1e-9);
         const double z = mesh["particles"]["0"]["position"][2].get<double> ();
-        check.relative ("rest over a " + where + ": overlap m g / k_n [m]",
+        check.relative ("rest over " + where + ": overlap m g / k_n [m]",
                         R - z,
                         weight / k_n,
                         1e-9);
-        check.relative (
-          "rest over a " + where + ": overlap as on the plane [m]",
-          R - z,
-          R - plane["particles"]["0"]["position"][2].get<double> (),
-          1e-9);
-        if (where == "vertex of six triangles")
+        check.relative ("rest over " + where + ": overlap as on the plane [m]",
+                        R - z,
+                        R -
+                          plane["particles"]["0"]["position"][2].get<double> (),
+                        1e-9);
+        if (where == "a vertex of six triangles")
         {
           const auto b = run<3> (rest,
                                  out + "/rest_binary",
