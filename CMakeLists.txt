@@ -30,9 +30,14 @@ endfunction()
 demfe_add_library(core)
 target_link_libraries(demfe_core nlohmann_json::nlohmann_json)
 demfe_add_library(dem)
-target_link_libraries(demfe_dem demfe_core)
+# Assimp reads the STL files of surface walls (it comes with deal.II).
+target_link_libraries(demfe_dem demfe_core assimp)
 demfe_add_library(fem)
 target_link_libraries(demfe_fem demfe_core)
+
+# The coupling layer: FE boundaries as DEM surfaces (DESIGN.md section 6).
+demfe_add_library(coupling)
+target_link_libraries(demfe_coupling demfe_dem demfe_fem)
 
 add_subdirectory(applications)
 

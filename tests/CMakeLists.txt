@@ -25,6 +25,9 @@ set_tests_properties(unit.neighbour_list PROPERTIES LABELS unit)
 demfe_add_test_program(insertion unit/insertion.cc)
 add_test(NAME unit.insertion COMMAND test_insertion ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 set_tests_properties(unit.insertion PROPERTIES LABELS unit)
+demfe_add_test_program(surface_detection unit/surface_detection.cc)
+add_test(NAME unit.surface_detection COMMAND test_surface_detection)
+set_tests_properties(unit.surface_detection PROPERTIES LABELS unit)
 
 demfe_add_test_program(central_difference unit/central_difference.cc)
 add_test(NAME unit.central_difference
@@ -67,6 +70,11 @@ demfe_bad_prm(box_malformed "Walls/Box' = '0, 0; 1, 1, 1'" "lower < upper")
 demfe_bad_prm(box_open_face "Walls/Box open faces' names the face 'roof'" "top, bottom")
 demfe_bad_prm(restart_missing "Restart/File' = '.*no_such_checkpoint.bin'" "cannot be read")
 demfe_bad_prm(restart_foreign "Restart/File' = '.*negative_skin.prm'" "not a demfe checkpoint")
+demfe_bad_prm(surface_missing_file "Walls/Surface 0/File' = '.*no_such_file.stl': the file does not exist")
+demfe_bad_prm(surface_bad_stl "Walls/Surface 0/File' = '.*not_an_stl.stl' is not a readable STL file")
+demfe_bad_prm(surface_material "Walls/Surface 0/Material' = 2" "\\[0, 0\\]")
+demfe_bad_prm(surface_bonds "Bonds' = true is not supported" "Number of surfaces' = 1")
+demfe_bad_prm(surface_polyline "Walls/Surface 0/Vertices' = '0, 0; 1': entry '1' must be 'x, y'")
 add_test(NAME unit.bad_prm.missing_file
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
           /nonexistent/scene.prm "/nonexistent/scene.prm' does not exist")
@@ -194,3 +202,39 @@ set_tests_properties(stability.contact_stiffens stability.balance_error_blowup
 add_test(NAME unit.verify_report
   COMMAND sh -c "/usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/verify.py --build ${CMAKE_BINARY_DIR} --doc ${TEST_OUTPUT}/verify_report --tests '^verification\\.(storakers_compression|fem\\.heat_theta)$' && grep -q 'storakers_compression.*pass' ${TEST_OUTPUT}/verify_report/verification.md && grep -q 'fem.heat_theta.*pass' ${TEST_OUTPUT}/verify_report/verification.md && test -s ${TEST_OUTPUT}/verify_report/img/work_precision.png")
 set_tests_properties(unit.verify_report PROPERTIES LABELS unit)
+
+# Walls made of facets (doc/walls.md): STL and polyline surfaces against
+# analytic values and the plane wall.
+demfe_add_test_program(surfaces verification/surfaces.cc)
+add_test(NAME verification.surfaces COMMAND test_surfaces ${PRM_DIR} ${TEST_OUTPUT}/surfaces)
+set_tests_properties(verification.surfaces PROPERTIES LABELS verification)
+target_compile_definitions(test_surfaces PRIVATE
+  DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
+
+# The coupling layer (issue 7): conservation of the transfer, serial and on
+# two ranks.
+add_executable(test_transfer_balance coupling/transfer_balance.cc)
+deal_ii_setup_target(test_transfer_balance)
+target_link_libraries(test_transfer_balance demfe_coupling)
+target_include_directories(test_transfer_balance PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME unit.coupling.transfer_balance COMMAND test_transfer_balance)
+set_tests_properties(unit.coupling.transfer_balance PROPERTIES LABELS "unit;coupling")
+add_test(NAME mpi.coupling.transfer_balance
+  COMMAND ${DEMFE_MPIEXEC} -np ${DEMFE_MPI_RANKS} $<TARGET_FILE:test_transfer_balance>)
+set_tests_properties(mpi.coupling.transfer_balance PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
+
+add_executable(test_coupling coupling/coupling_verification.cc)
+deal_ii_setup_target(test_coupling)
+target_link_libraries(test_coupling demfe_coupling)
+target_include_directories(test_coupling PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(name impact beam heat)
+  add_test(NAME verification.coupling.${name}
+    COMMAND test_coupling ${name} ${PRM_DIR} ${TEST_OUTPUT}/coupling)
+  set_tests_properties(verification.coupling.${name} PROPERTIES LABELS "verification;coupling")
+endforeach()
+foreach(name impact beam)
+  add_test(NAME mpi.coupling.${name}
+    COMMAND ${DEMFE_MPIEXEC} -np ${DEMFE_MPI_RANKS} $<TARGET_FILE:test_coupling> ${name}
+            ${PRM_DIR} ${TEST_OUTPUT}/coupling_mpi --compare-serial)
+  set_tests_properties(mpi.coupling.${name} PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
+endforeach()

@@ -8,7 +8,6 @@
 #include <demfe/dem/laws/brittle_bond.h>
 #include <demfe/dem/laws/linear_spring.h>
 #include <demfe/dem/particles.h>
-#include <demfe/dem/walls.h>
 
 #include <algorithm>
 #include <cmath>
@@ -64,21 +63,18 @@ namespace demfe::dem
   template <int dim, typename Law, typename ParameterLookup>
   double
   estimate_critical_time_step (
-    const Particles<dim>              &p,
-    const std::vector<PlaneWall<dim>> &walls,
-    const ParameterLookup             &parameters,
-    const double                       impact_velocity,
+    const Particles<dim>         &p,
+    const std::set<unsigned int> &wall_materials,
+    const ParameterLookup        &parameters,
+    const double                  impact_velocity,
     const std::function<const laws::BrittleBond::Parameters *(
-      unsigned int, unsigned int)>    &bonds = nullptr)
+      unsigned int, unsigned int)> &bonds = nullptr)
   {
     // Each kind with the number of its particles: a kind meets itself only
     // when it has two.
     std::map<std::tuple<unsigned int, double, double>, unsigned int> kinds;
     for (unsigned int i = 0; i < p.size (); ++i)
       ++kinds[{p.material[i], p.radius[i], p.mass[i]}];
-    std::set<unsigned int> wall_materials;
-    for (const PlaneWall<dim> &w : walls)
-      wall_materials.insert (w.material);
 
     const auto side = [] (const double r, const double m) {
       return ContactSide{r, 1. / m, 1. / (inertia_factor<dim> * m)};
