@@ -49,6 +49,16 @@ if "heat_to_body" in c:
     q0 = c["fe_heat_content"][0]
     ax[2].plot(c["time"], [q - q0 for q in c["fe_heat_content"]], "--",
                label="change of the beam's heat content")
+    # Heat through the Dirichlet ends (held at 300 K), trapezoidal in time.
+    flows = [k for k in c if k.startswith("fe_heat_flow_")]
+    if flows:
+        out, total = [0.0], 0.0
+        t = c["time"]
+        for i in range(1, len(t)):
+            rate = sum(c[k][i] + c[k][i - 1] for k in flows) / 2
+            total -= rate * (t[i] - t[i - 1])
+            out.append(total)
+        ax[2].plot(t, out, ":", label="heat out through the clamped ends")
     ax[2].set_xlabel("t [s]")
     ax[2].set_ylabel("heat [J per m of thickness]")
     ax[2].legend()

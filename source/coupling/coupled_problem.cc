@@ -316,7 +316,24 @@ namespace demfe::coupling
                                 : cp.snapshot_interval > 0
                                   ? sub_steps * cp.snapshot_interval
                                   : std::max (1ul, dem_steps);
-      dem                     = std::make_unique<dem::Simulation<dim>> (
+      // The particles must sample the FE temperature and hand over their
+      // heat in step with the FE: whole thermal updates per FE step (one by
+      // default; the DEM refuses it if that exceeds its thermal limit).
+      if (heat)
+      {
+        if (scene.thermal.update_interval == 0)
+          scene.thermal.update_interval = sub_steps;
+        AssertThrow (sub_steps % scene.thermal.update_interval == 0,
+                     dealii::ExcMessage (
+                       "parameter 'Thermal/Update interval' = " +
+                       std::to_string (scene.thermal.update_interval) +
+                       " of the DEM scene must divide the " +
+                       std::to_string (sub_steps) +
+                       " DEM steps of an FE step (Coupling/Sub-steps) in a "
+                       "coupled run with heat; allowed: a divisor of " +
+                       std::to_string (sub_steps) + ", or 0"));
+      }
+      dem = std::make_unique<dem::Simulation<dim>> (
         scene, std::vector<dem::SurfaceMesh<dim>>{surface->mesh ()});
 
       surface_index = dem->surface_meshes ().size () - 1;

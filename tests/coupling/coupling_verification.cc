@@ -5,10 +5,8 @@
 //   beam        particles on a clamped beam by dynamic relaxation: mid-span
 //               deflection against Timoshenko, reactions against the weight,
 //               against the static iteration
-//   heat        a heated particle on an FE column: heat out of the particle
-//               = heat into the column (the steady temperature
-//               theta_base + Q (1/H + L/(k A)) is not reached yet: see
-//               doc/coupling.md)
+//   heat        a heated particle on an FE column: steady temperature
+//               theta_base + Q (1/H + L/(k A)), heat out = heat in
 // Every coupled run also checks its own force and heat balance (1e-12).
 // With --compare-serial (label mpi) the case runs distributed and compares
 // the serial run's key numbers.
@@ -173,7 +171,20 @@ namespace
   void
   heat (Context &c)
   {
+    // heat_column*.prm: Q = 1 W, H = 1 W/K, L = 0.05 m, k = 50 W/(m K),
+    // A = 1 mm x 1 m, base at 300 K.
+    const double         Q = 1., H = 1., L = 0.05, k = 50., A = 0.001;
     const nlohmann::json s = run (c, "heat_column.prm", "heat");
+    const auto           h = history (c, "heat");
+    c.check.relative ("heat: steady temperature rise of the particle against "
+                      "Q (1/H + L/(k A))",
+                      h.at ("particle_0_temperature").back () - 300.,
+                      Q * (1. / H + L / (k * A)),
+                      1e-2);
+    c.check.relative ("heat: heat leaving through the column's base against Q",
+                      -h.at ("fe_heat_flow_0").back (),
+                      Q,
+                      1e-2);
     std::ifstream        in (c.output_dir + "/heat/dem/summary.json");
     const nlohmann::json dem = nlohmann::json::parse (in);
     // What the particle lost to the surface is what the column received.
