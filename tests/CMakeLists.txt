@@ -238,3 +238,14 @@ foreach(name impact beam)
             ${PRM_DIR} ${TEST_OUTPUT}/coupling_mpi --compare-serial)
   set_tests_properties(mpi.coupling.${name} PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
 endforeach()
+
+# Bad input to demfe-coupled: exit code 1, key, value and range named, no output.
+function(demfe_coupled_bad_prm name)
+  add_test(NAME unit.bad_prm.coupled_${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-coupled>
+            ${CMAKE_CURRENT_SOURCE_DIR}/coupling/bad_prm/${name}.prm ${ARGN})
+  set_tests_properties(unit.bad_prm.coupled_${name} PROPERTIES LABELS "unit;coupling")
+endfunction()
+demfe_coupled_bad_prm(surface_material "Coupling/Surface material' = 3" "\\[0, 0\\]")
+demfe_coupled_bad_prm(missing_dem "DEM parameter file' = 'no_such_scene.prm'" "does not exist")
+demfe_coupled_bad_prm(sub_steps "exceeds the FE step limit" "Coupling/Sub-steps': \\[1, 8\\]")

@@ -72,11 +72,6 @@ namespace demfe::coupling
                            Bool (),
                            "Scale the FE mass so that its critical step is "
                            "the DEM step (dynamic relaxation).");
-        prm.declare_entry ("Load increments",
-                           "1",
-                           Integer (1),
-                           "Gravity of the DEM scene applied in this many "
-                           "equal increments, each relaxed to equilibrium.");
       }
       prm.leave_subsection ();
       prm.enter_subsection ("Output");
@@ -179,10 +174,9 @@ namespace demfe::coupling
     p.end_time         = c.get_double ("End time", Range::non_negative ());
     {
       core::PrmScope q (c, "Quasi-static");
-      p.tolerance       = q.get_double ("Tolerance", Range::open (0, 1));
-      p.max_fe_steps    = q.get_integer ("Max FE steps");
-      p.mass_scaling    = q.get_bool ("Mass scaling");
-      p.load_increments = q.get_integer ("Load increments");
+      p.tolerance    = q.get_double ("Tolerance", Range::open (0, 1));
+      p.max_fe_steps = q.get_integer ("Max FE steps");
+      p.mass_scaling = q.get_bool ("Mass scaling");
     }
     {
       core::PrmScope o (c, "Output");

@@ -140,6 +140,7 @@ namespace demfe::dem
           scene.walls.push_back (wall);
           scene.wall_thermal.push_back ({true, "293.15"});
         }
+    }
 
     /// The mesh of a 'Surface k' subsection: an STL file in 3D, a polyline
     /// of 'Vertices' in 2D.

@@ -687,8 +687,6 @@ namespace demfe::dem
       CheckpointWriter out;
       out.put (dt);
       out.put<std::uint64_t> (step);
-      out.put (t_base);
-      out.put<std::uint64_t> (step_base);
       out.put (n_snapshots);
       save (out, particles);
       contacts.save (out);
@@ -705,6 +703,9 @@ namespace demfe::dem
       out.put (pouring != nullptr);
       if (pouring)
         pouring->save (out);
+      // Where the current step size started (adaptive stepping).
+      out.put (t_base);
+      out.put<std::uint64_t> (step_base);
       write_checkpoint_file (
         s.output_directory + "/checkpoint.bin", dim, out.payload ());
     };
@@ -715,10 +716,6 @@ namespace demfe::dem
       std::uint64_t    saved_step = 0;
       in.get (saved_dt);
       in.get (saved_step);
-      std::uint64_t saved_base = 0;
-      in.get (t_base);
-      in.get (saved_base);
-      step_base = saved_base;
       in.get (n_snapshots);
       load (in, particles);
       contacts.load (in);
@@ -746,6 +743,10 @@ namespace demfe::dem
       same (pouring != nullptr, "pouring ('Insertion/Insertion interval')");
       if (pouring)
         pouring->load (in);
+      std::uint64_t saved_base = 0;
+      in.get (t_base);
+      in.get (saved_base);
+      step_base = saved_base;
       AssertThrow (in.at_end (),
                    dealii::ExcMessage ("parameter 'Restart/File' = '" +
                                        s.restart_file +

@@ -237,11 +237,11 @@ main (int argc, char **argv)
                    dealii::ExcMessage (
                      std::string ("usage: ") + argv[0] +
                      " impact|beam|heat <parameter_files dir> <output dir>"));
+      const std::string which = argv[1];
       Context           c{argv[2],
                 argv[3],
                 dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0,
-                {}};
-      const std::string which = argv[1];
+                testing::Checker ("coupling." + which)};
       if (argc == 5 && std::string (argv[4]) == "--compare-serial")
       {
         compare_serial (c, which);

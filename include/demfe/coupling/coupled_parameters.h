@@ -45,7 +45,6 @@ namespace demfe::coupling
     double        tolerance;
     unsigned long max_fe_steps;
     bool          mass_scaling;
-    unsigned int  load_increments;
 
     std::string         output_directory;
     unsigned int        snapshot_interval;
