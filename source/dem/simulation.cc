@@ -8,8 +8,8 @@
 #include <demfe/core/parameter_checks.h>
 #include <demfe/core/point_output.h>
 #include <demfe/core/progress.h>
-#include <demfe/dem/checkpoint.h>
 #include <demfe/core/surface_output.h>
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/contact_monitor.h>

@@ -13,8 +13,8 @@
 #include <demfe/dem/walls.h>
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <set>
 #include <tuple>

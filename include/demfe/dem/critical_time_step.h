@@ -63,10 +63,10 @@ namespace demfe::dem
   template <int dim, typename Law, typename ParameterLookup>
   double
   estimate_critical_time_step (
-    const Particles<dim>         &p,
-    const std::set<unsigned int> &wall_materials,
-    const ParameterLookup        &parameters,
-    const double                  impact_velocity,
+    const Particles<dim>           &p,
+    const std::set<unsigned int>   &wall_materials,
+    const ParameterLookup          &parameters,
+    const double                    impact_velocity,
     const std::function<const laws::BrittleBond::Parameters *(
       unsigned int, unsigned int)> &bonds = nullptr)
   {
