@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <demfe/core/parameter_checks.h>
 #include <demfe/coupling/application.h>
 #include <demfe/coupling/coupled_problem.h>
 
@@ -32,5 +33,22 @@ namespace demfe::coupling
                 << summary["wall_time"].get<double> () << " s\n"
                 << "demfe-coupled: output in " << p.output_directory
                 << "/ (history.csv, summary.json, coupled.pvd)" << std::endl;
+    if (summary.contains ("quasi_static"))
+    {
+      const nlohmann::json &q = summary["quasi_static"];
+      AssertThrow (
+        q["converged"].get<bool> (),
+        dealii::ExcMessage (
+          "the quasi-static run did not converge: " +
+          std::to_string (q["increments"].size ()) + " of " +
+          std::to_string (q["load_increments"].get<unsigned int> ()) +
+          " load increments converged, residuals FE " +
+          core::format_number (q["fe_residual"].get<double> ()) + ", DEM " +
+          core::format_number (q["dem_residual"].get<double> ()) +
+          " against 'Coupling/Quasi-static/Tolerance' = " +
+          core::format_number (q["tolerance"].get<double> ()) +
+          "; raise 'Coupling/End time' or 'Quasi-static/Max FE steps' "
+          "(summary.json marks the run not converged)"));
+    }
   }
 } // namespace demfe::coupling

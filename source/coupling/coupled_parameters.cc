@@ -66,7 +66,18 @@ namespace demfe::coupling
                            "Converged when the unbalanced force of the FE "
                            "body and of the particles are both below this "
                            "fraction of the applied load.");
-        prm.declare_entry ("Max FE steps", "1000000", Integer (1));
+        prm.declare_entry ("Max FE steps",
+                           "1000000",
+                           Integer (1),
+                           "Of the whole run (all increments).");
+        prm.declare_entry ("Load increments",
+                           "1",
+                           Integer (),
+                           "Apply the external loads (the particles' gravity "
+                           "and prescribed forces, the FE body force and "
+                           "tractions) in this many equal increments, each "
+                           "relaxed until converged; quasi-static schemes "
+                           "only.");
         prm.declare_entry ("Mass scaling",
                            "true",
                            Bool (),
@@ -174,9 +185,13 @@ namespace demfe::coupling
     p.end_time         = c.get_double ("End time", Range::non_negative ());
     {
       core::PrmScope q (c, "Quasi-static");
-      p.tolerance    = q.get_double ("Tolerance", Range::open (0, 1));
-      p.max_fe_steps = q.get_integer ("Max FE steps");
-      p.mass_scaling = q.get_bool ("Mass scaling");
+      p.tolerance             = q.get_double ("Tolerance", Range::open (0, 1));
+      p.max_fe_steps          = q.get_integer ("Max FE steps");
+      p.mass_scaling          = q.get_bool ("Mass scaling");
+      const double increments = q.get_integer ("Load increments");
+      core::check_parameter (
+        q.path ("Load increments"), increments, Range::closed (1, 1e6));
+      p.load_increments = increments;
     }
     {
       core::PrmScope o (c, "Output");

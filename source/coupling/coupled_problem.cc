@@ -90,6 +90,10 @@ namespace demfe::coupling
       void
       copy_surface ();
 
+      /// Load factor k/N of increment @p k on both sides.
+      void
+      start_increment (const unsigned int k);
+
       VectorType
       ghosted (const VectorType &v, const dealii::IndexSet &relevant) const;
 
@@ -136,12 +140,16 @@ namespace demfe::coupling
       double                 max_heat_mismatch  = 0.;
       double                 heat_to_body       = 0.;
 
-      // Quasi-static convergence.
-      double        fe_residual   = 1.;
-      double        dem_residual  = 1.;
-      double        previous_norm = 0.;
-      bool          converged     = false;
-      unsigned long fe_steps      = 0;
+      // Quasi-static convergence, per load increment.
+      double         fe_residual     = 1.;
+      double         dem_residual    = 1.;
+      double         previous_norm   = 0.;
+      bool           converged       = false;
+      unsigned long  fe_steps        = 0;
+      unsigned int   increment       = 1;
+      double         load_factor     = 1.;
+      unsigned long  increment_start = 0;
+      nlohmann::json increments      = nlohmann::json::array ();
 
       std::unique_ptr<core::CsvWriter>                         history;
       std::vector<std::pair<double, std::vector<std::string>>> snapshots;
@@ -337,6 +345,15 @@ namespace demfe::coupling
         scene, std::vector<dem::SurfaceMesh<dim>>{surface->mesh ()});
 
       surface_index = dem->surface_meshes ().size () - 1;
+      AssertThrow (cp.load_increments == 1 || scheme == Scheme::relaxation ||
+                     scheme == Scheme::static_iteration,
+                   dealii::ExcMessage (
+                     "parameter 'Coupling/Quasi-static/Load increments' = " +
+                     std::to_string (cp.load_increments) +
+                     ": increments apply to quasi-static runs only (FE "
+                     "Problem = dynamic_relaxation or elasticity), this one "
+                     "is " +
+                     name_of (scheme) + "; allowed range: [1, 1]"));
       if (elasticity)
       {
         forces = std::make_unique<NodalTransfer<dim>> (
@@ -375,6 +392,7 @@ namespace demfe::coupling
                                    ghosted (heat->solution (), heat_relevant));
       }
       copy_surface ();
+      start_increment (1);
       dem->before_forces = [this] (const unsigned long step, const double t)
       { before_forces (step, t); };
       dem->after_forces = [this] (const unsigned long step, const double t)
@@ -399,6 +417,17 @@ namespace demfe::coupling
       target.vertices               = surface->mesh ().vertices;
       target.velocities             = surface->mesh ().velocities;
       target.temperatures           = surface->mesh ().temperatures;
+    }
+
+    template <int dim>
+    void
+    Problem<dim>::start_increment (const unsigned int k)
+    {
+      increment   = k;
+      load_factor = double (k) / cp.load_increments;
+      dem->set_load_factor (load_factor);
+      if (elasticity)
+        elasticity->set_load_factor (load_factor);
     }
 
     template <int dim>
@@ -513,19 +542,43 @@ namespace demfe::coupling
           unbalanced += p.force[i].norm ();
           weight_sum += p.mass[i];
         }
-        dem_residual = weight_sum * gravity > 0.
-                         ? unbalanced / (weight_sum * gravity)
-                         : unbalanced;
-        converged =
-          n > 1 && fe_residual < cp.tolerance && dem_residual < cp.tolerance;
+        // Relative to the weight of this increment.
+        const double applied = load_factor * weight_sum * gravity;
+        dem_residual         = applied > 0. ? unbalanced / applied : unbalanced;
       }
+      const bool increment_converged =
+        (scheme == Scheme::relaxation || scheme == Scheme::static_iteration) &&
+        n > increment_start + 1 && fe_residual < cp.tolerance &&
+        dem_residual < cp.tolerance;
 
-      if (n % cp.history_interval == 0 || converged)
+      if (n % cp.history_interval == 0 || increment_converged)
         record (n, t);
       if (n == 0 ||
           (cp.snapshot_interval > 0 && n % cp.snapshot_interval == 0) ||
-          converged)
+          increment_converged)
         snapshot (t);
+      if (increment_converged)
+      {
+        increments.push_back ({{"increment", increment},
+                               {"load_factor", load_factor},
+                               {"fe_steps", n - increment_start},
+                               {"time", t},
+                               {"fe_residual", fe_residual},
+                               {"dem_residual", dem_residual}});
+        if (root)
+          std::cout << "demfe-coupled: load increment " << increment << "/"
+                    << cp.load_increments << " (factor " << load_factor
+                    << ") converged in " << n - increment_start
+                    << " FE steps: residuals FE " << fe_residual << ", DEM "
+                    << dem_residual << std::endl;
+        if (increment < cp.load_increments)
+        {
+          start_increment (increment + 1);
+          increment_start = n;
+        }
+        else
+          converged = true;
+      }
       contact_force_sum = dealii::Tensor<1, dim> ();
       if (dynamics)
         dynamics->move ();
@@ -601,6 +654,8 @@ namespace demfe::coupling
       }
       if (scheme == Scheme::relaxation || scheme == Scheme::static_iteration)
       {
+        row.push_back (increment);
+        row.push_back (load_factor);
         row.push_back (fe_residual);
         row.push_back (dem_residual);
       }
@@ -654,6 +709,8 @@ namespace demfe::coupling
       }
       if (quasi_static)
       {
+        c.push_back ("increment");
+        c.push_back ("load_factor");
         c.push_back ("fe_residual");
         c.push_back ("dem_residual");
       }
@@ -749,7 +806,9 @@ namespace demfe::coupling
         summary["quasi_static"] = {{"converged", converged},
                                    {"fe_residual", fe_residual},
                                    {"dem_residual", dem_residual},
-                                   {"tolerance", cp.tolerance}};
+                                   {"tolerance", cp.tolerance},
+                                   {"load_increments", cp.load_increments},
+                                   {"increments", increments}};
       summary["wall_time"] = timer.wall_time ();
       if (root)
       {

@@ -23,6 +23,7 @@ namespace demfe::dem
   template <int dim>
   ExternalLoads<dim>::ExternalLoads (const SceneParameters<dim> &scene)
       : load_of_particle (scene.particles.size (), -1)
+      , full_gravity (scene.gravity)
       , gravity (scene.gravity)
       , damping (scene.background_damping)
       , damping_coefficient (scene.background_damping_coefficient)
@@ -55,10 +56,10 @@ namespace demfe::dem
     {
       if (l.force)
         for (unsigned int d = 0; d < dim; ++d)
-          p.force[l.particle][d] += l.force->value (time, d);
+          p.force[l.particle][d] += load_factor * l.force->value (time, d);
       if (l.moment)
         for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
-          p.torque[l.particle][d] += l.moment->value (time, d);
+          p.torque[l.particle][d] += load_factor * l.moment->value (time, d);
     }
   }
 
@@ -71,8 +72,16 @@ namespace demfe::dem
     dealii::Tensor<1, dim> f = p.mass[i] * gravity;
     if (load_of_particle[i] >= 0 && loads[load_of_particle[i]].force)
       for (unsigned int d = 0; d < dim; ++d)
-        f[d] += loads[load_of_particle[i]].force->value (time, d);
+        f[d] += load_factor * loads[load_of_particle[i]].force->value (time, d);
     return f;
+  }
+
+  template <int dim>
+  void
+  ExternalLoads<dim>::set_load_factor (const double factor)
+  {
+    load_factor = factor;
+    gravity     = factor * full_gravity;
   }
 
   template <int dim>

@@ -301,6 +301,13 @@ namespace demfe::dem
   }
 
   template <int dim>
+  void
+  Simulation<dim>::set_load_factor (const double factor)
+  {
+    loads.set_load_factor (factor);
+  }
+
+  template <int dim>
   unsigned long
   Simulation<dim>::n_steps () const
   {

@@ -197,6 +197,20 @@ namespace demfe::fem
 
   template <int dim>
   void
+  Elasticity<dim>::set_load_factor (const double factor)
+  {
+    load_factor = factor;
+  }
+
+  template <int dim>
+  double
+  Elasticity<dim>::get_load_factor () const
+  {
+    return load_factor;
+  }
+
+  template <int dim>
+  void
   Elasticity<dim>::external_force (const double time, VectorType &force)
   {
     force.reinit (owned, comm);
@@ -263,10 +277,11 @@ namespace demfe::fem
         force.add (local_dofs, cell_rhs);
       }
     force.compress (dealii::VectorOperation::add);
+    force *= load_factor;
     dealii::Utilities::MPI::sum (integrals, comm, integrals);
     for (unsigned int b = 0; b < tractions.size (); ++b)
       for (unsigned int d = 0; d < dim; ++d)
-        traction_integrals[b][d] = integrals[b * dim + d];
+        traction_integrals[b][d] = load_factor * integrals[b * dim + d];
     if (nodal_load)
     {
       VectorType extra (owned, comm);

@@ -301,116 +301,161 @@ namespace demfe::fem
     const double         time      = prm.end_time;
     const double dt = prm.courant_number * elasticity.critical_time_step ();
     const bool   viscous = prm.relaxation_damping == RelaxationDamping::viscous;
+    const unsigned int n_increments = prm.relaxation_increments;
 
     RunOutput output (prm.output_directory, elasticity.communicator ());
-    output.open_history (
-      {"iteration", "relative_residual", "kinetic_energy", "damping"});
+    output.open_history ({"increment",
+                          "load_factor",
+                          "iteration",
+                          "relative_residual",
+                          "kinetic_energy",
+                          "damping"});
 
+    // The full load: f_ext on the free dofs and the prescribed values g.
     VectorType &u = elasticity.solution ();
     u             = elasticity.make_vector ();
-    dirichlet.apply (time, u);
-    VectorType f_ext, f_int = elasticity.make_vector ();
+    VectorType g  = elasticity.make_vector ();
+    dirichlet.apply (time, g);
+    VectorType f_full, f_ext, f_int = elasticity.make_vector ();
     VectorType r = elasticity.make_vector (), a = elasticity.make_vector ();
-    elasticity.external_force (time, f_ext);
-    dirichlet.set_zero (f_ext);
-    K.vmult (f_int, u);
-    r = f_ext;
-    r -= f_int;
-    dirichlet.set_zero (r);
-    double reference = f_ext.l2_norm ();
+    elasticity.external_force (time, f_full);
+    dirichlet.set_zero (f_full);
+    VectorType free (f_full);
+    free = 1;
+    dirichlet.set_zero (free);
+    double reference = f_full.l2_norm ();
     if (reference == 0)
-      reference = r.l2_norm (); // loaded by prescribed displacements only
+    {
+      // Loaded by prescribed displacements only: their first residual.
+      K.vmult (f_int, g);
+      r = f_int;
+      dirichlet.set_zero (r);
+      reference = r.l2_norm ();
+    }
     AssertThrow (
       reference > 0,
       dealii::ExcMessage ("dynamic relaxation: no load, nothing to do"));
 
-    divide (r, mass, a);
-    VectorType v_half (a);
-    v_half *= dt / 2;
-    VectorType free (f_ext);
-    free = 1;
-    dirichlet.set_zero (free);
-    double       residual = 1, kinetic_old = 0, c = 0;
-    unsigned int iteration = 0, next_report = 1;
-    double       next_decade = 0.1;
-    const bool   root        = output.is_root ();
-    for (iteration = 1; iteration <= prm.relaxation_max_iterations; ++iteration)
+    double         residual = 1, c = 0;
+    unsigned int   iteration = 0, total_iterations = 0;
+    const bool     root       = output.is_root ();
+    nlohmann::json increments = nlohmann::json::array ();
+    VectorType     v_half (a);
+    for (unsigned int k = 1; k <= n_increments; ++k)
     {
-      u.add (dt, v_half);
+      // Increment k: the loads times k/N, relaxed from the previous
+      // equilibrium (its prescribed values moved to the new ones).
+      const double factor = double (k) / n_increments;
+      f_ext               = f_full;
+      f_ext *= factor;
+      u.scale (free);
+      u.add (factor, g);
       K.vmult (f_int, u);
       r = f_ext;
       r -= f_int;
       dirichlet.set_zero (r);
-      // One reduction per iteration: |r|^2, u.K u and u.M u on the free
-      // dofs (r and free are zero on the prescribed ones), v.M v.
-      double sums[4] = {0, 0, 0, 0};
-      {
-        const double *ri = r.begin (), *fi = f_int.begin (),
-                     *mi = mass.begin (), *vi = v_half.begin (),
-                     *ei = free.begin ();
-        for (const double *ui = u.begin (); ui != u.end ();
-             ++ui, ++ri, ++fi, ++mi, ++vi, ++ei)
-        {
-          sums[0] += *ri * *ri;
-          sums[1] += *ei * *ui * *fi;
-          sums[2] += *ei * *mi * *ui * *ui;
-          sums[3] += *mi * *vi * *vi;
-        }
-        dealii::Utilities::MPI::sum (dealii::ArrayView<const double> (sums, 4),
-                                     elasticity.communicator (),
-                                     dealii::ArrayView<double> (sums, 4));
-      }
-      residual             = std::sqrt (sums[0]) / reference;
-      const double kinetic = 0.5 * sums[3];
-      if (iteration % prm.history_interval == 0 ||
-          residual < prm.relaxation_tolerance)
-        output.history_row ({double (iteration), residual, kinetic, c});
-      if (root && (residual < next_decade || iteration == next_report))
-      {
-        std::cout << "  dynamic relaxation: iteration " << iteration
-                  << ", relative residual " << residual << std::endl;
-        while (residual < next_decade)
-          next_decade /= 10;
-        next_report *= 10;
-      }
-      AssertThrow (std::isfinite (residual),
-                   dealii::ExcMessage ("dynamic relaxation diverged at "
-                                       "iteration " +
-                                       std::to_string (iteration) +
-                                       ": reduce Time/Courant number"));
-      if (residual < prm.relaxation_tolerance)
-        break;
       divide (r, mass, a);
-      if (viscous)
+      v_half = a;
+      v_half *= dt / 2;
+      double       kinetic_old = 0;
+      unsigned int next_report = 1;
+      double       next_decade = 0.1;
+      residual                 = 1;
+      for (iteration = 1; iteration <= prm.relaxation_max_iterations;
+           ++iteration)
       {
-        // Underwood: c = 2 omega_1 with omega_1^2 the Rayleigh quotient of u.
-        c = sums[2] > 0 ? 2 * std::sqrt (std::max (0.0, sums[1] / sums[2])) : 0;
-        v_half.sadd ((2 - c * dt) / (2 + c * dt), 2 * dt / (2 + c * dt), a);
+        u.add (dt, v_half);
+        K.vmult (f_int, u);
+        r = f_ext;
+        r -= f_int;
+        dirichlet.set_zero (r);
+        // One reduction per iteration: |r|^2, u.K u and u.M u on the free
+        // dofs (r and free are zero on the prescribed ones), v.M v.
+        double sums[4] = {0, 0, 0, 0};
+        {
+          const double *ri = r.begin (), *fi = f_int.begin (),
+                       *mi = mass.begin (), *vi = v_half.begin (),
+                       *ei = free.begin ();
+          for (const double *ui = u.begin (); ui != u.end ();
+               ++ui, ++ri, ++fi, ++mi, ++vi, ++ei)
+          {
+            sums[0] += *ri * *ri;
+            sums[1] += *ei * *ui * *fi;
+            sums[2] += *ei * *mi * *ui * *ui;
+            sums[3] += *mi * *vi * *vi;
+          }
+          dealii::Utilities::MPI::sum (
+            dealii::ArrayView<const double> (sums, 4),
+            elasticity.communicator (),
+            dealii::ArrayView<double> (sums, 4));
+        }
+        // Relative to the load of this increment.
+        residual             = std::sqrt (sums[0]) / (factor * reference);
+        const double kinetic = 0.5 * sums[3];
+        if (iteration % prm.history_interval == 0 ||
+            residual < prm.relaxation_tolerance)
+          output.history_row (
+            {double (k), factor, double (iteration), residual, kinetic, c});
+        if (root && (residual < next_decade || iteration == next_report))
+        {
+          std::cout << "  dynamic relaxation: increment " << k << "/"
+                    << n_increments << ", iteration " << iteration
+                    << ", relative residual " << residual << std::endl;
+          while (residual < next_decade)
+            next_decade /= 10;
+          next_report *= 10;
+        }
+        AssertThrow (std::isfinite (residual),
+                     dealii::ExcMessage ("dynamic relaxation diverged at "
+                                         "iteration " +
+                                         std::to_string (iteration) +
+                                         ": reduce Time/Courant number"));
+        if (residual < prm.relaxation_tolerance)
+          break;
+        divide (r, mass, a);
+        if (viscous)
+        {
+          // Underwood: c = 2 omega_1 with omega_1^2 the Rayleigh quotient
+          // of u.
+          c =
+            sums[2] > 0 ? 2 * std::sqrt (std::max (0.0, sums[1] / sums[2])) : 0;
+          v_half.sadd ((2 - c * dt) / (2 + c * dt), 2 * dt / (2 + c * dt), a);
+        }
+        else if (kinetic < kinetic_old)
+        {
+          // Kinetic damping: a peak of the kinetic energy has passed;
+          // restart from rest.
+          v_half = a;
+          v_half *= dt / 2;
+          kinetic_old = 0;
+        }
+        else
+        {
+          v_half.add (dt, a);
+          kinetic_old = kinetic;
+        }
       }
-      else if (kinetic < kinetic_old)
-      {
-        // Kinetic damping: a peak of the kinetic energy has passed; restart
-        // from rest.
-        v_half = a;
-        v_half *= dt / 2;
-        kinetic_old = 0;
-      }
-      else
-      {
-        v_half.add (dt, a);
-        kinetic_old = kinetic;
-      }
+      iteration = std::min (iteration, prm.relaxation_max_iterations);
+      total_iterations += iteration;
+      AssertThrow (residual < prm.relaxation_tolerance,
+                   dealii::ExcMessage (
+                     "dynamic relaxation did not converge in 'Dynamic "
+                     "relaxation/Max iterations' = " +
+                     std::to_string (prm.relaxation_max_iterations) +
+                     " iterations of load increment " + std::to_string (k) +
+                     " of " + std::to_string (n_increments) +
+                     " (relative residual " + core::format_number (residual) +
+                     ")"));
+      increments.push_back ({{"increment", k},
+                             {"load_factor", factor},
+                             {"iterations", iteration},
+                             {"relative_residual", residual},
+                             {"max_displacement", u.linfty_norm ()}});
     }
-    AssertThrow (
-      residual < prm.relaxation_tolerance,
-      dealii::ExcMessage ("dynamic relaxation did not converge in 'Dynamic "
-                          "relaxation/Max iterations' = " +
-                          std::to_string (prm.relaxation_max_iterations) +
-                          " iterations (relative residual " +
-                          core::format_number (residual) + ")"));
     if (root)
-      std::cout << "  dynamic relaxation converged: " << iteration
-                << " iterations, relative residual " << residual << std::endl;
+      std::cout << "  dynamic relaxation converged: " << total_iterations
+                << " iterations in " << n_increments
+                << " increment(s), relative residual " << residual << std::endl;
     if (prm.write_vtu)
       output.add_snapshot (time,
                            elasticity.write_vtu (u, output.directory (), 0));
@@ -422,7 +467,8 @@ namespace demfe::fem
     summary["ranks"] =
       dealii::Utilities::MPI::n_mpi_processes (elasticity.communicator ());
     summary["time_step"]         = dt;
-    summary["iterations"]        = iteration;
+    summary["iterations"]        = total_iterations;
+    summary["increments"]        = increments;
     summary["relative_residual"] = residual;
     summary["max_displacement"]  = u.linfty_norm ();
     const auto forces            = elasticity.boundary_forces (u, time);

@@ -71,8 +71,12 @@ namespace demfe::fem
   void
   ExplicitDynamics<dim>::accelerate (const VectorType &f_c)
   {
-    if (t == 0. || elasticity.loads_depend_on_time ())
+    if (t == 0. || elasticity.loads_depend_on_time () ||
+        elasticity.get_load_factor () != base_load_factor)
+    {
       elasticity.external_force (t, base_load);
+      base_load_factor = elasticity.get_load_factor ();
+    }
     load = base_load;
     load += f_c;
     elasticity.internal_force (u, f_int);

@@ -233,7 +233,14 @@ namespace demfe::fem
                        "1e-8",
                        Double (),
                        "Stop when |unbalanced force| < Tolerance |load|.");
-    prm.declare_entry ("Max iterations", "1000000", Integer ());
+    prm.declare_entry (
+      "Max iterations", "1000000", Integer (), "Per load increment.");
+    prm.declare_entry ("Load increments",
+                       "1",
+                       Integer (),
+                       "Apply the loads (body force, tractions, prescribed "
+                       "displacements) in this many equal increments, each "
+                       "relaxed to the tolerance.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Solver");
@@ -425,6 +432,10 @@ namespace demfe::fem
       core::check_parameter (
         s.path ("Max iterations"), n, Range::closed (1, 1e9));
       p.relaxation_max_iterations = n;
+      const double increments     = s.get_integer ("Load increments");
+      core::check_parameter (
+        s.path ("Load increments"), increments, Range::closed (1, 1e6));
+      p.relaxation_increments = increments;
     }
     {
       core::PrmScope s (prm, "Solver");

@@ -152,6 +152,44 @@ namespace
                       weight,
                       1e-6);
 
+    // The same load in 3 increments: each converged increment k carries
+    // (k/3) of the weight, and the beam (linear) deflects by (k/3) of the
+    // full deflection.
+    const nlohmann::json si =
+      run (c,
+           "beam_row.prm",
+           "beam_increments",
+           {{"Coupling/Quasi-static/Load increments", "3"}});
+    c.check.is_true ("beam in 3 load increments: all 3 converged",
+                     si["quasi_static"]["converged"].get<bool> () &&
+                       si["quasi_static"]["increments"].size () == 3);
+    const auto hi = history (c, "beam_increments");
+    for (unsigned int k = 1; k <= 3; ++k)
+    {
+      // The converged state of increment k: its last history row.
+      std::size_t row = 0;
+      for (std::size_t i = 0; i < hi.at ("increment").size (); ++i)
+        if (hi.at ("increment")[i] == k)
+          row = i;
+      const std::string name = "beam, increment " + std::to_string (k) + "/3";
+      c.check.relative (name + ": mid-span deflection against (k/3) x "
+                               "Timoshenko",
+                        -hi.at ("probe_uy")[row],
+                        k / 3. * deflection,
+                        0.02);
+      c.check.relative (name + ": vertical reactions against (k/3) x the "
+                               "total weight",
+                        hi.at ("reaction_0_y")[row] +
+                          hi.at ("reaction_1_y")[row],
+                        k / 3. * weight,
+                        1e-6);
+    }
+    c.check.relative ("beam: 3 load increments against one, mid-span "
+                      "deflection",
+                      -hi.at ("probe_uy").back (),
+                      u_dr,
+                      1e-4);
+
     const nlohmann::json st =
       run (c,
            "beam_row.prm",

@@ -227,6 +227,32 @@ namespace
                       -0.01 * 0.05,
                       1e-6);
     m.add ("kinetic DR u(L)", end_u, 1e-6);
+
+    // The same bar loaded in 4 increments: each one relaxes to the linear
+    // solution of its load factor k/4, u(L) = (k/4) t L / E.
+    auto stepped_prm                  = bar_prm;
+    stepped_prm.relaxation_increments = 4;
+    stepped_prm.output_directory      = c.output + "/kinetic_bar_increments";
+    fem::Elasticity<2> stepped (stepped_prm, c.comm);
+    stepped.setup ();
+    const nlohmann::json stepped_summary =
+      fem::run_dynamic_relaxation (stepped);
+    const nlohmann::json &increments = stepped_summary["increments"];
+    c.check.is_true ("kinetic DR bar in 4 increments: 4 converged increments",
+                     increments.size () == 4);
+    const double u_max = stepped_summary["max_displacement"].get<double> ();
+    for (unsigned int k = 0; k + 1 < increments.size (); ++k)
+      c.check.relative ("kinetic DR bar, increment " + std::to_string (k + 1) +
+                          ": max |u| against (k/4) max |u| of the full load",
+                        increments[k]["max_displacement"].get<double> (),
+                        (k + 1) / 4. * u_max,
+                        1e-6);
+    c.check.relative ("kinetic DR bar in 4 increments: u(L) vs t L / E",
+                      stepped.point_value (stepped.solution (), {1, 0.025}) (0),
+                      0.01,
+                      1e-6);
+    std::cout << "  kinetic damping, bar in 4 increments: "
+              << stepped_summary["iterations"] << " iterations" << std::endl;
     return m;
   }
 

@@ -45,6 +45,10 @@ namespace demfe::coupling
     double        tolerance;
     unsigned long max_fe_steps;
     bool          mass_scaling;
+    /// The external loads (the particles' gravity and prescribed forces,
+    /// the FE body force and tractions) applied in this many equal steps,
+    /// each relaxed to the tolerance.
+    unsigned int load_increments;
 
     std::string         output_directory;
     unsigned int        snapshot_interval;

@@ -35,6 +35,11 @@ namespace demfe::dem
     void
     apply_background_damping (Particles<dim> &p) const;
 
+    /// Scale gravity and the prescribed forces and moments by @p factor
+    /// (load increments of a quasi-static run).
+    void
+    set_load_factor (const double factor);
+
   private:
     struct Load
     {
@@ -45,7 +50,9 @@ namespace demfe::dem
 
     std::vector<Load>      loads;
     std::vector<int>       load_of_particle;
+    dealii::Tensor<1, dim> full_gravity;
     dealii::Tensor<1, dim> gravity;
+    double                 load_factor = 1.;
     BackgroundDamping      damping;
     double                 damping_coefficient;
   };

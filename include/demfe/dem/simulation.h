@@ -50,6 +50,11 @@ namespace demfe::dem
     double
     time_step () const;
 
+    /// Scale the external loads (gravity, prescribed forces and moments)
+    /// by @p factor from the next step on: load increments.
+    void
+    set_load_factor (const double factor);
+
     unsigned long
     n_steps () const;
 

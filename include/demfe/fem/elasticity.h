@@ -49,7 +49,16 @@ namespace demfe::fem
     void
     set_nodal_load (const NodalLoad &load);
 
-    /// f_ext(t): body force, Neumann tractions and the nodal load.
+    /// Scale the body force and the Neumann tractions (not the nodal load)
+    /// by @p factor: load increments of a quasi-static run.
+    void
+    set_load_factor (const double factor);
+
+    double
+    get_load_factor () const;
+
+    /// f_ext(t): body force and Neumann tractions (times the load factor),
+    /// and the nodal load.
     void
     external_force (const double time, VectorType &force);
     /// f_int = K u (@p u owned layout).
@@ -146,6 +155,7 @@ namespace demfe::fem
     /// Integral of each Neumann traction at the last external_force().
     std::vector<std::vector<double>> traction_integrals;
     NodalLoad                        nodal_load;
+    double                           load_factor   = 1.;
     double                           critical_step = 0;
     double                           wave_step     = 0;
   };

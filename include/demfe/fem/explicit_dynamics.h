@@ -92,6 +92,8 @@ namespace demfe::fem
     double           alpha = 0.;
     VectorType       mass;
     VectorType       u, v_half, a, f_int, load, base_load;
+    /// The Elasticity load factor base_load was assembled with.
+    double base_load_factor = 1.;
     /// One per dof of each component (momentum), zero on prescribed dofs
     /// (residual).
     std::vector<VectorType> component;

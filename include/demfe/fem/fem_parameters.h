@@ -107,6 +107,7 @@ namespace demfe::fem
     RelaxationDamping relaxation_damping;
     double            relaxation_tolerance;
     unsigned int      relaxation_max_iterations;
+    unsigned int      relaxation_increments;
 
     // Linear solver
     double       solver_tolerance;
