@@ -19,6 +19,51 @@ namespace demfe::dem
     /// Cells per direction stay below this, so that keys fit 64 bits.
     constexpr double max_cells = 1 << 20;
 
+    /// Footprint radius of a contact of a particle of radius @p r with a
+    /// plane at overlap @p delta: the Hertz contact radius, a^2 = R* h
+    /// (eq. 92, R* = r against a plane), also the length scale in 2D.
+    double
+    footprint (const double r, const double delta)
+    {
+      return std::sqrt (r * delta);
+    }
+
+    /// Contacts of one particle with one surface, contacts [first, end):
+    /// where their footprints overlap, both count the same material. At a
+    /// slightly concave kink the particle overlaps both facets by almost
+    /// the same depth, and counting both doubles the force. Contact c keeps
+    /// the share delta_c / (delta_c + sum_o g_co delta_o), with
+    /// g_co = max(0, 1 - |x_c - x_o| / (a_c + a_o)) for normals less than
+    /// 90 degrees apart (a the footprint radius, x the contact point): two
+    /// coincident footprints of equal overlap count once together; apart
+    /// (a V-groove) or alone, a contact counts fully; and the share varies
+    /// continuously as contacts appear, move and vanish.
+    template <int dim>
+    void
+    share_footprints (std::vector<FacetProximity<dim>> &contacts,
+                      const std::size_t                 first,
+                      const double                      r)
+    {
+      for (std::size_t c = first; c < contacts.size (); ++c)
+      {
+        const double delta_c = r - contacts[c].distance;
+        const double a_c     = footprint (r, delta_c);
+        double       sum     = delta_c;
+        for (std::size_t o = first; o < contacts.size (); ++o)
+        {
+          if (o == c || contacts[c].normal * contacts[o].normal <= 0.)
+            continue;
+          const double delta_o = r - contacts[o].distance;
+          const double g =
+            1. - (contacts[c].point - contacts[o].point).norm () /
+                   (a_c + footprint (r, delta_o));
+          if (g > 0.)
+            sum += g * delta_o;
+        }
+        contacts[c].share = delta_c / sum;
+      }
+    }
+
     template <int dim>
     std::array<dealii::Point<dim>, dim>
     corners (const SurfaceMesh<dim> &s, const unsigned int f)
@@ -196,6 +241,7 @@ namespace demfe::dem
               mask |= 1u << a;
           feature.push_back (mask);
         }
+        const std::size_t first = contacts.size ();
         for (unsigned int c = 0; c < group.size (); ++c)
         {
           const FacetProximity<dim> &self    = group[c];
@@ -226,6 +272,8 @@ namespace demfe::dem
           if (!dropped)
             contacts.push_back (self);
         }
+        if (contacts.size () > first + 1)
+          share_footprints (contacts, first, r[i]);
       }
   }
 

@@ -148,8 +148,15 @@ namespace demfe::dem
     std::vector<FacetProximity<dim>> found;
     detector.find (p.position, p.radius, *surfaces, found);
     for (const FacetProximity<dim> &f : found)
-      c.push_back (
-        {f.particle, f.surface, f.facet, f.weights, f.point, {}, {}, 0.});
+      c.push_back ({f.particle,
+                    f.surface,
+                    f.facet,
+                    f.weights,
+                    f.point,
+                    {},
+                    {},
+                    0.,
+                    f.share});
     return c;
   }
 
@@ -204,7 +211,7 @@ namespace demfe::dem
     for (const SurfaceContact<dim> &c : surface_contacts)
       if (surface_temperature (c, theta_s))
         row[c.particle] +=
-          conductance (p.radius[c.particle], theta[c.particle]);
+          c.share * conductance (p.radius[c.particle], theta[c.particle]);
     for (const HeatRecord &c : contacts)
     {
       const double h = conductance (c);
@@ -357,8 +364,8 @@ namespace demfe::dem
     for (const SurfaceContact<dim> &c : surface_contacts)
       if (surface_temperature (c, theta_s))
       {
-        const unsigned int i    = c.particle;
-        const double       flow = -conductance (p.radius[i], theta[i]) *
+        const unsigned int i = c.particle;
+        const double flow    = -c.share * conductance (p.radius[i], theta[i]) *
                             (theta[i] - theta_s); // eq. 127
         q[i] += flow;
         heat_from_surfaces += flow * dt;

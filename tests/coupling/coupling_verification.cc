@@ -1,7 +1,8 @@
 // Verification of the DEM-FE coupling (issue 7) against analytic values:
 // `test_coupling <case> <parameter_files dir> <output dir> [--compare-serial]`.
 //   impact      ball on the end of a free elastic bar, explicit FE: momentum
-//               conserved, energy error shrinking with the step (table)
+//               conserved, energy error shrinking with the step (table),
+//               and with the ball on a face node (shared footprints)
 //   beam        particles on a clamped beam by dynamic relaxation: mid-span
 //               deflection against Timoshenko, reactions against the weight,
 //               against the static iteration
@@ -123,6 +124,37 @@ namespace
                        1. / 1.8);
     c.check.at_most (
       "impact: energy error at the finest step", errors.back (), 1e-2);
+
+    // The ball centred on a face node (y = 0.01): the face kinks under it,
+    // and the two contacts of a concave kink share their footprint
+    // (doc/walls.md). Counted fully they created 2.6e-3 of the energy at
+    // any step; shared, the error is the scheme's, as off the node.
+    const std::string node = "impact_node";
+    run (c,
+         "impact_bar.prm",
+         node,
+         {{"Coupling/Sub-steps", "4"},
+          {"Coupling/Output/Snapshot interval", "0"},
+          {"DEM/Particles/Particle 0/Position", "-0.0052, 0.01"},
+          {"DEM/Time/Time step", "5e-7"}});
+    const auto h     = history (c, node);
+    double     worst = 0.;
+    for (std::size_t i = 0; i < h.at ("time").size (); ++i)
+      worst = std::max (worst,
+                        std::abs (h.at ("dem_kinetic_energy")[i] +
+                                  h.at ("dem_contact_energy")[i] +
+                                  h.at ("fe_kinetic_energy")[i] +
+                                  h.at ("fe_strain_energy")[i] - e0) /
+                          e0);
+    c.check.at_most ("impact on a face node, dt_DEM = 5e-7 s: max |E - E0| "
+                     "/ E0 (2.6e-3 without shared footprints)",
+                     worst,
+                     1e-4);
+    c.check.relative (node + ": momentum of ball and bar at the end",
+                      h.at ("dem_momentum_x").back () +
+                        h.at ("fe_momentum_x").back (),
+                      p0,
+                      1e-6);
   }
 
   void

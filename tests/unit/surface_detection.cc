@@ -2,9 +2,11 @@
 // triangle mesh and a straight polyline a particle has exactly one contact
 // wherever it is (facet interiors, edges, vertices of six triangles, points
 // within round-off of them), at the analytic foot point and distance; a
-// convex ridge gives one contact, a concave valley two.
+// convex ridge gives one contact, a concave valley two; at a slightly
+// concave kink the two contacts share their footprint and count once.
 #include "checker.h"
 
+#include <demfe/core/parameter_checks.h>
 #include <demfe/dem/surface_detection.h>
 
 #include <algorithm>
@@ -126,6 +128,51 @@ main ()
         check.is_true (sign > 0. ? "valley: two contacts"
                                  : "ridge: one contact",
                        found_2d.size () == (sign > 0. ? 2u : 1u));
+      }
+
+      // A kink of small angle phi under a disc at overlap 0.1 R above its
+      // vertex, from convex (phi < 0) through flat to concave (phi > 0).
+      // Concave, the disc overlaps both faces by about the same depth; the
+      // footprint shares make the two count once together, so the
+      // Hertz-type resultant sum share_c delta_c^{3/2} n_c stays within
+      // (the share's first-order term) 2 |phi| of the flat one instead of
+      // doubling. The valley of slope 0.5 keeps two full contacts.
+      const double flat_force = std::pow (0.1 * R, 1.5);
+      double       worst_kink = 0.;
+      for (const double phi : {-1e-2, -1e-3, -1e-4, 1e-4, 1e-3, 1e-2})
+      {
+        const double t = std::tan (phi);
+        const auto   kink =
+          polyline ({{-0.05, 0.05 * t}, {0., 0.}, {0.05, 0.05 * t}});
+        detector_2d.find (
+          {dealii::Point<2> (0., 0.9 * R)}, {R}, kink, found_2d);
+        dealii::Tensor<1, 2> resultant;
+        for (const auto &c : found_2d)
+          resultant += c.share * std::pow (R - c.distance, 1.5) * c.normal;
+        worst_kink = std::max (
+          worst_kink,
+          (resultant - flat_force * dealii::Tensor<1, 2> ({0., 1.})).norm () /
+            (flat_force * std::abs (phi)));
+        check.is_true ("kink at phi = " + core::format_number (phi) + ": " +
+                         (phi > 0. ? "two contacts" : "one contact"),
+                       found_2d.size () == (phi > 0. ? 2u : 1u));
+      }
+      check.at_most ("kink at |phi| <= 1e-2 rad: |resultant - flat| / (flat "
+                     "|phi|)",
+                     worst_kink,
+                     2.);
+      {
+        const auto valley =
+          polyline ({{-0.05, 0.05 * slope}, {0., 0.}, {0.05, 0.05 * slope}});
+        detector_2d.find (
+          {dealii::Point<2> (0., 0.9 * R * std::sqrt (1. + slope * slope))},
+          {R},
+          valley,
+          found_2d);
+        check.is_true ("valley of slope 0.5 at overlap 0.1 R: two contacts "
+                       "of share 1 (their footprints apart)",
+                       found_2d.size () == 2 && found_2d[0].share == 1. &&
+                         found_2d[1].share == 1.);
       }
       return check.exit_code ();
     });

@@ -21,6 +21,16 @@ namespace demfe::dem
       return *this;
     }
 
+    StoredEnergy &
+    operator*= (const double s)
+    {
+      normal *= s;
+      tangential *= s;
+      rolling *= s;
+      bond *= s;
+      return *this;
+    }
+
     double
     total () const
     {

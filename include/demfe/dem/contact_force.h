@@ -51,6 +51,18 @@ namespace demfe::dem
     /// Contact moment T_ij^cont on i (eqs. 7, 113); -T on j.
     AngularVector<dim> moment;
 
+    /// The same contact counted with the fraction @p s (a surface contact
+    /// sharing its footprint, FacetProximity::share).
+    void
+    scale (const double s)
+    {
+      normal_elastic *= s;
+      normal_damping *= s;
+      tangential *= s;
+      slip_dissipation *= s;
+      moment *= s;
+    }
+
     double
     normal () const
     {

@@ -700,13 +700,17 @@ namespace demfe::dem
           temperature ? at_temperature (
                           p.material[i], material, (*temperature)[i], scaled)
                       : parameters (p.material[i], material);
-        NormalElasticResult     elastic;
-        const ContactForce<dim> f =
+        NormalElasticResult elastic;
+        ContactForce<dim>   f =
           Law::evaluate (k, law, h, dt, tracking_energy ? &elastic : nullptr);
+        if (c.share < 1.)
+          f.scale (c.share);
         if (tracking_energy)
         {
           record_energy (k, i, c.surface, true, false, f, c.velocity);
-          stored += Law::stored_energy (k, law, h, elastic);
+          StoredEnergy e = Law::stored_energy (k, law, h, elastic);
+          e *= c.share;
+          stored += e;
         }
         const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
         p.force[i] += f_ij;
@@ -718,7 +722,8 @@ namespace demfe::dem
                                 c.point,
                                 -f_ij,
                                 -f.moment,
-                                f.slip_dissipation});
+                                f.slip_dissipation,
+                                c.share});
         next_surface_states.push_back ({i, c.surface, k.normal, h});
       }
       surface_states.swap (next_surface_states);

@@ -26,6 +26,10 @@ namespace demfe::dem
     double                 distance;
     /// The weights-interpolated vertex velocity at the contact point.
     dealii::Tensor<1, dim> velocity;
+    /// The fraction of a full contact this one counts for: below 1 when its
+    /// footprint overlaps that of another contact of the particle with the
+    /// same surface (a slightly concave kink), see share_footprints().
+    double share = 1.;
   };
 
   /**

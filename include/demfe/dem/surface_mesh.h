@@ -43,6 +43,9 @@ namespace demfe::dem
     AngularVector<dim> moment;
     /// Slip work of this step (eqs. 41-43), the source of eq. 134.
     double slip_work;
+    /// The fraction of a full contact it counts for (FacetProximity::share);
+    /// force and slip work include it, the thermal conductance takes it.
+    double share = 1.;
   };
 
   /// Heat a surface contact delivered to the surface over a thermal update
