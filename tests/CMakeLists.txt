@@ -29,6 +29,10 @@ demfe_add_test_program(surface_detection unit/surface_detection.cc)
 add_test(NAME unit.surface_detection COMMAND test_surface_detection)
 set_tests_properties(unit.surface_detection PROPERTIES LABELS unit)
 
+demfe_add_test_program(impact_overlap unit/impact_overlap.cc)
+add_test(NAME unit.impact_overlap COMMAND test_impact_overlap)
+set_tests_properties(unit.impact_overlap PROPERTIES LABELS "unit;stability")
+
 demfe_add_test_program(central_difference unit/central_difference.cc)
 add_test(NAME unit.central_difference
   COMMAND test_central_difference ${CMAKE_CURRENT_SOURCE_DIR}/unit/free_flight.prm
@@ -191,7 +195,8 @@ add_test(NAME stability.adaptive_time_step
 demfe_add_test_program(campaign_runner stability/campaign_runner.cc)
 add_test(NAME stability.campaign
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/stability_campaign.py run
-          --runner $<TARGET_FILE:test_campaign_runner> --output ${TEST_OUTPUT}/stability_campaign
+          --runner $<TARGET_FILE:test_campaign_runner> --coupled $<TARGET_FILE:demfe-coupled>
+          --output ${TEST_OUTPUT}/stability_campaign
           --table ${TEST_OUTPUT}/stability_campaign/stability.md)
 set_tests_properties(stability.contact_stiffens stability.balance_error_blowup
   stability.adaptive_time_step stability.campaign PROPERTIES LABELS stability)

@@ -272,7 +272,7 @@ namespace demfe::coupling
       // Sub-steps and the FE step: the DEM step is the scene's (automatic
       // or given), the FE step a whole number of them.
       gravity = scene.gravity.norm ();
-      const double dem_dt =
+      double dem_dt =
         dem::Simulation<dim> (scene, {surface->mesh ()}).time_step ();
       if (scheme == Scheme::dynamic || scheme == Scheme::relaxation)
       {
@@ -286,6 +286,15 @@ namespace demfe::coupling
         }
         else
         {
+          // The automatic step of the coupled system is the smaller of the
+          // two: a soft particle on a stiff body gets the FE limit, one DEM
+          // step per FE step (below its own critical step, so stable).
+          if (scene.time_step == 0. && cp.sub_steps == 0 && dem_dt > limit)
+          {
+            scene.time_step = limit;
+            dem_dt =
+              dem::Simulation<dim> (scene, {surface->mesh ()}).time_step ();
+          }
           sub_steps =
             cp.sub_steps > 0
               ? cp.sub_steps

@@ -119,10 +119,29 @@ namespace demfe::dem::laws
         elastic.force, k.overlap, h.residual_overlap);
     }
 
+    /// Largest overlap of an impact at the relative speed @p v: the kinetic
+    /// energy m* v^2 / 2 against the loading work. Below the yield work
+    /// W_y = (2/5) F_y h_y (eq. 89 integrated to h_y) the contact stays
+    /// elastic and this is Hertz's (15 m* v^2 / (16 E* sqrt(R*)))^(2/5);
+    /// above it the plastic branch (eq. 100) takes the rest,
+    /// F_y d + pi sigma_y R* d^2 / 2 = m* v^2 / 2 - W_y, h = h_y + d.
+    static double
+    impact_overlap (const double      m_star,
+                    const double      r_star,
+                    const Parameters &p,
+                    const double      v)
+    {
+      const double h_y = yield_overlap (r_star, p);
+      const double f_y = yield_force (r_star, p);
+      const double w   = 0.5 * m_star * v * v - 0.4 * f_y * h_y;
+      if (w <= 0.)
+        return hertz_impact_overlap (m_star, p.effective_modulus, r_star, v);
+      const double k_p = M_PI * p.contact_yield_stress * r_star;
+      return h_y + 2. * w / (f_y + std::sqrt (f_y * f_y + 2. * k_p * w));
+    }
+
     /// Stiffest tangent: the unloading tangent 2 E* sqrt(R* h_max) (equal
-    /// contact area, eq. 102) at a bound of the impact overlap at @p v:
-    /// the elastic one, or h_y + v sqrt(m* / (pi sigma_y R*)) since the
-    /// plastic force exceeds pi sigma_y R* (h - h_y).
+    /// contact area, eq. 102) at the impact overlap at @p v.
     static ContactExtreme
     extreme (const ContactSide &i,
              const ContactSide &j,
@@ -130,13 +149,9 @@ namespace demfe::dem::laws
              const double       v)
     {
       const double r_star = effective_radius (i, j);
-      const double m_star = effective_mass (i, j);
-      double       h      = 0.01 * r_star;
-      if (v > 0.)
-        h = std::max (
-          hertz_impact_overlap (m_star, p.effective_modulus, r_star, v),
-          yield_overlap (r_star, p) +
-            v * std::sqrt (m_star / (M_PI * p.contact_yield_stress * r_star)));
+      const double h      = v > 0.
+                              ? impact_overlap (effective_mass (i, j), r_star, p, v)
+                              : 0.01 * r_star;
       return {h, 2. * p.effective_modulus * std::sqrt (r_star * h)};
     }
   };
