@@ -54,6 +54,9 @@ SOURCES = {
     "fem.gmsh_mesh": "steady flows +-0.5 through the Gmsh physical ids",
     "fem.three_d": "3D Timoshenko cantilever, cylinder conduction k A_h / L, bar period 4 L / c",
     "fem.nodal_loads": "Timoshenko with nodal forces; slab T(L) = q L / k",
+    "coupling.impact": "ball on a free bar: momentum m v0 after separation (exact), energy m v0^2/2 (first order in dt_FE), doc/coupling.md",
+    "coupling.beam": "Timoshenko clamped-clamped beam under w = W/L; reactions = weight; static iteration",
+    "coupling.heat": "steady rise Q (1/H + L/(k A)) of a heated particle on an FE column; base outflow Q",
 }
 
 
@@ -105,12 +108,21 @@ def prm_of(records):
 
 
 def steps_of(records):
+    """The time steps of a case's runs (range and count) and its meshes."""
     steps = sorted({r["time_step"] for r in records if r.get("time_step")})
-    if not steps:
-        return ""
-    if len(steps) == 1:
-        return fmt(steps[0], 3)
-    return f"{fmt(steps[0], 3)} ... {fmt(steps[-1], 3)} ({len(steps)})"
+    meshes = list(dict.fromkeys(r["mesh"] for r in records if r.get("mesh")))
+    parts = []
+    for values, show in ((steps, lambda x: fmt(x, 3)), (meshes, str)):
+        if len(values) == 1:
+            parts.append(show(values[0]))
+        elif values:
+            parts.append(f"{show(values[0])} ... {show(values[-1])} ({len(values)})")
+    return "; ".join(parts)
+
+
+def step_mesh(r):
+    parts = [fmt(r.get("time_step"), 3) if r.get("time_step") else "", r.get("mesh", "")]
+    return "; ".join(p for p in parts if p)
 
 
 def read_csv(path):
@@ -118,9 +130,11 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
-def work_precision(output, image):
-    """Error against wall time from the sweeps the tests write."""
-    fig, (dem, fem) = plt.subplots(1, 2, figsize=(12, 5))
+def work_precision(output, image, coupled=None):
+    """Error against wall time from the sweeps the tests write, and with
+    @p coupled (beam, impact of scripts/coupling_sweeps.py) the coupled
+    sweeps."""
+    fig, (dem, fem, cpl) = plt.subplots(1, 3, figsize=(17, 5))
     lines = 0
     law = os.path.join(output, "law_time_step_sweeps", "law_time_step_sweeps.csv")
     if os.path.exists(law):
@@ -160,14 +174,19 @@ def work_precision(output, image):
             fem.loglog(*zip(*sorted(pts)), "o-",
                        label=f"{problem}, Q{degree}, L2")
             lines += 1
+    if coupled:
+        import coupling_sweeps
+        coupling_sweeps.plot(cpl, *coupled)
+        lines += 2
     dem.set_title("DEM: error against run time (step sweeps)")
     fem.set_title("FEM: error against run time (mesh sweeps)")
-    for ax in (dem, fem):
+    cpl.set_title("DEM-FE coupling: error against run time")
+    for ax in (dem, fem, cpl):
         ax.set_xlabel("wall time [s]")
         ax.set_ylabel("error")
         ax.grid(True, which="both", alpha=0.3)
         if ax.lines:
-            ax.legend(fontsize=7)
+            ax.legend(fontsize=7, loc="upper right" if ax is cpl else "best")
     fig.tight_layout()
     fig.savefig(image, dpi=110)
     plt.close(fig)
@@ -199,8 +218,17 @@ def main():
                         r[key] = float(r[key])
                 records[r["case"]].append(r)
 
+    # The coupled sweeps (scripts/coupling_sweeps.py) when the coupling
+    # cases are part of this report.
+    coupled = None
+    exe = os.path.join(build, "bin", "demfe-coupled")
+    if any(t.startswith("verification.coupling.") for t in tests) and os.path.exists(exe):
+        sys.path.insert(0, os.path.join(ROOT, "scripts"))
+        import coupling_sweeps
+        print("verify: coupling sweeps (scripts/coupling_sweeps.py)", flush=True)
+        coupled = coupling_sweeps.sweeps(exe, ROOT, os.path.join(work, "coupling_sweeps"))
     image = os.path.join(doc, "img", "work_precision.png")
-    lines = work_precision(os.path.join(build, "tests", "output"), image)
+    lines = work_precision(os.path.join(build, "tests", "output"), image, coupled)
 
     source_page = os.path.join(ROOT, "doc", "verification.md")
     with open(source_page) as f:
@@ -217,11 +245,13 @@ def main():
            f"Generated {datetime.date.today().isoformat()} at commit `{commit}` "
            f"from {len(tests)} ctest cases (label `verification`) and "
            f"{n_checks} checks ({n_failed} failed). Every row below is one "
-           "check as the test printed it; the time step and prm file are "
-           "those of the run the check read (blank: no DEM scene, e.g. a "
-           "unit-level or FEM check); wall time is that run's, or the "
-           "program's time since the previous check (marked *).", "",
-           "| case | ctest | checks passed | worst error / tolerance | time step(s) [s] | ctest wall time [s] | prm files | reference |",
+           "check as the test printed it; the time step (the DEM step, or "
+           "the FE step of a transient FEM run), the mesh (FEM and coupled "
+           "runs: degree and dofs, DEM steps per FE step) and the prm file "
+           "are those of the run the check read (blank: a unit-level check, "
+           "or a static FEM run for the step); wall time is that run's, or "
+           "the program's time since the previous check (marked *).", "",
+           "| case | ctest | checks passed | worst error / tolerance | time step(s) [s]; mesh | ctest wall time [s] | prm files | reference |",
            "|---|---|---|---|---|---|---|---|"]
     for test in sorted(tests):
         case = case_of(test)
@@ -235,7 +265,10 @@ def main():
             "Error against wall time, one line per case family, from the "
             "step sweeps (`law_time_step_sweeps.csv`, `time_step_sweep.csv`, "
             "`thermal_time_step_sweep.csv`) and the FEM mesh sweeps "
-            "(`convergence.csv`) that the tests write:", "",
+            "(`convergence.csv`) that the tests write, and the coupled beam "
+            "(Q2 mesh sweep, deflection against Timoshenko) and impact (step "
+            "sweep, largest energy error) of `scripts/coupling_sweeps.py`"
+            + ("" if coupled else " (not run: no coupling case selected)") + ":", "",
             f"![work precision](img/{os.path.basename(image)})", "",
             "### Every check", ""]
     for test in sorted(tests):
@@ -244,7 +277,7 @@ def main():
         if not rs:
             continue
         out += [f"#### `{case}`", "",
-                "| quantity | pass | computed | reference | error | tolerance | time step [s] | wall time [s] |",
+                "| quantity | pass | computed | reference | error | tolerance | time step [s] / mesh | wall time [s] |",
                 "|---|---|---|---|---|---|---|---|"]
         for r in rs:
             kind = r["kind"]
@@ -257,7 +290,7 @@ def main():
             quantity = r["quantity"].replace("|", "\\|")
             out.append(f"| {quantity} | {'yes' if r['pass'] else '**no**'} | "
                        f"{fmt(r.get('computed'), 8)} | {fmt(ref, 8) if not isinstance(ref, str) else ref} | "
-                       f"{err} | {fmt(r.get('tolerance'), 3)} | {fmt(r.get('time_step'), 3)} | {wall} |")
+                       f"{err} | {fmt(r.get('tolerance'), 3)} | {step_mesh(r)} | {wall} |")
         out.append("")
     page = os.path.join(doc, "verification.md")
     with open(page, "w") as f:

@@ -31,6 +31,8 @@ namespace demfe::testing
     std::string prm_file;
     double      time_step = 0.;
     double      wall_time = -1.;
+    /// The discretization of an FE run (degree, dofs), when there is one.
+    std::string mesh;
   };
 
   inline RunRecord &
@@ -164,6 +166,8 @@ namespace demfe::testing
         record["wall_time_kind"] = "run";
         record["time_step"]      = run.time_step;
         record["prm_file"]       = run.prm_file;
+        if (!run.mesh.empty ())
+          record["mesh"] = run.mesh;
       }
       else
       {

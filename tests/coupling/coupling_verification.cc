@@ -47,6 +47,17 @@ namespace
     const coupling::CoupledParameters p = coupling::read_coupled_parameters (
       c.prm_dir + "/coupled/" + prm, overrides);
     const nlohmann::json summary = coupling::run_coupled (p, comm);
+    // The checks that follow read this run (verification log, checker.h).
+    testing::RunRecord &record = testing::last_run ();
+    record.prm_file            = c.prm_dir + "/coupled/" + prm;
+    record.time_step           = summary["dem_time_step"].get<double> ();
+    record.wall_time           = summary["wall_time"].get<double> ();
+    record.mesh =
+      (summary.contains ("fe_dofs")
+         ? std::to_string (summary["fe_dofs"].get<long> ()) + " FE dofs, "
+         : std::string ()) +
+      std::to_string (summary["sub_steps"].get<long> ()) +
+      " DEM steps per FE step";
     if (c.root)
       std::cout << "  run " << prm << " -> " << name << ": "
                 << summary["fe_steps"] << " FE steps of "

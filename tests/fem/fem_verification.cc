@@ -47,6 +47,23 @@ namespace
     Checker    &check;
   };
 
+  /// The run the checks that follow read, for the verification log
+  /// (checker.h): its step (0: static), mesh and wall time.
+  nlohmann::json
+  logged (const nlohmann::json &summary)
+  {
+    testing::RunRecord &r = testing::last_run ();
+    r.prm_file            = "";
+    r.time_step           = summary.value ("time_step", 0.);
+    r.wall_time           = summary.value ("wall_time", -1.);
+    r.mesh                = "";
+    if (summary.contains ("degree"))
+      r.mesh = "Q" + std::to_string (summary["degree"].get<int> ()) + ", ";
+    if (summary.contains ("dofs"))
+      r.mesh += std::to_string (summary["dofs"].get<long> ()) + " dofs";
+    return summary;
+  }
+
   fem::FemParameters
   parameters (const Context &c, const std::string &prm, Overrides overrides)
   {
@@ -84,13 +101,13 @@ namespace
                 << std::endl;
       for (const unsigned int refinement : {1u, 2u, 3u})
       {
-        const auto summary = fem::run_problem (
+        const auto summary = logged (fem::run_problem (
           parameters (c,
                       prm,
                       {{"Finite element/Degree", std::to_string (degree)},
                        {"Mesh/Global refinements", std::to_string (refinement)},
                        {"Output/VTU", "false"}}),
-          c.comm);
+          c.comm));
         l2.push_back (summary["l2_error"]);
         h1.push_back (summary["h1_error"]);
         if (table)
@@ -149,7 +166,7 @@ namespace
     const auto         prm = parameters (c, "fem_cantilever.prm", {});
     fem::Elasticity<2> beam (prm, c.comm);
     beam.setup ();
-    const nlohmann::json summary = beam.run_static ();
+    const nlohmann::json summary = logged (beam.run_static ());
     const double tip = -beam.point_value (beam.solution (), {20, 0.5}) (1);
     std::cout << "  " << summary["dofs"] << " dofs, "
               << summary["cg_iterations"] << " CG iterations, "
@@ -185,7 +202,7 @@ namespace
     beam.setup ();
     beam.solve_static (prm.end_time);
     const fem::VectorType direct  = beam.solution ();
-    const nlohmann::json  summary = fem::run_dynamic_relaxation (beam);
+    const nlohmann::json  summary = logged (fem::run_dynamic_relaxation (beam));
     fem::VectorType       difference (beam.solution ());
     difference -= direct;
     const double relative = difference.l2_norm () / direct.l2_norm ();
@@ -217,7 +234,8 @@ namespace
                    {"Output/Directory", c.output + "/kinetic_bar"}});
     fem::Elasticity<2> bar (bar_prm, c.comm);
     bar.setup ();
-    const nlohmann::json bar_summary = fem::run_dynamic_relaxation (bar);
+    const nlohmann::json bar_summary =
+      logged (fem::run_dynamic_relaxation (bar));
     const double end_u = bar.point_value (bar.solution (), {1, 0.025}) (0);
     std::cout << "  kinetic damping, bar: " << bar_summary["iterations"]
               << " iterations" << std::endl;
@@ -250,7 +268,7 @@ namespace
       const auto         prm = parameters (c, "fem_bar_vibration.prm", {});
       fem::Elasticity<2> bar (prm, c.comm);
       bar.setup ();
-      const nlohmann::json summary = fem::run_elastodynamics (bar);
+      const nlohmann::json summary = logged (fem::run_elastodynamics (bar));
       MPI_Barrier (c.comm);
       auto       history = testing::read_history (c.output + "/history.csv");
       const auto crossings =
@@ -378,7 +396,7 @@ namespace
       const auto prm = parameters (c, "fem_heat_slab.prm", v.overrides);
       fem::HeatConduction<2> slab (prm, c.comm);
       slab.setup ();
-      const nlohmann::json summary = slab.run ();
+      const nlohmann::json summary = logged (slab.run ());
       double               error   = 0;
       for (unsigned int i = 1; i <= 10; ++i)
       {
@@ -408,7 +426,7 @@ namespace
                      {"Output/Directory", c.output + "/steady"}});
       fem::HeatConduction<2> slab (prm, c.comm);
       slab.setup ();
-      const nlohmann::json summary = slab.run ();
+      const nlohmann::json summary = logged (slab.run ());
       c.check.absolute ("steady heat flow in at x = 0",
                         summary["heat_flows"]["0"],
                         0.05,
@@ -432,12 +450,12 @@ namespace
       std::vector<double> l2;
       for (const unsigned int steps : {10u, 20u, 40u})
       {
-        const auto summary = fem::run_problem (
+        const auto summary = logged (fem::run_problem (
           parameters (c,
                       "fem_heat_decay.prm",
                       {{"Heat/Theta", std::to_string (theta)},
                        {"Time/Time step", std::to_string (0.05 / steps)}}),
-          c.comm);
+          c.comm));
         l2.push_back (summary["l2_error"].get<double> ());
         std::cout << "  theta " << theta << ", " << steps
                   << " steps: L2 error at t = 0.05 " << l2.back () << std::endl;
@@ -463,8 +481,8 @@ namespace
     // physical line 10 at x = 0 (T = 1), 11 at x = 2 (T = 0), steady: heat
     // flow k H (T0 - T1) / L = 0.5.
     Measured   m;
-    const auto summary =
-      fem::run_problem (parameters (c, "fem_heat_gmsh.prm", {}), c.comm);
+    const auto summary = logged (
+      fem::run_problem (parameters (c, "fem_heat_gmsh.prm", {}), c.comm));
     c.check.absolute ("cells after 2 refinements", summary["cells"], 32, 0);
     c.check.absolute ("Gmsh strip: heat flow in at id 10",
                       summary["heat_flows"]["10"],
@@ -490,7 +508,7 @@ namespace
                     {{"Output/Directory", c.output + "/cantilever"}});
       fem::Elasticity<3> beam (prm, c.comm);
       beam.setup ();
-      const nlohmann::json summary = beam.run_static ();
+      const nlohmann::json summary = logged (beam.run_static ());
       const double         tip =
         -beam.point_value (beam.solution (), {20, 0.5, 0.5}) (1);
       std::cout << "  3D cantilever: " << summary["dofs"] << " dofs, "
@@ -512,7 +530,7 @@ namespace
                     "fem_heat_cylinder.prm",
                     {{"Mesh/Global refinements", "2"},
                      {"Output/Directory", c.output + "/cylinder"}});
-      const auto   summary = fem::run_problem (prm, c.comm);
+      const auto   summary = logged (fem::run_problem (prm, c.comm));
       const double n       = 16;
       const double area = n / 2 * 0.25 * std::sin (2 * dealii::numbers::PI / n);
       c.check.relative ("cylinder: heat flow in at id 1 vs k A_h / L",
@@ -577,7 +595,7 @@ namespace
           for (const auto &[dof, w] : weights)
             load[dof] += -1.0 * w; // traction -P/H, H = 1
         });
-      const nlohmann::json summary = beam.run_static ();
+      const nlohmann::json summary = logged (beam.run_static ());
       const double tip = -beam.point_value (beam.solution (), {20, 0.5}) (1);
       c.check.relative ("nodal-load cantilever: tip deflection vs Timoshenko",
                         tip,
@@ -606,7 +624,7 @@ namespace
           for (const auto &[dof, w] : weights)
             heat[dof] += 2.0 * w;
         });
-      const nlohmann::json summary = slab.run ();
+      const nlohmann::json summary = logged (slab.run ());
       const double         T_end   = fem::evaluate_at_point (
         slab.dof_handler (), slab.solution (), {1, 0.025}) (0);
       c.check.relative ("nodal-heat slab: T(L) vs q L / k", T_end, 2.0, 1e-10);
