@@ -41,7 +41,8 @@ namespace demfe::testing
     nlohmann::json summary = simulation.run ();
     last_run ()            = {prm_file,
                               summary["time_step"].get<double> (),
-                              summary["wall_time"].get<double> ()};
+                              summary["wall_time"].get<double> (),
+                              ""}; // a DEM run: no FE mesh
     std::cout << "  run " << prm_file << " -> " << output_dir
               << ": dt = " << summary["time_step"] << " s ("
               << summary["time_step_to_critical"] << " x critical), "
