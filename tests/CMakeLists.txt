@@ -85,7 +85,7 @@ foreach(name linear_collision linear_static_loads sliding_friction linear_time_s
              hertz_collision walton_braun_collision thornton_collision
              storakers_compression rolling_resistance bond_breakage
              law_time_step_sweeps energy_balance law_walls_and_2d thermal
-             energy_conservation restart pouring)
+             energy_conservation restart pouring pour_hopper)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)
@@ -249,3 +249,11 @@ endfunction()
 demfe_coupled_bad_prm(surface_material "Coupling/Surface material' = 3" "\\[0, 0\\]")
 demfe_coupled_bad_prm(missing_dem "DEM parameter file' = 'no_such_scene.prm'" "does not exist")
 demfe_coupled_bad_prm(sub_steps "exceeds the FE step limit" "Coupling/Sub-steps': \\[1, 8\\]")
+
+# Force chains (Output/Contact network): the contact network VTU against the
+# contact model and k_n h, mu F_n.
+demfe_add_test_program(force_chains verification/force_chains.cc)
+add_test(NAME verification.force_chains COMMAND test_force_chains ${PRM_DIR} ${TEST_OUTPUT}/force_chains)
+set_tests_properties(verification.force_chains PROPERTIES LABELS verification)
+target_compile_definitions(test_force_chains PRIVATE
+  DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")

@@ -34,10 +34,14 @@ namespace demfe::core
 
   template <int spacedim>
   SurfaceOutput<spacedim>::SurfaceOutput (const std::string &directory,
-                                          const std::string &basename)
+                                          const std::string &basename,
+                                          const unsigned int points_per_cell)
       : directory (directory)
       , basename (basename)
+      , points_per_cell (points_per_cell == 0 ? spacedim : points_per_cell)
   {
+    Assert (this->points_per_cell == 2 || this->points_per_cell == 3,
+            dealii::ExcInternalError ());
   }
 
   template <int spacedim>
@@ -58,7 +62,7 @@ namespace demfe::core
       out,
       dealii::ExcMessage ("cannot write " + directory + "/" + file.str ()));
     out << std::setprecision (16);
-    const std::size_t n_cells = cells.size () / spacedim;
+    const std::size_t n_cells = cells.size () / points_per_cell;
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
            "version=\"0.1\" byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
         << "<Piece NumberOfPoints=\"" << points.size () << "\" NumberOfCells=\""
@@ -81,12 +85,12 @@ namespace demfe::core
     out << "\n</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
            "format=\"ascii\">\n";
     for (std::size_t c = 1; c <= n_cells; ++c)
-      out << c * spacedim << ' ';
+      out << c * points_per_cell << ' ';
     // VTK_LINE = 3, VTK_TRIANGLE = 5.
     out << "\n</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
            "format=\"ascii\">\n";
     for (std::size_t c = 0; c < n_cells; ++c)
-      out << (spacedim == 2 ? 3 : 5) << ' ';
+      out << (points_per_cell == 2 ? 3 : 5) << ' ';
     out << "\n</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n"
            "</VTKFile>\n";
     records.emplace_back (time, file.str ());

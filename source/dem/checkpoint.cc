@@ -12,8 +12,10 @@ namespace demfe::dem
 {
   namespace
   {
-    constexpr char          magic[8] = {'D', 'E', 'M', 'F', 'E', 'C', 'K', '1'};
-    constexpr std::uint32_t version  = 1;
+    constexpr char magic[8] = {'D', 'E', 'M', 'F', 'E', 'C', 'K', '1'};
+    // 2: surface motion and contacts, the thermal surface terms and the
+    // stability monitor's counters joined the payload.
+    constexpr std::uint32_t version = 2;
 
     struct Header
     {
@@ -116,7 +118,8 @@ namespace demfe::dem
                  dealii::ExcMessage (refused + "format version " +
                                      std::to_string (header.version) +
                                      ", this build reads version " +
-                                     std::to_string (version)));
+                                     std::to_string (version) +
+                                     "; rerun the scene from its start"));
     AssertThrow (header.dimension == dimension,
                  dealii::ExcMessage (
                    refused + "it holds a " + std::to_string (header.dimension) +

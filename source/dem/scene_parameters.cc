@@ -335,6 +335,14 @@ namespace demfe::dem
       Integer (0),
       "Write a VTU particle snapshot every this many steps; 0: none.");
     prm.declare_entry (
+      "Contact network",
+      "false",
+      Bool (),
+      "With snapshots, also write the force chains at the snapshot steps "
+      "(contacts.pvd): one line per contact, centre to centre or centre to "
+      "the contact point on a wall or surface, with the normal and "
+      "tangential force and the overlap as cell data.");
+    prm.declare_entry (
       "Energy balance",
       "true",
       Bool (),
@@ -884,6 +892,7 @@ namespace demfe::dem
         s.output_directory = core::default_output_directory (prm_file);
       s.history_interval  = o.get_integer ("History interval");
       s.snapshot_interval = o.get_integer ("Snapshot interval");
+      s.contact_network   = o.get_bool ("Contact network");
       s.progress_interval = o.get_double ("Progress interval");
       s.energy_balance    = o.get_bool ("Energy balance");
       s.probe_particles =

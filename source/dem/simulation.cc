@@ -96,6 +96,46 @@ namespace demfe::dem
       return p;
     }
 
+    /// The force chains of a step: one line cell per contact from the
+    /// centre of i to the centre of j or to the contact point on the wall or
+    /// facet (each line its own two points), with F_n, F_t, |F_t|, the
+    /// overlap and the kind (0 pair, 1 wall, 2 surface) as cell data.
+    template <int dim>
+    void
+    write_contact_network (core::SurfaceOutput<dim>              &out,
+                           const std::vector<ContactRecord<dim>> &records,
+                           const Particles<dim>                  &p,
+                           const double                           t,
+                           const unsigned int                     index)
+    {
+      using Field = typename core::SurfaceOutput<dim>::Field;
+      std::vector<dealii::Point<dim>> points;
+      std::vector<unsigned int>       cells;
+      Field                           normal{"normal_force", 1, {}};
+      Field                           tangential{"tangential_force", dim, {}};
+      Field magnitude{"tangential_force_magnitude", 1, {}};
+      Field overlap{"overlap", 1, {}}, kind{"kind", 1, {}};
+      for (const ContactRecord<dim> &c : records)
+      {
+        cells.push_back (points.size ());
+        points.push_back (p.position[c.i]);
+        cells.push_back (points.size ());
+        points.push_back (c.end);
+        normal.values.push_back (c.normal_force);
+        for (unsigned int d = 0; d < dim; ++d)
+          tangential.values.push_back (c.tangential_force[d]);
+        magnitude.values.push_back (c.tangential_force.norm ());
+        overlap.values.push_back (c.overlap);
+        kind.values.push_back (c.kind);
+      }
+      out.write (t,
+                 index,
+                 points,
+                 cells,
+                 {},
+                 {normal, tangential, magnitude, overlap, kind});
+    }
+
     /// One snapshot of all surfaces: one cell per facet with its surface
     /// index and the contact force on it, vertex velocity and temperature.
     template <int dim>
@@ -382,6 +422,7 @@ namespace demfe::dem
                              history_columns (s));
     std::unique_ptr<core::PointCloudOutput<dim>> snapshots;
     std::unique_ptr<core::SurfaceOutput<dim>>    surface_snapshots;
+    std::unique_ptr<core::SurfaceOutput<dim>>    network_snapshots;
     if (s.snapshot_interval > 0)
     {
       snapshots = std::make_unique<core::PointCloudOutput<dim>> (
@@ -389,6 +430,9 @@ namespace demfe::dem
       if (!surfaces.empty ())
         surface_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
           s.output_directory, "surfaces");
+      if (s.contact_network)
+        network_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
+          s.output_directory, "contacts", 2);
     }
     core::ProgressReporter progress (steps * dt, s.progress_interval);
     unsigned int           n_snapshots = 0;
@@ -436,6 +480,11 @@ namespace demfe::dem
         split.load_force  = particles.force;
         split.load_torque = particles.torque;
       }
+      // Force chains are recorded for the steps that write a snapshot (a
+      // coupling may end the run at any step).
+      if (network_snapshots)
+        contacts.record_contacts (step % s.snapshot_interval == 0 ||
+                                  step >= steps || after_forces);
       contacts.compute (particles, s.walls, dt);
       if (thermal)
         thermal->collect_friction (contacts.heat_records (),
@@ -587,6 +636,12 @@ namespace demfe::dem
                                   contacts.surface_contacts (),
                                   t,
                                   n_snapshots);
+        if (network_snapshots)
+          write_contact_network (*network_snapshots,
+                                 contacts.contact_records (),
+                                 particles,
+                                 t,
+                                 n_snapshots);
         const unsigned int  n = particles.size ();
         std::vector<double> radius (particles.radius), material (n), id (n);
         std::vector<double> velocity, force, omega;
@@ -706,6 +761,8 @@ namespace demfe::dem
       // Where the current step size started (adaptive stepping).
       out.put (t_base);
       out.put<std::uint64_t> (step_base);
+      surface_motions.save (out, surfaces);
+      monitor.save (out);
       write_checkpoint_file (
         s.output_directory + "/checkpoint.bin", dim, out.payload ());
     };
@@ -747,6 +804,8 @@ namespace demfe::dem
       in.get (t_base);
       in.get (saved_base);
       step_base = saved_base;
+      surface_motions.load (in, surfaces, s.restart_file);
+      monitor.load (in);
       AssertThrow (in.at_end (),
                    dealii::ExcMessage ("parameter 'Restart/File' = '" +
                                        s.restart_file +

@@ -120,6 +120,24 @@ namespace demfe::dem
 
   template <int dim>
   void
+  StabilityMonitor<dim>::save (CheckpointWriter &out) const
+  {
+    out.put (n_reductions);
+    out.put (steps_above_limit);
+    out.put (smallest_contact_critical_step);
+  }
+
+  template <int dim>
+  void
+  StabilityMonitor<dim>::load (CheckpointReader &in)
+  {
+    in.get (n_reductions);
+    in.get (steps_above_limit);
+    in.get (smallest_contact_critical_step);
+  }
+
+  template <int dim>
+  void
   change_time_step (Particles<dim> &p, const double dt_old, const double dt_new)
   {
     const double kick = 0.5 * (dt_old - dt_new);

@@ -125,6 +125,91 @@ namespace demfe::dem
     }
   }
 
+  template <int dim>
+  void
+  SurfaceMotions<dim>::save (CheckpointWriter                    &out,
+                             const std::vector<SurfaceMesh<dim>> &s) const
+  {
+    out.put<std::uint64_t> (s.size ());
+    for (const SurfaceMesh<dim> &mesh : s)
+    {
+      out.put (mesh.vertices);
+      out.put (mesh.velocities);
+      out.put (mesh.temperatures);
+    }
+    out.put<std::uint64_t> (motions.size ());
+    for (const Motion &m : motions)
+    {
+      out.put (m.velocity != nullptr);
+      out.put (m.centre);
+      out.put (m.rotation);
+    }
+  }
+
+  template <int dim>
+  void
+  SurfaceMotions<dim>::load (CheckpointReader              &in,
+                             std::vector<SurfaceMesh<dim>> &s,
+                             const std::string             &file)
+  {
+    const std::string key = "parameter 'Restart/File' = '" + file + "': ";
+    std::uint64_t     n   = 0;
+    in.get (n);
+    AssertThrow (n == s.size (),
+                 dealii::ExcMessage (
+                   key + "the checkpoint holds " + std::to_string (n) +
+                   " surfaces, this scene has " + std::to_string (s.size ()) +
+                   " ('Walls/Number of surfaces' and surfaces added by a "
+                   "coupling); restart with the scene that wrote it"));
+    for (unsigned int k = 0; k < s.size (); ++k)
+    {
+      SurfaceMesh<dim>               &mesh = s[k];
+      std::vector<dealii::Point<dim>> vertices;
+      in.get (vertices);
+      AssertThrow (vertices.size () == mesh.vertices.size (),
+                   dealii::ExcMessage (
+                     key + "surface " + std::to_string (k) + " has " +
+                     std::to_string (vertices.size ()) +
+                     " vertices in the checkpoint, " +
+                     std::to_string (mesh.vertices.size ()) +
+                     " in this scene ('Walls/Surface " + std::to_string (k) +
+                     "/File'); restart with the scene that wrote it"));
+      mesh.vertices = std::move (vertices);
+      in.get (mesh.velocities);
+      in.get (mesh.temperatures);
+      AssertThrow ((mesh.velocities.empty () ||
+                    mesh.velocities.size () == mesh.vertices.size ()) &&
+                     (mesh.temperatures.empty () ||
+                      mesh.temperatures.size () == mesh.vertices.size ()),
+                   dealii::ExcMessage ("the checkpoint is inconsistent: "
+                                       "surface arrays of different sizes"));
+    }
+    in.get (n);
+    AssertThrow (n == motions.size (),
+                 dealii::ExcMessage (key + "the checkpoint holds " +
+                                     std::to_string (n) +
+                                     " prm surfaces, this scene has " +
+                                     std::to_string (motions.size ()) +
+                                     " ('Walls/Number of surfaces')"));
+    for (unsigned int k = 0; k < motions.size (); ++k)
+    {
+      Motion &m      = motions[k];
+      bool    moving = false;
+      in.get (moving);
+      AssertThrow (
+        moving == (m.velocity != nullptr),
+        dealii::ExcMessage (
+          key + "surface " + std::to_string (k) + " was " +
+          (moving ? "moving" : "at rest") + " in the checkpoint and is " +
+          (m.velocity ? "moving" : "at rest") +
+          " in this scene ('Walls/Surface " + std::to_string (k) +
+          "/Velocity', 'Angular velocity'); restart with the scene that wrote "
+          "it"));
+      in.get (m.centre);
+      in.get (m.rotation);
+    }
+  }
+
   template class SurfaceMotions<2>;
   template class SurfaceMotions<3>;
 } // namespace demfe::dem

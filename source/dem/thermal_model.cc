@@ -495,10 +495,14 @@ namespace demfe::dem
                            friction_particles,
                            friction_walls,
                            friction_heat_walls,
+                           heat_from_surfaces,
+                           friction_surfaces,
                            smallest_critical,
                            time_step_used})
       out.put (x);
     out.put (n_updates);
+    // Heat given to the surfaces and not yet taken by a coupling.
+    out.put (surface_heat);
   }
 
   template <int dim>
@@ -529,10 +533,13 @@ namespace demfe::dem
                       &friction_particles,
                       &friction_walls,
                       &friction_heat_walls,
+                      &heat_from_surfaces,
+                      &friction_surfaces,
                       &smallest_critical,
                       &time_step_used})
       in.get (*x);
     in.get (n_updates);
+    in.get (surface_heat);
     AssertThrow (growing_oscillations.size () == theta.size () &&
                    source.size () <= theta.size (),
                  dealii::ExcMessage ("the checkpoint is inconsistent: "

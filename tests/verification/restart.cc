@@ -7,9 +7,15 @@
 // histories, bonds and the insertion's random-number state act through
 // them. Scenes: a settling
 // bed with Hertz-Mindlin friction and rolling resistance, a bonded block
-// that breaks on impact, and a pour with thermal physics restarted between
-// batches. A stale, truncated checkpoint.bin.tmp next to the checkpoint is
-// ignored; a damaged, truncated or foreign checkpoint is refused by name.
+// that breaks on impact, a pour with thermal physics restarted between
+// batches, and a pour into the STL hopper of pour_hopper.prm while it turns
+// about its axis and shakes sideways, its vertices at a rising temperature
+// conducting to the particles, with frictional heat: there the surface
+// vertices and vertex velocities must be identical too, and the whole heat
+// balance (surface terms included) and the stability monitor's record. A
+// stale, truncated checkpoint.bin.tmp next to the checkpoint is ignored; a
+// damaged, truncated, foreign, old-format or mismatching checkpoint is
+// refused by name.
 #include "../test_tools.h"
 
 #include <cstring>
@@ -62,6 +68,34 @@ namespace
     return bytes.substr (begin, offset - begin);
   }
 
+  struct Run
+  {
+    nlohmann::json summary;
+    /// The bytes of every surface's vertices and vertex velocities.
+    std::string surfaces;
+  };
+
+  Run
+  run (const std::string &prm, const std::string &dir, testing::Overrides o)
+  {
+    o.insert (o.begin (), {"Output/Snapshot interval", "0"});
+    o.emplace_back ("Output/Directory", dir);
+    o.emplace_back ("Output/Progress interval", "0");
+    dem::Simulation<3> simulation (dem::read_scene_parameters<3> (prm, o));
+    Run                r{simulation.run (), ""};
+    for (const dem::SurfaceMesh<3> &m : simulation.surface_meshes ())
+    {
+      r.surfaces.append (reinterpret_cast<const char *> (m.vertices.data ()),
+                         m.vertices.size () * sizeof (m.vertices[0]));
+      r.surfaces.append (reinterpret_cast<const char *> (m.velocities.data ()),
+                         m.velocities.size () * sizeof (m.velocities[0]));
+    }
+    std::cout << "  run " << prm << " -> " << dir << ": " << r.summary["steps"]
+              << " steps, wall time " << r.summary["wall_time"] << " s"
+              << std::endl;
+    return r;
+  }
+
   /// The message of the exception a restart from @p file throws; empty if
   /// it runs.
   std::string
@@ -108,6 +142,20 @@ main (int argc, char **argv)
           {"Insertion/Insertion interval", "0.01"},
           {"Thermal/Enabled", "true"},
           {"Thermal/Contact conductance", "1e-4"},
+          {"Insertion/Temperature", "350"}}},
+        {"pour_hopper",
+         0.05,
+         {{"Insertion/Number of particles", "150"},
+          {"Insertion/Particles per insertion", "75"},
+          {"Insertion/Insertion interval", "0.02"},
+          {"Walls/Surface 0/Angular velocity", "0; 0; 20"},
+          {"Walls/Surface 0/Velocity", "0.02 * cos(100 * t); 0; 0"},
+          {"Walls/Surface 0/Thermal boundary", "temperature"},
+          {"Walls/Surface 0/Temperature", "300 + 500 * t"},
+          {"Thermal/Enabled", "true"},
+          {"Thermal/Contact conductance", "1e-3"},
+          {"Thermal/Friction heat fraction", "1"},
+          {"Thermal/Update interval", "10"},
           {"Insertion/Temperature", "350"}}}};
       for (const Case &c : cases)
       {
@@ -116,8 +164,8 @@ main (int argc, char **argv)
         testing::Overrides full = c.overrides;
         full.emplace_back ("Output/Checkpoint interval", "1000000");
         full.emplace_back ("Time/End time", core::format_number (c.end_time));
-        const nlohmann::json s_full =
-          testing::run_scene<3> (file, dir + "/full", full);
+        const Run            full_run = run (file, dir + "/full", full);
+        const nlohmann::json s_full   = full_run.summary;
 
         const unsigned long steps = s_full["steps"].get<unsigned long> ();
         testing::Overrides  half  = c.overrides;
@@ -125,7 +173,7 @@ main (int argc, char **argv)
                            core::format_number (0.5 * c.end_time));
         half.emplace_back ("Output/Checkpoint interval",
                            std::to_string (steps / 6));
-        testing::run_scene<3> (file, dir + "/half", half);
+        const Run half_run = run (file, dir + "/half", half);
 
         // A stale temporary file, cut short, beside the good checkpoint.
         const std::string checkpoint = dir + "/half/checkpoint.bin";
@@ -136,8 +184,8 @@ main (int argc, char **argv)
         restart.emplace_back ("Time/End time",
                               core::format_number (c.end_time));
         restart.emplace_back ("Restart/File", checkpoint);
-        const nlohmann::json s_restart =
-          testing::run_scene<3> (file, dir + "/restarted", restart);
+        const Run restarted = run (file, dir + "/restarted", restart);
+        const nlohmann::json s_restart = restarted.summary;
 
         const std::string a = particle_section (dir + "/full/checkpoint.bin");
         const std::string b =
@@ -158,6 +206,52 @@ main (int argc, char **argv)
                              s_restart["thermal"]["heat_balance_error"] &&
                            s_full["thermal"]["heat_stored"] ==
                              s_restart["thermal"]["heat_stored"]);
+        if (s_full["number_of_surfaces"].get<unsigned int> () > 0)
+        {
+          check.is_true (c.name +
+                           ": surface vertices and velocities after "
+                           "the restart are bit for bit the "
+                           "uninterrupted ones (" +
+                           std::to_string (full_run.surfaces.size ()) +
+                           " bytes)",
+                         !full_run.surfaces.empty () &&
+                           full_run.surfaces == restarted.surfaces);
+          check.is_true (c.name + ": surface contacts at the end are the "
+                                  "uninterrupted ones",
+                         s_full["surfaces"] == s_restart["surfaces"]);
+          // Surface contacts before and after the restart: the surface heat
+          // terms change in both halves.
+          const auto heat = [] (const nlohmann::json &s, const char *key)
+          { return s["thermal"][key].get<double> (); };
+          const nlohmann::json &s_half = half_run.summary;
+          check.is_true (
+            c.name +
+              ": the surface heat terms are in play before and after "
+              "the restart (conduction " +
+              core::format_number (heat (s_half, "heat_from_surfaces")) +
+              " then " +
+              core::format_number (heat (s_full, "heat_from_surfaces")) +
+              " J, friction " +
+              core::format_number (heat (s_half, "heat_friction_surfaces")) +
+              " then " +
+              core::format_number (heat (s_full, "heat_friction_surfaces")) +
+              " J)",
+            heat (s_half, "heat_from_surfaces") != 0. &&
+              heat (s_full, "heat_from_surfaces") !=
+                heat (s_half, "heat_from_surfaces") &&
+              heat (s_half, "heat_friction_surfaces") > 0. &&
+              heat (s_full, "heat_friction_surfaces") >
+                heat (s_half, "heat_friction_surfaces"));
+        }
+        if (s_full.contains ("thermal"))
+          check.is_true (c.name + ": every heat balance term (and the update "
+                                  "count) after the restart is bit for bit "
+                                  "the uninterrupted one",
+                         s_full["thermal"] == s_restart["thermal"]);
+        check.is_true (c.name + ": the stability monitor's record after the "
+                                "restart is the uninterrupted one",
+                       s_full["stability_monitor"] ==
+                         s_restart["stability_monitor"]);
         check.absolute (c.name + ": particles at the end",
                         s_restart["number_of_particles"].get<double> (),
                         s_full["number_of_particles"].get<double> (),
@@ -196,7 +290,35 @@ main (int argc, char **argv)
       check.is_true ("a checkpoint of another time step is refused",
                      e4.find ("written with the time step") !=
                        std::string::npos);
+      // An older format (its header says version 1) is refused by number.
+      std::string old = good;
+      old[8]          = 1;
+      write_bytes (bad, old);
+      const std::string e5 = restart_error (file, dir + "/bad", bad, base);
+      check.is_true ("a checkpoint of format version 1 is refused: " +
+                       e5.substr (0, 200),
+                     e5.find ("format version 1, this build reads version") !=
+                       std::string::npos);
       check.is_true ("a refused restart writes nothing",
                      !std::filesystem::exists (dir + "/bad"));
+      // The hopper's checkpoint, with the hopper at rest in the scene.
+      const std::string e6 =
+        restart_error (prm + "/pour_hopper.prm",
+                       out + "/pour_hopper/bad",
+                       out + "/pour_hopper/half/checkpoint.bin",
+                       {{"Time/End time", "0.05"},
+                        {"Insertion/Number of particles", "150"},
+                        {"Insertion/Particles per insertion", "75"},
+                        {"Insertion/Insertion interval", "0.02"},
+                        {"Walls/Surface 0/Thermal boundary", "temperature"},
+                        {"Thermal/Enabled", "true"},
+                        {"Thermal/Contact conductance", "1e-3"},
+                        {"Thermal/Friction heat fraction", "1"},
+                        {"Thermal/Update interval", "10"}});
+      check.is_true ("a checkpoint of a moving surface is refused for a "
+                     "scene where it is at rest: " +
+                       e6.substr (0, 300),
+                     e6.find ("surface 0 was moving in the checkpoint and is "
+                              "at rest in this scene") != std::string::npos);
     });
 }

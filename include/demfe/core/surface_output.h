@@ -11,8 +11,9 @@ namespace demfe::core
 {
   /**
    * @brief Snapshots of a surface of line segments (2D) or triangles (3D)
-   * with point and cell fields, written as ASCII VTU files and collected
-   * over time in a PVD record that ParaView opens as one time series.
+   * (or of line segments in 3D: the force chains) with point and cell fields,
+   * written as ASCII VTU files and collected over time in a PVD record that
+   * ParaView opens as one time series.
    */
   template <int spacedim> class SurfaceOutput
   {
@@ -25,11 +26,14 @@ namespace demfe::core
       std::vector<double> values;
     };
 
-    /// @p directory holds the VTU files and @p basename.pvd.
-    SurfaceOutput (const std::string &directory, const std::string &basename);
+    /// @p directory holds the VTU files and @p basename.pvd; cells of
+    /// @p points_per_cell points: 2 (lines) or 3 (triangles), spacedim if 0.
+    SurfaceOutput (const std::string &directory,
+                   const std::string &basename,
+                   const unsigned int points_per_cell = 0);
 
-    /// Write file number @p index at time @p time: @p cells lists spacedim
-    /// point indices per cell.
+    /// Write file number @p index at time @p time: @p cells lists
+    /// points_per_cell point indices per cell.
     void
     write (const double                                time,
            const unsigned int                          index,
@@ -41,6 +45,7 @@ namespace demfe::core
   private:
     std::string                                 directory;
     std::string                                 basename;
+    unsigned int                                points_per_cell;
     std::vector<std::pair<double, std::string>> records;
   };
 } // namespace demfe::core

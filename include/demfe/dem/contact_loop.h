@@ -120,6 +120,7 @@ namespace demfe::dem
       largest_squared_frequency = 0.;
       if (tracking_heat)
         heat.clear ();
+      records.clear ();
       if (tracking_energy)
       {
         energy_records.clear ();
@@ -168,6 +169,8 @@ namespace demfe::dem
             if (bond->intact)
             {
               apply (p, k, i, j, f);
+              if (recording)
+                record (k, 0, true, i, j, p.position[j], f);
               if (tracking_heat)
                 heat.push_back ({i, j, false, k.effective_radius, 0.});
               if (tracking_energy)
@@ -196,6 +199,8 @@ namespace demfe::dem
           NormalElasticResult     elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           apply (p, k, i, j, f);
+          if (recording)
+            record (k, 0, false, i, j, p.position[j], f);
           if (tracking_heat)
             heat.push_back (
               {i, j, false, k.effective_radius, f.slip_dissipation});
@@ -243,6 +248,8 @@ namespace demfe::dem
             if (bond->intact)
             {
               apply_to_wall (p, k, i, w, f);
+              if (recording)
+                record (k, 1, true, i, w, p.position[i] + k.arm_i, f);
               if (tracking_heat)
                 heat.push_back ({i, w, true, k.effective_radius, 0.});
               if (tracking_energy)
@@ -271,6 +278,8 @@ namespace demfe::dem
             stored += Law::stored_energy (k, law, h, elastic);
           }
           apply_to_wall (p, k, i, w, f);
+          if (recording)
+            record (k, 1, false, i, w, p.position[i] + k.arm_i, f);
           if (tracking_heat)
             heat.push_back (
               {i, w, true, k.effective_radius, f.slip_dissipation});
@@ -298,6 +307,38 @@ namespace demfe::dem
     surface_contacts () const override
     {
       return surface_out;
+    }
+
+    void
+    record_contacts (const bool on) override
+    {
+      recording = on;
+    }
+
+    const std::vector<ContactRecord<dim>> &
+    contact_records () const override
+    {
+      return records;
+    }
+
+    void
+    record (const ContactKinematics<dim> &k,
+            const unsigned int            kind,
+            const bool                    bonded,
+            const unsigned int            i,
+            const unsigned int            j,
+            const dealii::Point<dim>     &end,
+            const ContactForce<dim>      &f)
+    {
+      records.push_back ({kind,
+                          bonded,
+                          i,
+                          j,
+                          end,
+                          k.normal,
+                          -f.normal (),
+                          f.tangential,
+                          k.overlap});
     }
 
     void
@@ -709,6 +750,8 @@ namespace demfe::dem
           stored += Law::stored_energy (k, law, h, elastic);
         }
         const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+        if (recording)
+          record (k, 2, false, i, c.surface, c.point, f);
         p.force[i] += f_ij;
         p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
         surface_out.push_back ({i,
@@ -825,6 +868,8 @@ namespace demfe::dem
     StiffestContact                              stiffest;
     bool                                         tracking_energy = false;
     bool                                         tracking_heat   = false;
+    bool                                         recording       = false;
+    std::vector<ContactRecord<dim>>              records;
     std::vector<HeatRecord>                      heat;
     std::vector<EnergyRecord>                    energy_records;
     StoredEnergy                                 stored;
@@ -840,6 +885,10 @@ namespace demfe::dem
       out.put (wall_bonds);
       out.put<std::uint64_t> (n_broken);
       out.put (heat);
+      // The surface contacts' histories, and this step's contacts, which
+      // the thermal update owed at the checkpoint step reads.
+      out.put (surface_states);
+      out.put (surface_out);
     }
 
     void
@@ -853,6 +902,8 @@ namespace demfe::dem
       in.get (broken);
       n_broken = broken;
       in.get (heat);
+      in.get (surface_states);
+      in.get (surface_out);
     }
   };
 } // namespace demfe::dem

@@ -27,6 +27,28 @@ namespace demfe::dem
     ContactForce<dim> force;
   };
 
+  /// One contact of a step as the force-chain output shows it.
+  template <int dim> struct ContactRecord
+  {
+    /// 0: two particles, 1: a plane wall, 2: a surface facet.
+    unsigned int kind;
+    bool         bonded;
+    unsigned int i;
+    /// Partner particle, wall or surface index.
+    unsigned int j;
+    /// The far end of the line: centre of j, or the contact point on the
+    /// wall or facet.
+    dealii::Point<dim> end;
+    /// n_ij, from i towards j (eq. 18).
+    dealii::Tensor<1, dim> normal;
+    /// -F_n = -(F_ne + F_nd), positive in compression (the chapter's F_n,
+    /// eq. 37, is negative there), and F_t on i.
+    double                 normal_force;
+    dealii::Tensor<1, dim> tangential_force;
+    /// h = -g (eq. 29).
+    double overlap;
+  };
+
   /// The contact of a step whose normal oscillator is the fastest, with the
   /// critical step of eqs. 14-16 at its current tangent stiffness.
   struct StiffestContact
@@ -183,6 +205,17 @@ namespace demfe::dem
     virtual double
     damping_ratio (const unsigned int material_i,
                    const unsigned int material_j) const = 0;
+
+    /// Keep a ContactRecord per contact of the following compute() calls
+    /// (or stop keeping them): the force-chain output asks for the steps
+    /// it writes.
+    virtual void
+    record_contacts (const bool on) = 0;
+
+    /// The contacts of the last compute() while recording, in the order
+    /// pairs (sorted by (i, j)), plane walls, surfaces.
+    virtual const std::vector<ContactRecord<dim>> &
+    contact_records () const = 0;
 
     /// The state a restart needs: the contacts with their histories, the
     /// bonds, the count of broken ones and the last step's heat records (a

@@ -142,9 +142,11 @@ namespace demfe::dem
     /// Largest relative energy balance error before the run stops; 0: off.
     double balance_error_limit;
 
-    std::string                    output_directory;
-    unsigned int                   history_interval;
-    unsigned int                   snapshot_interval;
+    std::string  output_directory;
+    unsigned int history_interval;
+    unsigned int snapshot_interval;
+    /// Force chains with the snapshots (contacts.pvd).
+    bool                           contact_network = false;
     double                         progress_interval;
     bool                           energy_balance;
     std::vector<unsigned int>      probe_particles;

@@ -1,6 +1,7 @@
 #ifndef demfe_dem_stability_monitor_h
 #define demfe_dem_stability_monitor_h
 
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/energy_balance.h>
 #include <demfe/dem/particles.h>
@@ -47,6 +48,14 @@ namespace demfe::dem
 
     nlohmann::json
     summary () const;
+
+    /// The counters (time step reductions, steps in a row above the balance
+    /// error limit) and the smallest contact critical step so far.
+    void
+    save (CheckpointWriter &out) const;
+
+    void
+    load (CheckpointReader &in);
 
   private:
     bool         stiffness_check;

@@ -4,6 +4,7 @@
 #include <deal.II/base/tensor.h>
 
 #include <demfe/core/time_function.h>
+#include <demfe/dem/checkpoint.h>
 #include <demfe/dem/scene_parameters.h>
 #include <demfe/dem/surface_mesh.h>
 
@@ -36,6 +37,18 @@ namespace demfe::dem
     advance (const double                   time,
              const double                   dt,
              std::vector<SurfaceMesh<dim>> &s);
+
+    /// The motion state (centre and rotation of each moving prm surface)
+    /// and every surface's vertices, velocities and temperatures.
+    void
+    save (CheckpointWriter &out, const std::vector<SurfaceMesh<dim>> &s) const;
+
+    /// Reads what save() wrote; refuses a checkpoint of other surfaces
+    /// (count, vertex count or motion), naming the surface.
+    void
+    load (CheckpointReader              &in,
+          std::vector<SurfaceMesh<dim>> &s,
+          const std::string             &file);
 
   private:
     struct Motion
