@@ -244,6 +244,12 @@ foreach(name impact beam)
   set_tests_properties(mpi.coupling.${name} PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
 endforeach()
 
+# The showcase of `./demfe run` passes its pre-run checks and runs (0.08 s).
+add_test(NAME unit.coupling.showcase_runs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_showcase.sh $<TARGET_FILE:demfe-coupled>
+          ${PRM_DIR} ${TEST_OUTPUT}/showcase)
+set_tests_properties(unit.coupling.showcase_runs PROPERTIES LABELS "unit;coupling")
+
 # Bad input to demfe-coupled: exit code 1, key, value and range named, no output.
 function(demfe_coupled_bad_prm name)
   add_test(NAME unit.bad_prm.coupled_${name}
