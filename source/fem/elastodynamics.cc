@@ -435,7 +435,6 @@ namespace demfe::fem
           kinetic_old = kinetic;
         }
       }
-      iteration = std::min (iteration, prm.relaxation_max_iterations);
       total_iterations += iteration;
       AssertThrow (residual < prm.relaxation_tolerance,
                    dealii::ExcMessage (
