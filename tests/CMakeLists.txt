@@ -165,6 +165,7 @@ demfe_fem_bad_prm(no_dirichlet "Problem' = 'elasticity' needs at least one" "dir
 # Thermal (section 6): a thermal step above its limit is refused before the
 # run, and with the override the run stops by itself.
 demfe_bad_prm(thermal_interval "Update interval' = 50000" "thermal critical step" "\\[1, 16755\\]")
+demfe_bad_prm(thermal_mechanical_step "mechanical time step 1e-06 s" "thermal critical step" "no update interval helps" "'Time/Time step': \\(0, 1.67")
 add_test(NAME stability.thermal_step_above_critical
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/thermal_step_above_critical.prm

@@ -14,6 +14,7 @@
 #include <demfe/fem/fem_parameters.h>
 #include <demfe/fem/heat_conduction.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +104,11 @@ namespace demfe::coupling
       void
       snapshot (const double t);
 
+      /// The energy account of both sides and of the interface (doc/
+      /// coupling.md, "Energy account").
+      nlohmann::json
+      energy_summary (const nlohmann::json &dem_summary) const;
+
       const CoupledParameters &cp;
       MPI_Comm                 comm;
       bool                     root;
@@ -139,6 +145,11 @@ namespace demfe::coupling
       double                 max_force_mismatch = 0.;
       double                 max_heat_mismatch  = 0.;
       double                 heat_to_body       = 0.;
+
+      /// Power of the FE surface on the particles at the last DEM step [W]
+      /// and its work so far, trapezoidal like the DEM's energy balance.
+      double surface_power = 0.;
+      double surface_work  = 0.;
 
       // Quasi-static convergence, per load increment.
       double         fe_residual     = 1.;
@@ -459,9 +470,20 @@ namespace demfe::coupling
       // start with weight 1.
       const double w        = step == 0 ? 1. : weight;
       const auto  &contacts = dem->contact_model ().surface_contacts ();
+      const dem::SurfaceMesh<dim> &mesh = dem->surface_meshes ()[surface_index];
+      double                       power = 0.;
       for (const auto &c : contacts)
         if (c.surface == surface_index)
+        {
           contact_force_sum += w * c.force;
+          dealii::Tensor<1, dim> v;
+          for (unsigned int k = 0; k < dim; ++k)
+            v += c.weights[k] * mesh.velocities[mesh.facets[c.facet][k]];
+          power -= c.force * v;
+        }
+      if (step > 0)
+        surface_work += 0.5 * (dt / sub_steps) * (surface_power + power);
+      surface_power = power;
       if (forces)
         forces->add_forces (contacts, surface_index, w);
       if (step % sub_steps != 0)
@@ -516,6 +538,11 @@ namespace demfe::coupling
           dynamics->start (contact_load);
         else
           dynamics->accelerate (contact_load);
+        AssertThrow (std::isfinite (dynamics->energy ().kinetic),
+                     dealii::ExcMessage (
+                       "the FE body blew up at t = " + core::format_number (t) +
+                       " s (non-finite kinetic energy): lower Time/Courant "
+                       "number of the mechanics file or Coupling/Sub-steps"));
         if (scheme == Scheme::relaxation)
           // Underwood: critical damping of the lowest active mode.
           dynamics->set_damping (2. * dynamics->rayleigh_frequency ());
@@ -634,6 +661,9 @@ namespace demfe::coupling
           const auto fe_momentum = dynamics->momentum ();
           for (unsigned int d = 0; d < dim; ++d)
             row.push_back (fe_momentum[d] / mass_scale);
+          row.push_back (surface_work);
+          row.push_back (dynamics->energy ().contact_work);
+          row.push_back (dynamics->energy ().balance_error ());
         }
         if (!cp.probe_point.empty ())
         {
@@ -699,6 +729,9 @@ namespace demfe::coupling
           c.push_back ("fe_strain_energy");
           for (unsigned int d = 0; d < dim; ++d)
             c.push_back (std::string ("fe_momentum_") + axis[d]);
+          c.push_back ("surface_work_on_particles");
+          c.push_back ("fe_contact_work");
+          c.push_back ("fe_energy_balance_error");
         }
         if (probe)
           for (unsigned int d = 0; d < dim; ++d)
@@ -746,6 +779,64 @@ namespace demfe::coupling
                                           n_snapshots));
       snapshots.emplace_back (t, files);
       ++n_snapshots;
+    }
+
+    template <int dim>
+    nlohmann::json
+    Problem<dim>::energy_summary (const nlohmann::json &dem_summary) const
+    {
+      nlohmann::json e;
+      e["work_of_fe_surface_on_particles"] = surface_work;
+      if (!dem_summary.contains ("energy"))
+        return e;
+      const nlohmann::json &d              = dem_summary["energy"];
+      double                dem_dissipated = 0.;
+      for (const char *mechanism : {"dissipated_damping",
+                                    "dissipated_friction",
+                                    "dissipated_plastic",
+                                    "dissipated_rolling",
+                                    "dissipated_bond_breakage",
+                                    "dissipated_background"})
+        dem_dissipated += d[mechanism].get<double> ();
+      const double dem_now = d["energy_kinetic"].get<double> () +
+                             d["energy_stored"].get<double> () + dem_dissipated;
+      const double dem_initial = d["energy_kinetic_initial"].get<double> () +
+                                 d["energy_stored_initial"].get<double> () +
+                                 d["energy_inserted"].get<double> ();
+      // The DEM's external work less what the FE surface did.
+      const double dem_external =
+        d["work_external"].get<double> () - surface_work;
+      e["dem_kinetic"]       = d["energy_kinetic"];
+      e["dem_stored"]        = d["energy_stored"];
+      e["dem_dissipated"]    = dem_dissipated;
+      e["dem_initial"]       = dem_initial;
+      e["dem_external_work"] = dem_external;
+      e["dem_balance_error"] = d["energy_balance_error"];
+      if (!dynamics)
+        return e;
+      const fem::ExplicitDynamics<dim> &fe = *dynamics;
+      const auto                       &a  = fe.energy ();
+      e["fe_kinetic"]                      = a.kinetic;
+      e["fe_strain"]                       = a.strain;
+      e["fe_initial"]                      = a.initial;
+      e["fe_external_work"]                = a.external_work;
+      e["fe_support_work"]                 = a.support_work;
+      e["fe_damping_dissipated"]           = a.damping;
+      e["fe_contact_work"]                 = a.contact_work;
+      e["fe_balance_error"]                = a.balance_error ();
+      e["interface_work_error"]            = surface_work + a.contact_work;
+      const double now      = dem_now + a.kinetic + a.strain + a.damping;
+      const double initial  = dem_initial + a.initial;
+      const double supplied = dem_external + a.external_work + a.support_work;
+      const double error    = now - initial - supplied;
+      const double scale =
+        std::max ({std::abs (initial),
+                   std::abs (now),
+                   std::abs (dem_external) + std::abs (a.external_work) +
+                     std::abs (a.support_work)});
+      e["balance_error"]          = error;
+      e["relative_balance_error"] = scale > 0. ? std::abs (error) / scale : 0.;
+      return e;
     }
 
     template <int dim>
@@ -818,6 +909,7 @@ namespace demfe::coupling
                                    {"tolerance", cp.tolerance},
                                    {"load_increments", cp.load_increments},
                                    {"increments", increments}};
+      summary["energy"]    = energy_summary (dem_summary);
       summary["wall_time"] = timer.wall_time ();
       if (root)
       {

@@ -293,12 +293,17 @@ namespace demfe::dem
                  core::format_number (thermal_interval * dt) + " s)") +
           " exceeds the thermal critical step " +
           core::format_number (thermal_critical) + " s of particle " +
-          std::to_string (worst) +
-          " (forward Euler, eq. 128); allowed "
-          "range of the interval: [1, " +
-          std::to_string (
-            static_cast<unsigned long> (std::floor (thermal_critical / dt))) +
-          "]; set 'Thermal/Allow time step above critical = true' to run "
+          std::to_string (worst) + " (forward Euler, eq. 128); " +
+          (thermal_critical >= dt
+             ? "allowed range of 'Thermal/Update interval': [1, " +
+                 std::to_string (static_cast<unsigned long> (
+                   std::floor (thermal_critical / dt))) +
+                 "]"
+             : "no update interval helps: the mechanical step must not "
+               "exceed the thermal one, allowed range of 'Time/Time step': "
+               "(0, " +
+                 core::format_number (thermal_critical) + "]") +
+          "; set 'Thermal/Allow time step above critical = true' to run "
           "anyway"));
     }
 

@@ -6,6 +6,7 @@
 #include <demfe/fem/elastodynamics.h>
 #include <demfe/fem/run_output.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -183,11 +184,36 @@ namespace demfe::fem
     };
 
     double work = 0, dissipation = 0, initial_energy = 0, max_drift = 0;
-    auto   record = [&] (const double time, const VectorType &velocity)
+    // The Dirichlet dofs (1) and the work their conditions do: the
+    // reaction R = K u + C v - f_ext there (trapezoidal on the displacement
+    // increments) plus the kinetic energy change of the prescribed nodes.
+    VectorType fixed = elasticity.make_vector ();
+    fixed            = 1.;
     {
-      const double kinetic = 0.5 * mass_product (velocity, mass);
-      const double strain  = 0.5 * (u * f_int);
-      const double balance = kinetic + strain - work + dissipation;
+      VectorType free (fixed);
+      dirichlet.set_zero (free);
+      fixed -= free;
+    }
+    VectorType reaction     = elasticity.make_vector (),
+               reaction_old = elasticity.make_vector ();
+    double support = 0, fixed_kinetic_0 = 0;
+    double kinetic = 0, strain = 0, in_play = 0;
+    auto   fixed_kinetic = [&] (const VectorType &velocity)
+    {
+      VectorType vc (velocity);
+      vc.scale (fixed);
+      return 0.5 * mass_product (vc, mass);
+    };
+    auto record = [&] (const double time, const VectorType &velocity)
+    {
+      kinetic = 0.5 * mass_product (velocity, mass);
+      strain  = 0.5 * (u * f_int);
+      if (time == 0)
+        fixed_kinetic_0 = fixed_kinetic (velocity);
+      const double supplied =
+        work + support + fixed_kinetic (velocity) - fixed_kinetic_0;
+      in_play = std::max ({in_play, kinetic + strain, std::abs (supplied)});
+      const double balance = kinetic + strain - supplied + dissipation;
       AssertThrow (std::isfinite (balance),
                    dealii::ExcMessage (
                      "explicit elastodynamics blew up at t = " +
@@ -220,6 +246,9 @@ namespace demfe::fem
     r = f_ext;
     r -= f_int;
     r -= cv;
+    reaction_old = r;
+    reaction_old.scale (fixed);
+    reaction_old *= -1.;
     dirichlet.set_zero (r);
     divide (r, mass, a);
     initial_energy          = record (0, v);
@@ -252,6 +281,11 @@ namespace demfe::fem
       r = f_ext;
       r -= f_int;
       r -= cv;
+      reaction = r;
+      reaction.scale (fixed);
+      reaction *= -1.;
+      support -= 0.5 * (reaction_old * u_old + reaction * u_old);
+      reaction_old = reaction;
       dirichlet.set_zero (r);
       divide (r, mass, a);
       if (n % prm.history_interval == 0 || n == n_steps)
@@ -283,6 +317,19 @@ namespace demfe::fem
     summary["max_energy_drift"]     = max_drift;
     summary["relative_energy_drift"] =
       energy_scale > 0 ? max_drift / energy_scale : 0;
+    // The end state of the balance E_kin + E_strain + D = E^0 + W_ext.
+    const double supports = support + fixed_kinetic (v) - fixed_kinetic_0;
+    const double error =
+      kinetic + strain + dissipation - initial_energy - work - supports;
+    summary["energy"] = {
+      {"kinetic", kinetic},
+      {"strain", strain},
+      {"initial", initial_energy},
+      {"external_work", work},
+      {"support_work", supports},
+      {"damping_dissipated", dissipation},
+      {"balance_error", error},
+      {"relative_balance_error", in_play > 0 ? std::abs (error) / in_play : 0}};
     summary["probe_distance"] = probe->distance;
     summary["wall_time"]      = timer.wall_time ();
     output.write_summary (summary);

@@ -37,6 +37,10 @@ namespace demfe::fem
     free      = elasticity.make_vector ();
     free      = 1.;
     elasticity.dirichlet_nodes ().set_zero (free);
+    fixed = elasticity.make_vector ();
+    fixed = 1.;
+    fixed -= free;
+    v_mean = elasticity.make_vector ();
   }
 
   template <int dim>
@@ -56,6 +60,10 @@ namespace demfe::fem
     accelerate (f_c);
     dt = step;
     elasticity.dirichlet_nodes ().prescribe_velocity (u, dt, dt, v_half);
+    account = Energy ();
+    update_stored_energy ();
+    account.initial = account.kinetic + account.strain;
+    started         = true;
   }
 
   template <int dim>
@@ -86,12 +94,59 @@ namespace demfe::fem
     auto m = mass.begin ();
     for (auto x = a.begin (); x != a.end (); ++x, ++m)
       *x /= *m;
+    if (started)
+      v_mean = v_half;
     // Damping on the mean of the two half-step velocities: stable for any
     // alpha (alpha dt < 2 would bound damping on v^{n-1/2} alone).
     v_half.sadd (
       (2. - alpha * dt) / (2. + alpha * dt), 2. * dt / (2. + alpha * dt), a);
     if (t > 0.)
       elasticity.dirichlet_nodes ().prescribe_velocity (u, t + dt, dt, v_half);
+    if (!started)
+      return;
+
+    // The increments of the energy account over (t^{n-1/2}, t^{n+1/2}]:
+    // per dof the kinetic energy change M (v^{n+1/2} - v^{n-1/2}) vbar.
+    VectorType change (v_half);
+    change -= v_mean;
+    v_mean += v_half;
+    v_mean *= 0.5;
+    change.scale (v_mean);
+    change.scale (mass);
+    account.external_work += dt * (v_mean * base_load);
+    account.contact_work += dt * (v_mean * f_c);
+    VectorType part (v_mean);
+    part.scale (free);
+    VectorType momentum (part);
+    momentum.scale (mass);
+    account.damping += alpha * dt * (part * momentum);
+    // On the Dirichlet dofs the prescribed motion replaces the equation of
+    // motion: the condition supplies their kinetic energy change and
+    // dt vbar.(K u - f).
+    part = v_mean;
+    part.scale (fixed);
+    VectorType imbalance (f_int);
+    imbalance -= load;
+    account.support_work += dt * (part * imbalance) + fixed * change;
+    update_stored_energy ();
+  }
+
+  template <int dim>
+  void
+  ExplicitDynamics<dim>::update_stored_energy ()
+  {
+    VectorType mv (v_half);
+    mv.scale (mass);
+    account.kinetic = 0.5 * (mv * v_half);
+    // u^{n+1} = u^n + dt v^{n+1/2}
+    account.strain = 0.5 * (u * f_int) + 0.5 * dt * (v_half * f_int);
+  }
+
+  template <int dim>
+  const typename ExplicitDynamics<dim>::Energy &
+  ExplicitDynamics<dim>::energy () const
+  {
+    return account;
   }
 
   template <int dim>

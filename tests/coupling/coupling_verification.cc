@@ -89,17 +89,36 @@ namespace
     // impact_bar_dem.prm: R = 5 mm, 1 m long, rho = 1000, v0 = 1 m/s.
     const double        m  = 1000. * dealii::numbers::PI * 0.005 * 0.005;
     const double        p0 = m * 1., e0 = 0.5 * m * 1.;
-    std::vector<double> errors;
+    std::vector<double> errors, interface_errors;
     for (const unsigned int k : {0u, 1u, 2u})
     {
-      const double      dt   = 2e-6 / (1u << k);
-      const std::string name = "impact_" + std::to_string (k);
-      run (c,
-           "impact_bar.prm",
-           name,
-           {{"Coupling/Sub-steps", "4"},
-            {"Coupling/Output/Snapshot interval", "0"},
-            {"DEM/Time/Time step", core::format_number (dt)}});
+      const double         dt   = 2e-6 / (1u << k);
+      const std::string    name = "impact_" + std::to_string (k);
+      const nlohmann::json energy =
+        run (c,
+             "impact_bar.prm",
+             name,
+             {{"Coupling/Sub-steps", "4"},
+              {"Coupling/Output/Snapshot interval", "0"},
+              {"DEM/Time/Time step", core::format_number (dt)}})["energy"];
+      // The FE account is exact for a linear body (ExplicitDynamics); the
+      // interface's is not: the DEM sees the surface at v^{n-1/2} over an
+      // FE step, the FE works with (v^{n-1/2} + v^{n+1/2}) / 2.
+      c.check.at_most (name + ": FE energy balance error / E0",
+                       std::abs (energy["fe_balance_error"].get<double> ()) /
+                         e0,
+                       1e-12);
+      interface_errors.push_back (
+        std::abs (energy["interface_work_error"].get<double> ()) / e0);
+      if (c.root)
+        std::cout << "  interface work error / E0 = "
+                  << interface_errors.back () << ", coupled balance error / "
+                  << "energy in play = " << energy["relative_balance_error"]
+                  << std::endl;
+      if (k == 2)
+        c.check.at_most (name + ": coupled energy balance error, relative",
+                         energy["relative_balance_error"],
+                         1e-4);
       const auto h     = history (c, name);
       const auto n     = h.at ("time").size ();
       double     worst = 0.;
@@ -135,6 +154,13 @@ namespace
                        1. / 1.8);
     c.check.at_most (
       "impact: energy error at the finest step", errors.back (), 1e-2);
+    // The interface error dt^2 f.a / 2 per FE step sums to first order.
+    for (unsigned int k = 1; k < interface_errors.size (); ++k)
+      c.check.relative ("impact: interface work error ratio coarse / fine "
+                        "when the steps halve (first order: 2)",
+                        interface_errors[k - 1] / interface_errors[k],
+                        2.,
+                        0.1);
 
     // The ball centred on a face node (y = 0.01): the face kinks under it,
     // and the two contacts of a concave kink share their footprint

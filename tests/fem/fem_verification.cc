@@ -16,6 +16,7 @@
 
 #include "../checker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -101,13 +102,20 @@ namespace
                 << std::endl;
       for (const unsigned int refinement : {1u, 2u, 3u})
       {
-        const auto summary = logged (fem::run_problem (
+        const fem::FemParameters run_prm =
           parameters (c,
                       prm,
                       {{"Finite element/Degree", std::to_string (degree)},
                        {"Mesh/Global refinements", std::to_string (refinement)},
-                       {"Output/VTU", "false"}}),
-          c.comm));
+                       {"Output/VTU", "false"}});
+        // Runs of milliseconds: the work-precision plot takes the best of
+        // three wall times (the first also pays for warming the caches).
+        nlohmann::json summary = fem::run_problem (run_prm, c.comm);
+        for (unsigned int repeat = 1; repeat < 3; ++repeat)
+          summary["wall_time"] = std::min (
+            summary["wall_time"].get<double> (),
+            fem::run_problem (run_prm, c.comm)["wall_time"].get<double> ());
+        logged (summary);
         l2.push_back (summary["l2_error"]);
         h1.push_back (summary["h1_error"]);
         if (table)
@@ -330,8 +338,24 @@ namespace
              {"Output/VTU", "false"}});
       fem::Elasticity<2> bar (prm, c.comm);
       bar.setup ();
-      fem::run_elastodynamics (bar);
+      const nlohmann::json energy = fem::run_elastodynamics (bar)["energy"];
       MPI_Barrier (c.comm);
+      // The first mode from rest at full strain: dE/dt = -alpha 2 T with
+      // T = E sin^2(omega t), so E(t) / E(0) = exp(-alpha t + alpha
+      // sin(2 omega t) / (2 omega)), omega = pi c / (2 L), t = 5.5.
+      const double omega = dealii::numbers::PI / 2, t_end = 5.5;
+      const double e_end =
+        energy["kinetic"].get<double> () + energy["strain"].get<double> ();
+      c.check.relative (
+        "damped: E(t_end) / E(0) vs exp(-alpha t + alpha sin(2 omega t) / "
+        "(2 omega))",
+        e_end / energy["initial"].get<double> (),
+        std::exp (-alpha * t_end +
+                  alpha * std::sin (2 * omega * t_end) / (2 * omega)),
+        1e-3);
+      c.check.at_most ("damped: energy balance E + D - E(0), relative",
+                       energy["relative_balance_error"],
+                       1e-3);
       auto history  = testing::read_history (c.output + "/damped/history.csv");
       const auto &t = history["time"], &u = history["probe_x"];
       double      peak = 0, peak_time = 0;
@@ -362,8 +386,21 @@ namespace
                      {"Output/VTU", "false"}});
       fem::Elasticity<2> bar (prm, c.comm);
       bar.setup ();
-      fem::run_elastodynamics (bar);
+      const nlohmann::json energy = fem::run_elastodynamics (bar)["energy"];
       MPI_Barrier (c.comm);
+      // The support does the work rho c H v0^2 t, shared equally by the
+      // kinetic and strain energy of the travelling wave.
+      c.check.relative ("pushed bar: support work at t = 0.9 vs rho c H v0^2 t",
+                        energy["support_work"],
+                        0.05 * v0 * v0 * 0.9,
+                        0.02);
+      c.check.relative ("pushed bar: kinetic vs strain energy of the wave",
+                        energy["kinetic"],
+                        energy["strain"],
+                        0.02);
+      c.check.at_most ("pushed bar: energy balance E - W_support, relative",
+                       energy["relative_balance_error"],
+                       5e-3);
       auto   history = testing::read_history (c.output + "/pushed/history.csv");
       double sum     = 0;
       unsigned int n = 0;

@@ -17,10 +17,41 @@ namespace demfe::fem
    * alpha on the mean velocity (stable for any alpha, as in Underwood's
    * dynamic relaxation). f_ext is assembled once unless the FE loads depend
    * on time.
+   *
+   * Energy account: with the mean velocity vbar^n = (v^{n-1/2} + v^{n+1/2})
+   * / 2 = (u^{n+1} - u^{n-1}) / (2 dt), the scheme conserves exactly the
+   * pair T^{n+1/2} = v^{n+1/2}.M v^{n+1/2} / 2 and S^{n+1/2} = u^{n+1}.K u^n
+   * / 2 (K symmetric): T + S + D = T^{1/2} + S^{1/2} + W_ext + W_c + W_s
+   * with the increments dt vbar.f_ext, dt vbar.f_c, the damping dt alpha
+   * vbar.M vbar and what the Dirichlet conditions supply on their dofs. The
+   * balance error of a linear body is round-off, so what remains in a
+   * coupled balance is the DEM's own and the interface's.
    */
   template <int dim> class ExplicitDynamics
   {
   public:
+    /// The energy account of the steps so far [J] (see the class
+    /// documentation); kinetic energy with the (scaled) mass the scheme
+    /// integrates.
+    struct Energy
+    {
+      double kinetic       = 0.;
+      double strain        = 0.;
+      double initial       = 0.;
+      double external_work = 0.;
+      double contact_work  = 0.;
+      double support_work  = 0.;
+      double damping       = 0.;
+
+      /// T + S + D - (T^{1/2} + S^{1/2} + W_ext + W_c + W_s).
+      double
+      balance_error () const
+      {
+        return kinetic + strain + damping -
+               (initial + external_work + contact_work + support_work);
+      }
+    };
+
     /// Steps of @p dt on @p elasticity (set up), mass times @p mass_scale.
     ExplicitDynamics (Elasticity<dim> &elasticity,
                       const double     dt,
@@ -65,6 +96,9 @@ namespace demfe::fem
     double
     strain_energy () const;
 
+    const Energy &
+    energy () const;
+
     /// Sum of M v^n per component.
     dealii::Tensor<1, dim>
     momentum () const;
@@ -86,18 +120,28 @@ namespace demfe::fem
     rayleigh_frequency () const;
 
   private:
+    /// T^{n+1/2} and S^{n+1/2} after accelerate().
+    void
+    update_stored_energy ();
+
     Elasticity<dim> &elasticity;
     double           dt;
     double           t     = 0.;
     double           alpha = 0.;
     VectorType       mass;
     VectorType       u, v_half, a, f_int, load, base_load;
+    /// v^{n-1/2} during accelerate(), then the mean velocity vbar^n.
+    VectorType v_mean;
+    Energy     account;
+    bool       started = false;
     /// The Elasticity load factor base_load was assembled with.
     double base_load_factor = 1.;
     /// One per dof of each component (momentum), zero on prescribed dofs
     /// (residual).
     std::vector<VectorType> component;
     VectorType              free;
+    /// 1 - free: the Dirichlet dofs.
+    VectorType fixed;
   };
 } // namespace demfe::fem
 
