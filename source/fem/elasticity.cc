@@ -473,6 +473,30 @@ namespace demfe::fem
                [std::to_string (prm.boundary_conditions[b].boundary_id)] =
                  forces[b];
     }
+    {
+      // Clapeyron: a linear body loaded in proportion from rest stores the
+      // strain energy u.K u / 2 = half the work of the loads at the end,
+      // the supports' reactions R = K u - f_ext on their dofs included.
+      VectorType f_ext, f_int (owned, comm), fixed (owned, comm);
+      external_force (times.back (), f_ext);
+      internal_force (displacement, f_int);
+      fixed = 1.;
+      VectorType free (fixed);
+      dirichlet->set_zero (free);
+      fixed -= free;
+      VectorType reaction (f_int);
+      reaction -= f_ext;
+      reaction.scale (fixed);
+      const double strain = 0.5 * (displacement * f_int);
+      const double work =
+        0.5 * (displacement * f_ext) + 0.5 * (displacement * reaction);
+      summary["energy"] = {
+        {"strain", strain},
+        {"load_work", work},
+        {"balance_error", strain - work},
+        {"relative_balance_error",
+         work != 0 ? std::abs (strain - work) / std::abs (work) : 0}};
+    }
     summary["problem"]       = "elasticity";
     summary["dimension"]     = dim;
     summary["degree"]        = fe.degree;

@@ -16,6 +16,7 @@
 #include <demfe/fem/run_output.h>
 #include <demfe/fem/solution_errors.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace demfe::fem
@@ -346,6 +347,14 @@ namespace demfe::fem
       reaction (owned, comm), T_old (owned, comm);
     unsigned int        iterations = 0, snapshot = 0;
     std::vector<double> flows (prm.boundary_conditions.size (), 0.0);
+    // Heat balance: summed over the dofs, K drops out (its rows sum to
+    // zero) and the capacity rows sum to the lumped mass, so each step
+    // changes the heat content lumped.T by dt times the sum of the
+    // (theta-weighted) loads F and the Dirichlet reactions R.
+    VectorType ones (owned, comm);
+    ones                   = 1.;
+    double heat_supplied   = 0.;
+    double initial_content = 0.;
 
     auto record = [&] (const double time)
     {
@@ -380,6 +389,7 @@ namespace demfe::fem
       heat_input (0, f_old);
       reaction = 0;
       record (0);
+      initial_content = lumped * T;
       if (prm.write_vtu && prm.output_interval > 0)
         output.add_snapshot (0, write_vtu (T, output.directory (), snapshot++));
       for (unsigned int n = 1; n <= n_steps; ++n)
@@ -406,10 +416,14 @@ namespace demfe::fem
           reaction /= dt;
           reaction += tmp;
           reaction -= f_old;
+          heat_supplied += dt * (f_old * ones + reaction * ones);
         }
         else
         {
           iterations += theta_step (time, dt, f_old, f_new, T, reaction);
+          heat_supplied +=
+            dt * (theta * (f_new * ones) + (1 - theta) * (f_old * ones) +
+                  reaction * ones);
         }
         f_old = f_new;
         if (n % prm.history_interval == 0 || n == n_steps)
@@ -442,6 +456,20 @@ namespace demfe::fem
       summary["heat_flows"]
              [std::to_string (prm.boundary_conditions[b].boundary_id)] =
                flows[b];
+    if (!steady)
+    {
+      const double content = lumped * T;
+      const double error   = content - initial_content - heat_supplied;
+      const double scale   = std::max ({std::abs (content),
+                                        std::abs (initial_content),
+                                        std::abs (heat_supplied)});
+      summary["energy"]    = {
+           {"heat_content", content},
+           {"heat_content_initial", initial_content},
+           {"heat_supplied", heat_supplied},
+           {"balance_error", error},
+           {"relative_balance_error", scale > 0 ? std::abs (error) / scale : 0}};
+    }
     if (!prm.exact_solution.empty ())
     {
       const auto [l2, h1] = errors (T, prm.end_time);

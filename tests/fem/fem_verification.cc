@@ -183,6 +183,14 @@ namespace
                       tip,
                       cantilever_timoshenko,
                       0.01);
+    // Strain energy = work of the end load P = 1: P delta / 2.
+    c.check.relative ("strain energy vs P delta_Timoshenko / 2",
+                      summary["energy"]["strain"],
+                      0.5 * cantilever_timoshenko,
+                      0.01);
+    c.check.at_most ("Clapeyron: |U - W / 2| / (W / 2), CG tolerance 1e-12",
+                     summary["energy"]["relative_balance_error"],
+                     1e-8);
     // Equilibrium: the clamp carries the end load.
     const auto reaction = summary["boundary_forces"]["0"];
     c.check.absolute ("clamp reaction y = P", reaction[1], 1.0, 1e-8);
@@ -476,6 +484,10 @@ namespace
                         error,
                         0,
                         v.tolerance);
+      c.check.at_most ("slab " + v.name +
+                         ": |heat content change - heat supplied| / content",
+                       summary["energy"]["relative_balance_error"],
+                       1e-12);
       m.add (v.name + " error", error, 1e-6);
     }
     {
