@@ -372,6 +372,29 @@ namespace demfe::fem
   }
 
   template <int dim>
+  nlohmann::json
+  Elasticity<dim>::static_energy (const VectorType &u, const double time)
+  {
+    VectorType f_ext, f_int (owned, comm), fixed (owned, comm);
+    external_force (time, f_ext);
+    internal_force (u, f_int);
+    fixed = 1.;
+    VectorType free (fixed);
+    dirichlet->set_zero (free);
+    fixed -= free;
+    VectorType reaction (f_int);
+    reaction -= f_ext;
+    reaction.scale (fixed);
+    const double strain = 0.5 * (u * f_int);
+    const double work   = 0.5 * (u * f_ext) + 0.5 * (u * reaction);
+    return {{"strain", strain},
+            {"load_work", work},
+            {"balance_error", strain - work},
+            {"relative_balance_error",
+             work != 0 ? std::abs (strain - work) / std::abs (work) : 0}};
+  }
+
+  template <int dim>
   std::pair<double, double>
   Elasticity<dim>::errors (const VectorType &u, const double time) const
   {
@@ -473,30 +496,7 @@ namespace demfe::fem
                [std::to_string (prm.boundary_conditions[b].boundary_id)] =
                  forces[b];
     }
-    {
-      // Clapeyron: a linear body loaded in proportion from rest stores the
-      // strain energy u.K u / 2 = half the work of the loads at the end,
-      // the supports' reactions R = K u - f_ext on their dofs included.
-      VectorType f_ext, f_int (owned, comm), fixed (owned, comm);
-      external_force (times.back (), f_ext);
-      internal_force (displacement, f_int);
-      fixed = 1.;
-      VectorType free (fixed);
-      dirichlet->set_zero (free);
-      fixed -= free;
-      VectorType reaction (f_int);
-      reaction -= f_ext;
-      reaction.scale (fixed);
-      const double strain = 0.5 * (displacement * f_int);
-      const double work =
-        0.5 * (displacement * f_ext) + 0.5 * (displacement * reaction);
-      summary["energy"] = {
-        {"strain", strain},
-        {"load_work", work},
-        {"balance_error", strain - work},
-        {"relative_balance_error",
-         work != 0 ? std::abs (strain - work) / std::abs (work) : 0}};
-    }
+    summary["energy"]        = static_energy (displacement, times.back ());
     summary["problem"]       = "elasticity";
     summary["dimension"]     = dim;
     summary["degree"]        = fe.degree;

@@ -517,6 +517,7 @@ namespace demfe::fem
     summary["increments"]        = increments;
     summary["relative_residual"] = residual;
     summary["max_displacement"]  = u.linfty_norm ();
+    summary["energy"]            = elasticity.static_energy (u, time);
     const auto forces            = elasticity.boundary_forces (u, time);
     summary["boundary_forces"]   = nlohmann::json::object ();
     for (unsigned int b = 0; b < forces.size (); ++b)

@@ -260,6 +260,11 @@ namespace
                       bar_summary["boundary_forces"]["0"][0].get<double> (),
                       -0.01 * 0.05,
                       1e-6);
+    // U = (t H) u(L) / 2 = t^2 H L / (2 E).
+    c.check.relative ("kinetic DR bar: strain energy vs t^2 H L / (2 E)",
+                      bar_summary["energy"]["strain"],
+                      0.01 * 0.01 * 0.05 / 2,
+                      1e-6);
     m.add ("kinetic DR u(L)", end_u, 1e-6);
 
     // The same bar loaded in 4 increments: each one relaxes to the linear

@@ -79,6 +79,13 @@ namespace demfe::fem
     std::vector<std::vector<double>>
     boundary_forces (const VectorType &u, const double time);
 
+    /// Strain energy U = u.K u / 2 and the work W = (u.f_ext + u.R) / 2 of
+    /// the loads at @p time applied in proportion from rest, R = K u - f_ext
+    /// on the Dirichlet dofs (Clapeyron: U = W at equilibrium), as the
+    /// `energy` block of a static summary.
+    nlohmann::json
+    static_energy (const VectorType &u, const double time);
+
     /// The integral of each Neumann traction at the last external_force():
     /// [condition][component] (zero for Dirichlet conditions).
     const std::vector<std::vector<double>> &
