@@ -10,6 +10,7 @@
 #include <demfe/dem/scene_parameters.h>
 #include <demfe/dem/simulation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -48,6 +49,27 @@ namespace demfe::testing
               << summary["time_step_to_critical"] << " x critical), "
               << summary["steps"] << " steps, wall time "
               << summary["wall_time"] << " s" << std::endl;
+    return summary;
+  }
+
+  /// run_scene() for a work-precision sweep: a run of less than 0.1 s is
+  /// repeated twice and its `stepping_wall_time` is the best of the three
+  /// (such runs are dominated by timer and cache noise).
+  template <int dim>
+  nlohmann::json
+  run_scene_timed (const std::string &prm_file,
+                   const std::string &output_dir,
+                   const Overrides   &overrides = {})
+  {
+    nlohmann::json summary = run_scene<dim> (prm_file, output_dir, overrides);
+    double         best    = summary["stepping_wall_time"].get<double> ();
+    for (unsigned int repeat = 1; repeat < 3 && best < 0.1; ++repeat)
+    {
+      const nlohmann::json again =
+        run_scene<dim> (prm_file, output_dir, overrides);
+      best = std::min (best, again["stepping_wall_time"].get<double> ());
+    }
+    summary["stepping_wall_time"] = best;
     return summary;
   }
 

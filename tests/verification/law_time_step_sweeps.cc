@@ -113,8 +113,8 @@ main (int argc, char **argv)
           testing::Overrides o = cases[c].overrides;
           o.emplace_back ("Time/Safety factor", core::format_number (r));
           o.emplace_back ("Output/History interval", "100000000");
-          const nlohmann::json s =
-            testing::run_scene<3> (prm + "/" + cases[c].prm, out + "/run", o);
+          const nlohmann::json s = testing::run_scene_timed<3> (
+            prm + "/" + cases[c].prm, out + "/run", o);
           const double error =
             s["contacts"]["c0_1"][cases[c].quantity].get<double> () /
               cases[c].reference -

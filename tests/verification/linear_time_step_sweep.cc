@@ -48,7 +48,7 @@ main (int argc, char **argv)
         for (const double r : ratios)
         {
           const std::string    cor = core::format_number (e);
-          const nlohmann::json s   = testing::run_scene<3> (
+          const nlohmann::json s   = testing::run_scene_timed<3> (
             scene,
             out + "/run",
             {{"Contact law/Coefficient of restitution", cor},

@@ -308,7 +308,7 @@ main (int argc, char **argv)
           const double        dt_th = interval * 1e-6;
           const unsigned long n =
             static_cast<unsigned long> (std::round (tau / dt_th));
-          const nlohmann::json s = testing::run_scene<3> (
+          const nlohmann::json s = testing::run_scene_timed<3> (
             prm + "/thermal_pair.prm",
             out + "/sweep",
             {{"Thermal/Update interval", std::to_string (interval)},
