@@ -380,6 +380,7 @@ namespace demfe::fem
       stiffness.vmult (reaction, T);
       reaction -= f_new;
       record (prm.end_time);
+      heat_supplied = f_new * ones + reaction * ones;
     }
     else
     {
@@ -456,7 +457,18 @@ namespace demfe::fem
       summary["heat_flows"]
              [std::to_string (prm.boundary_conditions[b].boundary_id)] =
                flows[b];
-    if (!steady)
+    if (steady)
+    {
+      // What the sources and boundaries supply must leave again: the sum
+      // of F + R is 1.K T = 0.
+      double scale = 0;
+      for (const double q : flows)
+        scale += std::abs (q);
+      summary["energy"] = {{"heat_supplied_rate", heat_supplied},
+                           {"relative_balance_error",
+                            scale > 0 ? std::abs (heat_supplied) / scale : 0}};
+    }
+    else
     {
       const double content = lumped * T;
       const double error   = content - initial_content - heat_supplied;

@@ -515,6 +515,9 @@ namespace
                         summary["heat_flows"]["1"],
                         -0.05,
                         1e-10);
+      c.check.at_most ("steady: |sum of supplied heat flows| / sum |flow|",
+                       summary["energy"]["relative_balance_error"],
+                       1e-10);
       m.add ("steady flow", summary["heat_flows"]["0"], 1e-8);
     }
     return m;
