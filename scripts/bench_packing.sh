@@ -3,7 +3,8 @@
 # LIGGGHTS 3.8.0 on the same settled beds, one after the other, in one
 # invocation. Prints particle-steps per second of the stepping loop, peak
 # resident memory and contacts per particle for both, and one line
-# `speedup_vs_liggghts N=<N> <ratio>` per N.
+# `speedup_vs_liggghts N=<N> <ratio>` per N; demfe also runs on
+# DEMFE_BENCH_THREADS threads (default 2), reported as `thread_speedup`.
 #
 #   scripts/bench_packing.sh <demfe-dem> <bench dir> <output dir> [N ...]
 set -euo pipefail
@@ -22,7 +23,7 @@ command -v liggghts >/dev/null || die "liggghts is not installed"
 # Peak RSS [MB] from the output of /usr/bin/time -v.
 peak_mb() { awk -F': ' '/Maximum resident set size/ {printf "%.1f", $2 / 1024}' "$1"; }
 
-declare -A RESULT
+declare -A RESULT THREAD_RESULT
 for N in "${SIZES[@]}"; do
   XYZ="$BENCH/data/bed_$N.xyz"
   DATA="$BENCH/data/bed_$N.data"
@@ -93,6 +94,24 @@ PY
 )
   D_RSS=$(peak_mb "$DIR/demfe.time")
 
+  # The same run on THREADS threads (Parallel/Threads; default 2).
+  THREADS=${DEMFE_BENCH_THREADS:-2}
+  mkdir -p "$DIR/demfe_threads"
+  cat >"$DIR/bed_${N}_threads.prm" <<PRM
+include $DIR/bed_$N.prm
+subsection Output
+  set Directory = $DIR/demfe_threads
+end
+subsection Parallel
+  set Threads = $THREADS
+end
+PRM
+  echo "bench: N = $N, $STEPS steps: demfe on $THREADS threads"
+  /usr/bin/time -v "$DEMFE" "$DIR/bed_${N}_threads.prm" >"$DIR/demfe_threads.log" 2>"$DIR/demfe_threads.time" ||
+    { cat "$DIR/demfe_threads.log" "$DIR/demfe_threads.time" >&2; die "demfe on $THREADS threads failed for N = $N"; }
+  T_RATE=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$DIR/demfe_threads/summary.json")
+  THREAD_RESULT[$N]=$(awk -v a="$T_RATE" -v b="$D_RATE" 'BEGIN {printf "%.3f", a / b}')
+
   echo "bench: N = $N, $STEPS steps: LIGGGHTS"
   (cd "$DIR/liggghts" && /usr/bin/time -v liggghts -in "$BENCH/liggghts/in.packing" \
      -log log.liggghts -var data "$DATA" -var L "$L" -var nsteps "$STEPS" \
@@ -107,9 +126,13 @@ PY
 
   printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s\n' \
     "$N" "$STEPS" "$D_RATE" "$D_RSS" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS"
+  printf 'demfe    N=%s threads=%s particle_steps_per_second=%.4g\n' "$N" "$THREADS" "$T_RATE"
   printf 'liggghts N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s contacts_per_particle=%.4f zmax=%.6f\n' \
     "$N" "$STEPS" "$L_RATE" "$L_RSS" "$L_CONTACTS" "$L_ZMAX"
   RESULT[$N]=$(awk -v a="$D_RATE" -v b="$L_RATE" 'BEGIN {printf "%.3f", a / b}')
+done
+for N in "${SIZES[@]}"; do
+  echo "thread_speedup N=$N threads=${DEMFE_BENCH_THREADS:-2} ${THREAD_RESULT[$N]}"
 done
 for N in "${SIZES[@]}"; do
   echo "speedup_vs_liggghts N=$N ${RESULT[$N]}"

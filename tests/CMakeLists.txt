@@ -89,7 +89,7 @@ foreach(name linear_collision linear_static_loads sliding_friction linear_time_s
              hertz_collision walton_braun_collision thornton_collision
              storakers_compression rolling_resistance bond_breakage
              law_time_step_sweeps energy_balance law_walls_and_2d thermal
-             energy_conservation restart pouring pour_hopper)
+             energy_conservation restart pouring pour_hopper threads)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)

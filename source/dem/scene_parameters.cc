@@ -397,6 +397,16 @@ namespace demfe::dem
       "a particle moved. A tenth to a half of the typical radius is usual.");
     prm.leave_subsection ();
 
+    prm.enter_subsection ("Parallel");
+    prm.declare_entry (
+      "Threads",
+      "1",
+      Integer (0),
+      "Threads of the particle-pair loop (TBB); 0: one per core. The results "
+      "do not depend on it (bitwise); scenes with bonds, thermal physics, "
+      "probed contacts or contact-network output use one thread.");
+    prm.leave_subsection ();
+
     prm.enter_subsection ("Thermal");
     prm.declare_entry ("Enabled",
                        "false",
@@ -884,6 +894,10 @@ namespace demfe::dem
     {
       PrmScope d (prm, "Contact detection");
       s.neighbour_skin = d.get_double ("Skin", Range::non_negative ());
+    }
+    {
+      PrmScope parallel (prm, "Parallel");
+      s.threads = parallel.get_integer ("Threads");
     }
     {
       PrmScope o (prm, "Output");

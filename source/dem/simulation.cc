@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/multithread_info.h>
 #include <deal.II/base/timer.h>
 
 #include <demfe/core/csv_writer.h>
@@ -223,6 +224,9 @@ namespace demfe::dem
 
     contacts = make_contact_model<dim> (p.materials, p.contact_law);
     contacts->set_neighbour_skin (p.neighbour_skin);
+    threads = p.threads == 0 ? dealii::MultithreadInfo::n_cores () : p.threads;
+    dealii::MultithreadInfo::set_thread_limit (threads);
+    contacts->set_threads (threads);
     contacts->set_surfaces (&surfaces);
     dt_critical = contacts->critical_time_step (
       pouring ? with_poured_kinds (particles, p) : particles,
@@ -940,12 +944,14 @@ namespace demfe::dem
       summary["centre_extent"] = {{"lower", to_json<dim> (lower)},
                                   {"upper", to_json<dim> (upper)}};
     }
-    summary["neighbour_list"] = {{"skin", s.neighbour_skin},
-                                 {"builds", contacts.n_neighbour_builds ()}};
-    summary["final_contacts"] = {
-      {"particle_particle", contacts.n_pair_contacts ()},
-      {"particle_wall", contacts.n_wall_contacts ()},
-      {"particle_surface", contacts.surface_contacts ().size ()}};
+    summary["threads"]             = threads;
+    summary["threaded_pair_steps"] = contacts.n_threaded_steps ();
+    summary["neighbour_list"]      = {{"skin", s.neighbour_skin},
+                                      {"builds", contacts.n_neighbour_builds ()}};
+    summary["final_contacts"]      = {
+           {"particle_particle", contacts.n_pair_contacts ()},
+           {"particle_wall", contacts.n_wall_contacts ()},
+           {"particle_surface", contacts.surface_contacts ().size ()}};
 
     nlohmann::json probes;
     for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)

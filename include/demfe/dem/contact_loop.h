@@ -1,6 +1,8 @@
 #ifndef demfe_dem_contact_loop_h
 #define demfe_dem_contact_loop_h
 
+#include <deal.II/base/parallel.h>
+
 #include <demfe/core/time_function.h>
 #include <demfe/dem/contact_kinematics.h>
 #include <demfe/dem/contact_law.h>
@@ -39,6 +41,12 @@ namespace demfe::dem
    * Candidate pairs come from a Verlet list built by linked cells
    * (NeighbourList), row by row in (i, j) order; pairs with an intact bond
    * are added to it, so a bond acting beyond contact is still visited.
+   *
+   * With more than one thread (set_threads) the particle pairs of a purely
+   * mechanical step (no bonds, heat, temperature-dependent laws, probes or
+   * recorded contacts) are evaluated in parallel over fixed chunks of rows;
+   * their forces are then added in the serial (i, j) order, so the result
+   * is bitwise that of one thread.
    *
    * Surface contacts (SurfaceContactDetector) are evaluated like plane
    * walls at the closest point of the facet, moving with the interpolated
@@ -135,7 +143,16 @@ namespace demfe::dem
       const unsigned int n            = p.size ();
       update_neighbours (p);
       const std::vector<unsigned int> &candidates = neighbours.neighbours ();
-      for (unsigned int i = 0; i < n; ++i)
+      // The threaded evaluation does every row; the loop below then none.
+      const bool threaded = n_threads > 1 && bonds.empty () && !tracking_heat &&
+                            !recording && probes.empty () &&
+                            temperature == nullptr;
+      if (threaded)
+      {
+        compute_pairs_threaded (p, dt);
+        ++threaded_steps;
+      }
+      for (unsigned int i = 0; i < (threaded ? 0 : n); ++i)
         for (std::size_t c = neighbours.row_begin (i);
              c < neighbours.row_end (i);
              ++c)
@@ -367,6 +384,18 @@ namespace demfe::dem
     set_neighbour_skin (const double skin) override
     {
       neighbours = NeighbourList<dim> (skin);
+    }
+
+    void
+    set_threads (const unsigned int n) override
+    {
+      n_threads = std::max (1u, n);
+    }
+
+    std::size_t
+    n_threaded_steps () const override
+    {
+      return threaded_steps;
     }
 
     std::size_t
@@ -629,6 +658,37 @@ namespace demfe::dem
       slip_work_step += f.slip_dissipation;
     }
 
+    /// The most overlapping and the stiffest contact of a set.
+    struct Extremes
+    {
+      double                                       relative_overlap  = 0.;
+      std::tuple<unsigned int, unsigned int, bool> worst             = {};
+      double                                       squared_frequency = 0.;
+      StiffestContact                              stiffest;
+
+      /// Keeps the first of equal values, as a serial pass does.
+      void
+      note (const ContactKinematics<dim> &k,
+            const unsigned int            i,
+            const unsigned int            j,
+            const bool                    wall,
+            const NormalElasticResult    &elastic)
+      {
+        const double relative = k.overlap / std::min (k.radius_i, k.radius_j);
+        if (relative > relative_overlap)
+        {
+          relative_overlap = relative;
+          worst            = {i, j, wall};
+        }
+        const double omega2 = elastic.stiffness / k.effective_mass;
+        if (omega2 > squared_frequency)
+        {
+          squared_frequency = omega2;
+          stiffest = {true, i, j, wall, k.overlap, elastic.stiffness, 0.};
+        }
+      }
+    };
+
     void
     note_overlap (const ContactKinematics<dim> &k,
                   const unsigned int            i,
@@ -636,17 +696,154 @@ namespace demfe::dem
                   const bool                    wall,
                   const NormalElasticResult    &elastic)
     {
-      const double relative = k.overlap / std::min (k.radius_i, k.radius_j);
-      if (relative > largest_relative_overlap)
+      Extremes e{largest_relative_overlap,
+                 worst_contact,
+                 largest_squared_frequency,
+                 stiffest};
+      e.note (k, i, j, wall, elastic);
+      take (e);
+    }
+
+    void
+    take (const Extremes &e)
+    {
+      if (e.relative_overlap > largest_relative_overlap)
       {
-        largest_relative_overlap = relative;
-        worst_contact            = {i, j, wall};
+        largest_relative_overlap = e.relative_overlap;
+        worst_contact            = e.worst;
       }
-      const double squared_frequency = elastic.stiffness / k.effective_mass;
-      if (squared_frequency > largest_squared_frequency)
+      if (e.squared_frequency > largest_squared_frequency)
       {
-        largest_squared_frequency = squared_frequency;
-        stiffest = {true, i, j, wall, k.overlap, elastic.stiffness, 0.};
+        largest_squared_frequency = e.squared_frequency;
+        stiffest                  = e.stiffest;
+      }
+    }
+
+    /// What a thread found for its rows, in (i, j) order.
+    struct Chunk
+    {
+      unsigned int first_row;
+      unsigned int end_row;
+      /// Force on i and the moments on i and j of each contact.
+      std::vector<std::tuple<unsigned int,
+                             unsigned int,
+                             dealii::Tensor<1, dim>,
+                             AngularVector<dim>,
+                             AngularVector<dim>>>
+                                contributions;
+      std::vector<Contact>      contacts;
+      std::vector<EnergyRecord> energy;
+      std::vector<StoredEnergy> stored;
+      Extremes                  extremes;
+    };
+
+    /// The particle pairs on n_threads threads (see the class
+    /// documentation): the same arithmetic per contact as the serial loop,
+    /// and the same order of the sums.
+    void
+    compute_pairs_threaded (Particles<dim> &p, const double dt)
+    {
+      // Chunks of about equal candidate counts, a few per thread so that
+      // uneven rows balance.
+      const unsigned int n_rows   = p.size ();
+      const unsigned int n_chunks = std::min (4 * n_threads, n_rows);
+      const std::size_t  total    = neighbours.row_begin (n_rows);
+      chunks.resize (n_chunks);
+      unsigned int row = 0;
+      for (unsigned int c = 0; c < n_chunks; ++c)
+      {
+        chunks[c].first_row = row;
+        const std::size_t until =
+          c + 1 == n_chunks ? total : total * (c + 1) / n_chunks;
+        while (row < n_rows && neighbours.row_begin (row) < until)
+          ++row;
+        chunks[c].end_row = c + 1 == n_chunks ? n_rows : row;
+        row               = chunks[c].end_row;
+      }
+      const std::vector<unsigned int> &candidates = neighbours.neighbours ();
+      const auto                       evaluate   = [&] (Chunk &chunk)
+      {
+        chunk.contributions.clear ();
+        chunk.contacts.clear ();
+        chunk.energy.clear ();
+        chunk.stored.clear ();
+        chunk.extremes = Extremes ();
+        // The old contacts of these rows start at (first_row, 0).
+        std::size_t old =
+          std::lower_bound (pairs.begin (),
+                            pairs.end (),
+                            chunk.first_row,
+                            [] (const Contact &a, const unsigned int i)
+                            { return a.i < i; }) -
+          pairs.begin ();
+        for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
+          for (std::size_t c = neighbours.row_begin (i);
+               c < neighbours.row_end (i);
+               ++c)
+          {
+            const unsigned int j     = candidates[c];
+            const double       reach = p.radius[i] + p.radius[j];
+            if ((p.position[j] - p.position[i]).norm_square () >= reach * reach)
+              continue;
+            const ContactKinematics<dim> k =
+              particle_kinematics (p.position[i],
+                                   p.velocity[i],
+                                   p.angular_velocity[i],
+                                   p.radius[i],
+                                   p.mass[i],
+                                   p.position[j],
+                                   p.velocity[j],
+                                   p.angular_velocity[j],
+                                   p.radius[j],
+                                   p.mass[j]);
+            History             h   = carried_history (pairs, old, i, j);
+            const Parameters   &law = parameters (p.material[i], p.material[j]);
+            NormalElasticResult elastic;
+            const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
+            const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+            chunk.contributions.emplace_back (
+              i,
+              j,
+              f_ij,
+              moment_of (k.arm_i, f_ij) + f.moment,
+              moment_of (k.arm_j, f_ij) + f.moment);
+            if (tracking_energy)
+            {
+              chunk.energy.push_back (
+                {i, j, false, false, k.normal, k.arm_i, k.arm_j, f, {}});
+              chunk.stored.push_back (Law::stored_energy (k, law, h, elastic));
+            }
+            chunk.contacts.push_back ({i, j, h});
+            chunk.extremes.note (k, i, j, false, elastic);
+          }
+      };
+      dealii::parallel::apply_to_subranges (
+        0u,
+        n_chunks,
+        [&] (const unsigned int begin, const unsigned int end)
+        {
+          for (unsigned int c = begin; c < end; ++c)
+            evaluate (chunks[c]);
+        },
+        1);
+      for (const Chunk &chunk : chunks)
+      {
+        for (const auto &[i, j, f_ij, moment_i, moment_j] : chunk.contributions)
+        {
+          p.force[i] += f_ij;
+          p.force[j] -= f_ij;
+          p.torque[i] += moment_i;
+          p.torque[j] -= moment_j;
+        }
+        next_pairs.insert (
+          next_pairs.end (), chunk.contacts.begin (), chunk.contacts.end ());
+        for (std::size_t c = 0; c < chunk.energy.size (); ++c)
+        {
+          energy_records.push_back (chunk.energy[c]);
+          slip_work_step += chunk.energy[c].force.slip_dissipation;
+          stored += chunk.stored[c];
+        }
+        take (chunk.extremes);
       }
     }
 
@@ -851,6 +1048,9 @@ namespace demfe::dem
     std::vector<laws::BrittleBond::State<dim>>         wall_bonds;
     std::size_t                                        n_broken = 0;
     NeighbourList<dim>                                 neighbours;
+    unsigned int                                       n_threads      = 1;
+    std::size_t                                        threaded_steps = 0;
+    std::vector<Chunk>                                 chunks;
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;
     std::vector<Contact>                               pairs;
     std::vector<Contact>                               next_pairs;

@@ -115,6 +115,14 @@ namespace demfe::dem
     virtual void
     set_neighbour_skin (const double skin) = 0;
 
+    /// Threads for the pair loop (1: serial); results do not depend on it.
+    virtual void
+    set_threads (const unsigned int n) = 0;
+
+    /// Steps whose pairs were evaluated by the threaded loop so far.
+    virtual std::size_t
+    n_threaded_steps () const = 0;
+
     /// Neighbour-list builds so far.
     virtual std::size_t
     n_neighbour_builds () const = 0;

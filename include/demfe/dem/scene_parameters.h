@@ -158,6 +158,8 @@ namespace demfe::dem
 
     /// Verlet skin of the neighbour list [m] (section 9).
     double neighbour_skin;
+    /// Threads of the pair loop; 0: one per core.
+    unsigned int threads;
 
     dealii::Tensor<1, dim> gravity;
     BackgroundDamping      background_damping;

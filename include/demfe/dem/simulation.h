@@ -102,6 +102,8 @@ namespace demfe::dem
     unsigned int                       thermal_interval  = 0;
     double                             thermal_critical  = 0.;
     double                             thermal_continuum = 0.;
+    /// Threads of the pair loop (Parallel/Threads).
+    unsigned int threads = 1;
     /// Pouring during the run, when the scene asks for it.
     std::unique_ptr<Insertion<dim>> pouring;
     /// The checked payload of Restart/File, read before anything is written.

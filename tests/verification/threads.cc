@@ -1,0 +1,115 @@
+// Threads of the pair loop (issue 4): the settling bed of
+// restart_settling_bed.prm, run to 0.12 s so that it has settled (150
+// polydisperse spheres, Hertz with Hunt-Crossley damping, Mindlin friction
+// with history, rolling resistance, a five-wall box), runs with 1, 2 and 3
+// threads. The threaded pair loop adds its forces in the serial (i, j)
+// order, so the final positions, half-step velocities, angular velocities,
+// forces and torques must be identical bit for bit, and so must the energy
+// balance (JSON doubles round-trip exactly); the runs with more than one
+// thread must have used the threaded loop at every step.
+#include "../test_tools.h"
+
+#include <cstring>
+
+using namespace demfe;
+
+namespace
+{
+  struct State
+  {
+    std::vector<dealii::Point<3>>      position;
+    std::vector<dealii::Tensor<1, 3>>  velocity;
+    std::vector<dealii::Tensor<1, 3>>  force;
+    std::vector<dem::AngularVector<3>> angular_velocity;
+    std::vector<dem::AngularVector<3>> torque;
+    nlohmann::json                     summary;
+  };
+
+  State
+  run (const std::string &prm,
+       const std::string &out,
+       const unsigned int threads,
+       const bool         energy)
+  {
+    testing::Overrides o = {
+      {"Parallel/Threads", std::to_string (threads)},
+      {"Time/End time", "0.12"},
+      {"Output/Energy balance", energy ? "true" : "false"},
+      {"Output/Directory", out + "/threads_" + std::to_string (threads)},
+      {"Output/Progress interval", "0"}};
+    dem::Simulation<3> simulation (dem::read_scene_parameters<3> (prm, o));
+    State              s;
+    s.summary                  = simulation.run ();
+    const dem::Particles<3> &p = simulation.particle_data ();
+    s.position                 = p.position;
+    s.velocity                 = p.velocity;
+    s.force                    = p.force;
+    s.angular_velocity         = p.angular_velocity;
+    s.torque                   = p.torque;
+    testing::last_run ()       = {prm,
+                                  s.summary["time_step"].get<double> (),
+                                  s.summary["wall_time"].get<double> (),
+                                  ""};
+    std::cout << "  " << threads << " thread(s), energy balance "
+              << (energy ? "on" : "off") << ": " << s.summary["steps"]
+              << " steps, " << s.summary["threaded_pair_steps"]
+              << " threaded, wall time " << s.summary["wall_time"] << " s"
+              << std::endl;
+    return s;
+  }
+
+  template <typename T>
+  bool
+  same_bits (const std::vector<T> &a, const std::vector<T> &b)
+  {
+    return a.size () == b.size () &&
+           std::memcmp (a.data (), b.data (), a.size () * sizeof (T)) == 0;
+  }
+} // namespace
+
+int
+main (int argc, char **argv)
+{
+  return testing::verification_main (
+    argc,
+    argv,
+    [] (const std::string &prm_dir,
+        const std::string &out,
+        testing::Checker  &check)
+    {
+      const std::string prm = prm_dir + "/restart_settling_bed.prm";
+      for (const bool energy : {true, false})
+      {
+        const std::string tag   = energy ? "energy on" : "energy off";
+        const State       one   = run (prm, out, 1, energy);
+        const auto        steps = one.summary["steps"].get<unsigned long> ();
+        check.is_true (tag + ": one thread never uses the threaded loop",
+                       one.summary["threaded_pair_steps"] == 0);
+        check.is_true (tag + ": the bed has contacts at the end",
+                       one.summary["final_contacts"]["particle_particle"] >
+                         100);
+        for (const unsigned int threads : {2u, 3u})
+        {
+          const State       many = run (prm, out, threads, energy);
+          const std::string what =
+            tag + ", " + std::to_string (threads) + " threads: ";
+          check.is_true (what + "the threaded loop ran at every step",
+                         many.summary["threaded_pair_steps"] == steps + 1);
+          check.is_true (what + "positions bitwise as with one thread",
+                         same_bits (one.position, many.position));
+          check.is_true (what + "velocities bitwise",
+                         same_bits (one.velocity, many.velocity));
+          check.is_true (
+            what + "angular velocities bitwise",
+            same_bits (one.angular_velocity, many.angular_velocity));
+          check.is_true (what + "forces bitwise",
+                         same_bits (one.force, many.force));
+          check.is_true (what + "torques bitwise",
+                         same_bits (one.torque, many.torque));
+          if (energy)
+            check.is_true (what + "energy balance identical",
+                           one.summary["energy"] == many.summary["energy"]);
+        }
+      }
+    });
+}
