@@ -61,6 +61,7 @@ namespace demfe::dem
                    dealii::ExcMessage (usage));
       counts.n_particles = 1;
       counts.n_walls     = 1;
+      counts.n_cylinders = 1;
       counts.n_surfaces  = 1;
       dealii::ParameterHandler prm;
       declare_scene_parameters (prm, counts);

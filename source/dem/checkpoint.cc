@@ -15,7 +15,7 @@ namespace demfe::dem
     constexpr char magic[8] = {'D', 'E', 'M', 'F', 'E', 'C', 'K', '1'};
     // 2: surface motion and contacts, the thermal surface terms and the
     // stability monitor's counters joined the payload.
-    constexpr std::uint32_t version = 2;
+    constexpr std::uint32_t version = 3;
 
     struct Header
     {

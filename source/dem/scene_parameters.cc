@@ -6,6 +6,7 @@
 #include <demfe/core/prm_scope.h>
 #include <demfe/core/time_function.h>
 #include <demfe/dem/contact_law_registry.h>
+#include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/insertion.h>
 #include <demfe/dem/particle_file.h>
 #include <demfe/dem/scene_parameters.h>
@@ -72,9 +73,10 @@ namespace demfe::dem
         const std::string message =
           "parameter '" + s.path (key) + "' entry '" + item +
           "' must be 'i-j' (particles i < j) or 'i-wk' "
-          "(particle i, wall k) with i, j below " +
+          "(particle i, wall k: the Wall k, then the Cylinder k) with i, j "
+          "below " +
           std::to_string (c.n_particles) + " and k below " +
-          std::to_string (c.n_walls);
+          std::to_string (c.n_walls + c.n_cylinders);
         AssertThrow (ends.size () == 2 && !ends[0].empty () &&
                        !ends[1].empty (),
                      dealii::ExcMessage (message));
@@ -92,7 +94,7 @@ namespace demfe::dem
         }
         AssertThrow (p.first < c.n_particles &&
                        (p.with_wall
-                          ? p.second < c.n_walls
+                          ? p.second < c.n_walls + c.n_cylinders
                           : (p.second < c.n_particles && p.first < p.second)),
                      dealii::ExcMessage (message));
         result.push_back (p);
@@ -133,13 +135,101 @@ namespace demfe::dem
           if (std::find (open.begin (), open.end (), names[d][side]) !=
               open.end ())
             continue;
-          PlaneWall<dim> wall;
+          Wall<dim> wall;
           wall.point     = side == 0 ? lower : upper;
           wall.normal[d] = side == 0 ? 1. : -1.;
           wall.material  = material;
           scene.walls.push_back (wall);
-          scene.wall_thermal.push_back ({true, "293.15"});
+          scene.wall_thermal.push_back ({true, "293.15", s.path ("Box")});
+          scene.wall_motion.push_back ({"0", "0"});
         }
+    }
+
+    /// The wall of a 'Cylinder k' subsection, its thermal boundary and its
+    /// motion.
+    template <int dim, typename MaterialCheck>
+    void
+    add_cylinder (const PrmScope       &p,
+                  const MaterialCheck  &check_material,
+                  SceneParameters<dim> &scene)
+    {
+      Wall<dim> wall;
+      wall.shape             = WallShape::cylinder;
+      wall.point             = dealii::Point<dim> (p.get_tensor<dim> ("Point"));
+      wall.radius            = p.get_double ("Radius", Range::positive ());
+      wall.inside            = p.get ("Side") == "inside";
+      const std::string axis = p.get ("Axis");
+      if constexpr (dim == 2)
+      {
+        AssertThrow (axis.empty (),
+                     dealii::ExcMessage (
+                       "parameter '" + p.path ("Axis") + "' = '" + axis +
+                       "' is not used in 2D (the circle lies in the plane, "
+                       "its axis is z); allowed: empty"));
+      }
+      else
+      {
+        AssertThrow (!axis.empty (),
+                     dealii::ExcMessage ("parameter '" + p.path ("Axis") +
+                                         "' = '' must be given in 3D: the "
+                                         "axis direction 'ax, ay, az'"));
+        const dealii::Tensor<1, dim> a = p.get_tensor<dim> ("Axis");
+        AssertThrow (a.norm () > 0.,
+                     dealii::ExcMessage ("parameter '" + p.path ("Axis") +
+                                         "' = '" + axis +
+                                         "' must not be the zero vector"));
+        wall.normal = a / a.norm ();
+      }
+      wall.material = check_material (p);
+      scene.walls.push_back (wall);
+      WallThermalInput thermal{p.get ("Thermal boundary") == "adiabatic",
+                               p.get ("Temperature"),
+                               p.path ("")};
+      thermal.key.pop_back (); // the subsection, without the trailing '/'
+      core::TimeFunction (p.path ("Temperature"), thermal.temperature, 1);
+      scene.wall_thermal.push_back (thermal);
+      const WallMotionInput motion{p.get ("Velocity"),
+                                   p.get ("Angular velocity")};
+      core::TimeFunction (p.path ("Velocity"), motion.velocity, dim);
+      core::TimeFunction (p.path ("Angular velocity"), motion.angular_speed, 1);
+      scene.wall_motion.push_back (motion);
+    }
+
+    /// Refuse a particle of the initial state on the wrong side of a
+    /// cylinder, or overlapping it beyond max_relative_overlap of its radius
+    /// (the soft-contact limit the run enforces, section 3.3).
+    template <int dim>
+    void
+    check_particles_against_cylinders (const SceneCounts          &counts,
+                                       const SceneParameters<dim> &s)
+    {
+      for (unsigned int k = 0; k < counts.n_cylinders; ++k)
+      {
+        const Wall<dim>  &w   = s.walls[counts.n_walls + k];
+        const std::string key = "Walls/" + numbered ("Cylinder", k);
+        for (unsigned int i = 0; i < s.particles.size (); ++i)
+        {
+          const double r = s.particles[i].radius;
+          const double d = closest_point (w, s.particles[i].position).distance;
+          AssertThrow (
+            d >= (1. - max_relative_overlap) * r,
+            dealii::ExcMessage (
+              "parameter '" + key +
+              "/Radius' = " + core::format_number (w.radius) +
+              " (Side = " + (w.inside ? "inside" : "outside") + "): particle " +
+              std::to_string (i) + " of radius " + core::format_number (r) +
+              " has its centre " +
+              (d <= 0.
+                 ? "on the wrong side of the surface, at " +
+                     core::format_number (-d) + " m beyond it"
+                 : "at " + core::format_number (d) +
+                     " m from the surface, an overlap of " +
+                     core::format_number ((r - d) / r) + " of its radius") +
+              "; allowed: centres on the " + (w.inside ? "inside" : "outside") +
+              " with an overlap of at most " +
+              core::format_number (max_relative_overlap) + " of the radius"));
+        }
+      }
     }
 
     /// The mesh of a 'Surface k' subsection: an STL file in 3D, a polyline
@@ -239,6 +329,7 @@ namespace demfe::dem
     prm.leave_subsection ();
     prm.enter_subsection ("Walls");
     prm.declare_entry ("Number of walls", "0", Integer (0));
+    prm.declare_entry ("Number of cylinders", "0", Integer (0));
     prm.declare_entry ("Number of surfaces", "0", Integer (0));
     prm.leave_subsection ();
     core::read_parameter_file (prm, prm_file, true);
@@ -252,8 +343,9 @@ namespace demfe::dem
     c.n_particles = prm.get_integer ("Number of particles");
     prm.leave_subsection ();
     prm.enter_subsection ("Walls");
-    c.n_walls    = prm.get_integer ("Number of walls");
-    c.n_surfaces = prm.get_integer ("Number of surfaces");
+    c.n_walls     = prm.get_integer ("Number of walls");
+    c.n_cylinders = prm.get_integer ("Number of cylinders");
+    c.n_surfaces  = prm.get_integer ("Number of surfaces");
     prm.leave_subsection ();
     return c;
   }
@@ -797,6 +889,54 @@ namespace demfe::dem
                          "Wall temperature [K] as a function of t.");
       prm.leave_subsection ();
     }
+    prm.declare_entry ("Number of cylinders",
+                       "0",
+                       Integer (0),
+                       "Number of subsections 'Cylinder k': infinite "
+                       "circular cylinders (circles in 2D), numbered after "
+                       "the Wall k (doc/walls.md).");
+    for (unsigned int k = 0; k < counts.n_cylinders; ++k)
+    {
+      prm.enter_subsection (numbered ("Cylinder", k));
+      prm.declare_entry (
+        "Point",
+        zero_vector,
+        Anything (),
+        "A point of the axis at t = 0 [m] (the centre in 2D).");
+      prm.declare_entry ("Axis",
+                         "",
+                         Anything (),
+                         "3D: direction of the axis (normalized on input); "
+                         "2D: leave empty (the axis is z).");
+      prm.declare_entry ("Radius", "1", Double (), "Radius [m], > 0.");
+      prm.declare_entry ("Side",
+                         "inside",
+                         Selection ("inside|outside"),
+                         "Where the particles are: inside (a drum) or "
+                         "outside (a pillar).");
+      prm.declare_entry (
+        "Material", "0", Integer (0), "Index of its material.");
+      prm.declare_entry ("Velocity",
+                         zero_function,
+                         Anything (),
+                         "Translation velocity of the axis [m/s] as "
+                         "functions of t.");
+      prm.declare_entry ("Angular velocity",
+                         "0",
+                         Anything (),
+                         "Angular speed about the axis [rad/s] as a function "
+                         "of t, right-handed about Axis (about z in 2D).");
+      prm.declare_entry ("Thermal boundary",
+                         "adiabatic",
+                         Selection ("adiabatic|temperature"),
+                         "adiabatic, or conducting at the prescribed "
+                         "Temperature (thermal physics).");
+      prm.declare_entry ("Temperature",
+                         "293.15",
+                         Anything (),
+                         "Wall temperature [K] as a function of t.");
+      prm.leave_subsection ();
+    }
     prm.declare_entry ("Number of surfaces",
                        "0",
                        Integer (0),
@@ -1117,8 +1257,8 @@ namespace demfe::dem
       PrmScope ws (prm, "Walls");
       for (unsigned int w = 0; w < counts.n_walls; ++w)
       {
-        PrmScope       p (ws, numbered ("Wall", w));
-        PlaneWall<dim> wall;
+        PrmScope  p (ws, numbered ("Wall", w));
+        Wall<dim> wall;
         wall.point = dealii::Point<dim> (p.get_tensor<dim> ("Point"));
         const dealii::Tensor<1, dim> n = p.get_tensor<dim> ("Normal");
         AssertThrow (n.norm () > 0.,
@@ -1128,10 +1268,15 @@ namespace demfe::dem
         wall.material = check_material (p);
         s.walls.push_back (wall);
         WallThermalInput thermal{p.get ("Thermal boundary") == "adiabatic",
-                                 p.get ("Temperature")};
+                                 p.get ("Temperature"),
+                                 ws.path (numbered ("Wall", w))};
         core::TimeFunction (p.path ("Temperature"), thermal.temperature, 1);
         s.wall_thermal.push_back (thermal);
+        s.wall_motion.push_back ({"0", "0"});
       }
+      for (unsigned int k = 0; k < counts.n_cylinders; ++k)
+        add_cylinder (
+          PrmScope (ws, numbered ("Cylinder", k)), check_material, s);
       if (!ws.get ("Box").empty ())
         add_box_walls (ws, check_material (ws, "Box material"), s);
       AssertThrow (
@@ -1151,7 +1296,8 @@ namespace demfe::dem
         in.angular_velocity = p.get ("Angular velocity");
         in.centre           = dealii::Point<dim> (p.get_tensor<dim> ("Centre"));
         in.thermal          = {p.get ("Thermal boundary") == "adiabatic",
-                               p.get ("Temperature")};
+                               p.get ("Temperature"),
+                               ws.path (numbered ("Surface", k))};
         core::TimeFunction (p.path ("Velocity"), in.velocity, dim);
         core::TimeFunction (
           p.path ("Angular velocity"), in.angular_velocity, rotation_dim<dim>);
@@ -1164,6 +1310,7 @@ namespace demfe::dem
       for (const ParticleInput<dim> &in :
            Insertion<dim> (s.insertion).fill (s.particles))
         s.particles.push_back (in);
+    check_particles_against_cylinders (counts, s);
     return s;
   }
 

@@ -136,6 +136,98 @@ namespace demfe::dem
                  {normal, tangential, magnitude, overlap, kind});
     }
 
+    /// One snapshot of the cylinders (planes are unbounded and left out):
+    /// in 3D a band of triangles over the particles' extent along the axis,
+    /// in 2D the circle as lines; the wall's velocity at each vertex (it
+    /// shows the rotation) and the wall index of each cell.
+    template <int dim>
+    void
+    write_wall_snapshot (core::SurfaceOutput<dim>     &out,
+                         const std::vector<Wall<dim>> &walls,
+                         const Particles<dim>         &p,
+                         const double                  t,
+                         const unsigned int            index)
+    {
+      constexpr unsigned int          n = 64; // segments around
+      std::vector<dealii::Point<dim>> points;
+      std::vector<unsigned int>       cells;
+      using Field = typename core::SurfaceOutput<dim>::Field;
+      Field velocity{"velocity", dim, {}}, wall{"wall", 1, {}};
+      for (unsigned int w = 0; w < walls.size (); ++w)
+      {
+        const Wall<dim> &c = walls[w];
+        if (c.shape != WallShape::cylinder)
+          continue;
+        dealii::Tensor<1, dim> e1, e2;
+        double                 lower = -c.radius, upper = c.radius;
+        if constexpr (dim == 3)
+        {
+          unsigned int least = 0;
+          for (unsigned int d = 1; d < 3; ++d)
+            if (std::abs (c.normal[d]) < std::abs (c.normal[least]))
+              least = d;
+          dealii::Tensor<1, 3> unit;
+          unit[least] = 1.;
+          e1          = dealii::cross_product_3d (c.normal, unit);
+          e1 /= e1.norm ();
+          e2 = dealii::cross_product_3d (c.normal, e1);
+          if (p.size () > 0)
+          {
+            lower = std::numeric_limits<double>::infinity ();
+            upper = -lower;
+            for (unsigned int i = 0; i < p.size (); ++i)
+            {
+              const double along = (p.position[i] - c.point) * c.normal;
+              lower              = std::min (lower, along - p.radius[i]);
+              upper              = std::max (upper, along + p.radius[i]);
+            }
+          }
+        }
+        else
+        {
+          e1[0] = 1.;
+          e2[1] = 1.;
+        }
+        const unsigned int offset = points.size ();
+        for (unsigned int k = 0; k < n; ++k)
+        {
+          const double             phi = 2. * M_PI * k / n;
+          const dealii::Point<dim> q =
+            c.point + c.radius * (std::cos (phi) * e1 + std::sin (phi) * e2);
+          if constexpr (dim == 3)
+          {
+            points.push_back (q + lower * c.normal);
+            points.push_back (q + upper * c.normal);
+          }
+          else
+            points.push_back (q);
+        }
+        for (unsigned int a = offset; a < points.size (); ++a)
+        {
+          const dealii::Tensor<1, dim> v =
+            closest_point (c, points[a]).velocity;
+          for (unsigned int d = 0; d < dim; ++d)
+            velocity.values.push_back (v[d]);
+        }
+        for (unsigned int k = 0; k < n; ++k)
+        {
+          const unsigned int next = (k + 1) % n;
+          if constexpr (dim == 3)
+          {
+            const unsigned int a = offset + 2 * k, b = offset + 2 * next;
+            cells.insert (cells.end (), {a, b, a + 1, a + 1, b, b + 1});
+            wall.values.insert (wall.values.end (), {1. * w, 1. * w});
+          }
+          else
+          {
+            cells.insert (cells.end (), {offset + k, offset + next});
+            wall.values.push_back (w);
+          }
+        }
+      }
+      out.write (t, index, points, cells, {velocity}, {wall});
+    }
+
     /// One snapshot of all surfaces: one cell per facet with its surface
     /// index and the contact force on it, vertex velocity and temperature.
     template <int dim>
@@ -189,6 +281,8 @@ namespace demfe::dem
       , loads (p)
       , prescribed (p)
       , surface_motions (p)
+      , walls (p.walls)
+      , wall_motions (p)
   {
     for (const SurfaceInput<dim> &in : p.surfaces)
       surfaces.push_back (in.mesh);
@@ -210,6 +304,13 @@ namespace demfe::dem
     if (impact_velocity == 0.)
       for (const auto &v : particles.velocity)
         impact_velocity = std::max (impact_velocity, 2. * v.norm ());
+    // A moving cylinder's surface speed at t = 0 counts like a particle's.
+    wall_motions.set_state (0., walls);
+    if (p.impact_velocity == 0.)
+      for (const Wall<dim> &w : walls)
+        impact_velocity = std::max (
+          impact_velocity,
+          2. * (w.velocity.norm () + std::abs (w.angular_speed) * w.radius));
 
     if (p.insertion.pouring ())
     {
@@ -387,9 +488,8 @@ namespace demfe::dem
   Simulation<dim>::description () const
   {
     std::ostringstream s;
-    s << dim << "D, " << particles.size () << " particles, "
-      << parameters.walls.size () << " walls, " << surfaces.size ()
-      << " surfaces, contact law "
+    s << dim << "D, " << particles.size () << " particles, " << walls.size ()
+      << " walls, " << surfaces.size () << " surfaces, contact law "
       << name_of (parameters.contact_law.choice.normal) << " / "
       << name_of (parameters.contact_law.choice.damping) << " / "
       << name_of (parameters.contact_law.choice.tangential) << " / "
@@ -419,7 +519,7 @@ namespace demfe::dem
     ContactModel<dim> &contacts = *this->contacts;
     const bool         restart  = !restart_payload.empty ();
     if (s.contact_law.bonds && !restart)
-      contacts.create_bonds (particles, s.walls);
+      contacts.create_bonds (particles, walls);
     std::vector<unsigned int> probe_ids;
     for (const ContactProbeInput &c : s.probe_contacts)
       probe_ids.push_back (contacts.add_probe (c.first, c.second, c.with_wall));
@@ -430,8 +530,15 @@ namespace demfe::dem
     std::unique_ptr<core::PointCloudOutput<dim>> snapshots;
     std::unique_ptr<core::SurfaceOutput<dim>>    surface_snapshots;
     std::unique_ptr<core::SurfaceOutput<dim>>    network_snapshots;
+    std::unique_ptr<core::SurfaceOutput<dim>>    wall_snapshots;
     if (s.snapshot_interval > 0)
     {
+      if (std::any_of (walls.begin (),
+                       walls.end (),
+                       [] (const Wall<dim> &w)
+                       { return w.shape == WallShape::cylinder; }))
+        wall_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
+          s.output_directory, "walls");
       snapshots = std::make_unique<core::PointCloudOutput<dim>> (
         s.output_directory, "particles");
       if (!surfaces.empty ())
@@ -474,6 +581,7 @@ namespace demfe::dem
     const auto compute_forces = [&] (const unsigned long step, const double t)
     {
       surface_motions.set_state (t, surfaces);
+      wall_motions.set_state (t, walls);
       if (before_forces)
         before_forces (step, t);
       for (unsigned int i = 0; i < particles.size (); ++i)
@@ -492,7 +600,7 @@ namespace demfe::dem
       if (network_snapshots)
         contacts.record_contacts (step % s.snapshot_interval == 0 ||
                                   step >= steps || after_forces);
-      contacts.compute (particles, s.walls, dt);
+      contacts.compute (particles, walls, dt);
       if (thermal)
         thermal->collect_friction (contacts.heat_records (),
                                    contacts.surface_contacts ());
@@ -564,24 +672,24 @@ namespace demfe::dem
         const unsigned int       i = c.first;
         const unsigned int       j = c.second;
         probe_kinematics[k] =
-          c.with_wall ? plane_kinematics (particles.position[i],
-                                          synchronized_velocity (i),
-                                          synchronized_angular_velocity (i),
-                                          particles.radius[i],
-                                          particles.mass[i],
-                                          s.walls[j].point,
-                                          s.walls[j].normal,
-                                          dealii::Tensor<1, dim> ())
-                      : particle_kinematics (particles.position[i],
-                                             synchronized_velocity (i),
-                                             synchronized_angular_velocity (i),
-                                             particles.radius[i],
-                                             particles.mass[i],
-                                             particles.position[j],
-                                             synchronized_velocity (j),
-                                             synchronized_angular_velocity (j),
-                                             particles.radius[j],
-                                             particles.mass[j]);
+          c.with_wall
+            ? wall_kinematics (particles.position[i],
+                               synchronized_velocity (i),
+                               synchronized_angular_velocity (i),
+                               particles.radius[i],
+                               particles.mass[i],
+                               walls[j],
+                               closest_point (walls[j], particles.position[i]))
+            : particle_kinematics (particles.position[i],
+                                   synchronized_velocity (i),
+                                   synchronized_angular_velocity (i),
+                                   particles.radius[i],
+                                   particles.mass[i],
+                                   particles.position[j],
+                                   synchronized_velocity (j),
+                                   synchronized_angular_velocity (j),
+                                   particles.radius[j],
+                                   particles.mass[j]);
         const auto &probe = contacts.probe (probe_ids[k]);
         monitors[k].update (
           {t,
@@ -643,6 +751,9 @@ namespace demfe::dem
                                   contacts.surface_contacts (),
                                   t,
                                   n_snapshots);
+        if (wall_snapshots)
+          write_wall_snapshot (
+            *wall_snapshots, walls, particles, t, n_snapshots);
         if (network_snapshots)
           write_contact_network (*network_snapshots,
                                  contacts.contact_records (),
@@ -685,7 +796,7 @@ namespace demfe::dem
     summary["prm_file"]            = s.prm_file;
     summary["dimension"]           = dim;
     summary["number_of_particles"] = particles.size ();
-    summary["number_of_walls"]     = s.walls.size ();
+    summary["number_of_walls"]     = walls.size ();
     summary["number_of_surfaces"]  = surfaces.size ();
     summary["contact_law"]         = {
               {"normal", name_of (s.contact_law.choice.normal)},
@@ -769,6 +880,7 @@ namespace demfe::dem
       out.put (t_base);
       out.put<std::uint64_t> (step_base);
       surface_motions.save (out, surfaces);
+      wall_motions.save (out, walls);
       monitor.save (out);
       write_checkpoint_file (
         s.output_directory + "/checkpoint.bin", dim, out.payload ());
@@ -812,6 +924,7 @@ namespace demfe::dem
       in.get (saved_base);
       step_base = saved_base;
       surface_motions.load (in, surfaces, s.restart_file);
+      wall_motions.load (in, walls, s.restart_file);
       monitor.load (in);
       AssertThrow (in.at_end (),
                    dealii::ExcMessage ("parameter 'Restart/File' = '" +
@@ -828,7 +941,7 @@ namespace demfe::dem
     const auto    monitor_step = [&] ()
     {
       const double dt_new =
-        monitor.next_time_step (t, dt, contacts, particles, s.walls);
+        monitor.next_time_step (t, dt, contacts, particles, walls);
       if (s.energy_balance)
         monitor.check_energy (t, energy);
       if (dt_new < dt && step < steps)
@@ -864,6 +977,7 @@ namespace demfe::dem
       {
         central_difference_step (particles, prescribed, t, dt, step == 1);
         surface_motions.advance (t, dt, surfaces);
+        wall_motions.advance (t, dt, walls);
         t = t_base + (step - step_base) * dt;
         insert_due (t);
         compute_forces (step, t);
@@ -949,7 +1063,7 @@ namespace demfe::dem
       nlohmann::json           j = monitors[k].summary ();
       const unsigned int       i = c.first;
       const unsigned int       mat_j =
-        c.with_wall ? s.walls[c.second].material : particles.material[c.second];
+        c.with_wall ? walls[c.second].material : particles.material[c.second];
       const auto side = [&] (const unsigned int q)
       {
         return ContactSide{particles.radius[q],
@@ -987,12 +1101,16 @@ namespace demfe::dem
       for (const unsigned int i : s.probe_particles)
         final_state[std::to_string (i)]["temperature"] =
           thermal->temperature (i);
-    summary["particles"] = final_state;
-    nlohmann::json walls = nlohmann::json::object ();
-    for (unsigned int w = 0; w < s.walls.size (); ++w)
-      walls[std::to_string (w)] = {
-        {"force", to_json<dim> (contacts.force_on_wall (w))}};
-    summary["walls"]               = walls;
+    summary["particles"]        = final_state;
+    nlohmann::json wall_summary = nlohmann::json::object ();
+    for (unsigned int w = 0; w < walls.size (); ++w)
+    {
+      nlohmann::json &j = wall_summary[std::to_string (w)];
+      j["force"]        = to_json<dim> (contacts.force_on_wall (w));
+      if (walls[w].shape == WallShape::cylinder)
+        j["point"] = to_json<dim> (walls[w].point);
+    }
+    summary["walls"]               = wall_summary;
     nlohmann::json surface_summary = nlohmann::json::object ();
     for (unsigned int k = 0; k < surfaces.size (); ++k)
     {

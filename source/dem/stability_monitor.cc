@@ -31,12 +31,11 @@ namespace demfe::dem
 
   template <int dim>
   double
-  StabilityMonitor<dim>::next_time_step (
-    const double                       t,
-    const double                       dt,
-    const ContactModel<dim>           &contacts,
-    const Particles<dim>              &p,
-    const std::vector<PlaneWall<dim>> &walls)
+  StabilityMonitor<dim>::next_time_step (const double                  t,
+                                         const double                  dt,
+                                         const ContactModel<dim>      &contacts,
+                                         const Particles<dim>         &p,
+                                         const std::vector<Wall<dim>> &walls)
   {
     const StiffestContact c = contacts.stiffest_contact (p, walls);
     if (!c.any)

@@ -36,12 +36,10 @@ namespace demfe::dem
     for (unsigned int w = 0; w < scene.walls.size (); ++w)
     {
       const WallThermalInput &t = scene.wall_thermal[w];
-      wall_theta.push_back (
-        t.adiabatic ? nullptr
-                    : std::make_unique<core::TimeFunction> (
-                        "Walls/Wall " + std::to_string (w) + "/Temperature",
-                        t.temperature,
-                        1));
+      wall_theta.push_back (t.adiabatic
+                              ? nullptr
+                              : std::make_unique<core::TimeFunction> (
+                                  t.key + "/Temperature", t.temperature, 1));
       wall_effusivity.push_back (
         scene.materials[scene.walls[w].material].effusivity ());
     }
@@ -192,8 +190,9 @@ namespace demfe::dem
                         p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
                         0.});
       for (unsigned int w = 0; w < walls.size (); ++w)
-        if ((p.position[i] - walls[w].point) * walls[w].normal < p.radius[i])
-          c.push_back ({i, w, true, p.radius[i], 0.});
+        if (closest_point (walls[w], p.position[i]).distance < p.radius[i])
+          c.push_back (
+            {i, w, true, wall_effective_radius (walls[w], p.radius[i]), 0.});
     }
     return c;
   }

@@ -12,7 +12,9 @@
 // about its axis and shakes sideways, its vertices at a rising temperature
 // conducting to the particles, with frictional heat: there the surface
 // vertices and vertex velocities must be identical too, and the whole heat
-// balance (surface terms included) and the stability monitor's record. A
+// balance (surface terms included) and the stability monitor's record; and
+// the rotating drum of rotating_drum.prm turning at 3 rad/s while it shakes
+// sideways, where the walls' state (axis point) must be identical too. A
 // stale, truncated checkpoint.bin.tmp next to the checkpoint is ignored; a
 // damaged, truncated, foreign, old-format or mismatching checkpoint is
 // refused by name.
@@ -156,7 +158,11 @@ main (int argc, char **argv)
           {"Thermal/Contact conductance", "1e-3"},
           {"Thermal/Friction heat fraction", "1"},
           {"Thermal/Update interval", "10"},
-          {"Insertion/Temperature", "350"}}}};
+          {"Insertion/Temperature", "350"}}},
+        {"rotating_drum",
+         0.06,
+         {{"Walls/Cylinder 0/Angular velocity", "3"},
+          {"Walls/Cylinder 0/Velocity", "0.01 * cos(50 * t); 0; 0"}}}};
       for (const Case &c : cases)
       {
         const std::string  file = prm + "/" + c.name + ".prm";
@@ -248,6 +254,13 @@ main (int argc, char **argv)
                                   "count) after the restart is bit for bit "
                                   "the uninterrupted one",
                          s_full["thermal"] == s_restart["thermal"]);
+        if (c.name == "rotating_drum")
+          check.is_true (c.name + ": wall forces and the drum's axis point "
+                                  "after the restart are bit for bit the "
+                                  "uninterrupted ones",
+                         s_full["walls"] == s_restart["walls"] &&
+                           s_full["walls"]["2"]["point"][0].get<double> () !=
+                             0.);
         check.is_true (c.name + ": the stability monitor's record after the "
                                 "restart is the uninterrupted one",
                        s_full["stability_monitor"] ==
@@ -320,5 +333,18 @@ main (int argc, char **argv)
                        e6.substr (0, 300),
                      e6.find ("surface 0 was moving in the checkpoint and is "
                               "at rest in this scene") != std::string::npos);
+      // The drum's checkpoint, with the drum at rest in the scene.
+      const std::string e7 =
+        restart_error (prm + "/rotating_drum.prm",
+                       out + "/rotating_drum/bad",
+                       out + "/rotating_drum/half/checkpoint.bin",
+                       {{"Time/End time", "0.06"},
+                        {"Walls/Cylinder 0/Angular velocity", "0"}});
+      check.is_true ("a checkpoint of a turning cylinder is refused for a "
+                     "scene where it is at rest: " +
+                       e7.substr (0, 300),
+                     e7.find ("wall 2 was moving in the checkpoint and is at "
+                              "rest in this scene ('Walls/Cylinder 0/") !=
+                       std::string::npos);
     });
 }

@@ -40,8 +40,10 @@ namespace demfe::dem
    * (NeighbourList), row by row in (i, j) order; pairs with an intact bond
    * are added to it, so a bond acting beyond contact is still visited.
    *
-   * Surface contacts (SurfaceContactDetector) are evaluated like plane
-   * walls at the closest point of the facet, moving with the interpolated
+   * Analytic walls (planes and cylinders) are evaluated at their closest
+   * point (closest_point, wall_kinematics) with the wall's velocity there.
+   * Surface contacts (SurfaceContactDetector) are evaluated like them at
+   * the closest point of the facet, moving with the interpolated
    * vertex velocity. A surface contact's history is carried over from the
    * contact of the same particle and surface in the previous step whose
    * normal is closest to the new one (within 30 degrees), so that rolling
@@ -109,9 +111,9 @@ namespace demfe::dem
     /// GCC leaves the kinematics and slot helpers as calls, a third of the
     /// time of a packed bed (perf); inlining does not change the arithmetic.
     DEMFE_FLATTEN void
-    compute (Particles<dim>                    &p,
-             const std::vector<PlaneWall<dim>> &walls,
-             const double                       dt) override
+    compute (Particles<dim>               &p,
+             const std::vector<Wall<dim>> &walls,
+             const double                  dt) override
     {
       for (Probe &pr : probes)
         pr.in_contact = false;
@@ -223,22 +225,21 @@ namespace demfe::dem
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
-          const bool overlapping =
-            (p.position[i] - walls[w].point) * walls[w].normal < p.radius[i];
+          const WallPoint<dim> c = closest_point (walls[w], p.position[i]);
+          const bool           overlapping = c.distance < p.radius[i];
           laws::BrittleBond::State<dim> *bond =
             wall_bonds.empty () ? nullptr
                                 : intact_bond (wall_bonds, bond_cursor, i, w);
           if (!overlapping && bond == nullptr)
             continue;
           const ContactKinematics<dim> k =
-            plane_kinematics (p.position[i],
-                              p.velocity[i],
-                              p.angular_velocity[i],
-                              p.radius[i],
-                              p.mass[i],
-                              walls[w].point,
-                              walls[w].normal,
-                              dealii::Tensor<1, dim> ());
+            wall_kinematics (p.position[i],
+                             p.velocity[i],
+                             p.angular_velocity[i],
+                             p.radius[i],
+                             p.mass[i],
+                             walls[w],
+                             c);
           if (bond != nullptr)
           {
             const laws::BrittleBond::Parameters &bp =
@@ -254,7 +255,7 @@ namespace demfe::dem
                 heat.push_back ({i, w, true, k.effective_radius, 0.});
               if (tracking_energy)
               {
-                record_energy (k, i, w, true, true, f);
+                record_energy (k, i, w, true, true, f, c.velocity);
                 stored.bond += laws::BrittleBond::stored_energy (k, bp, *bond);
               }
               record_if_probed (wall_probe_order, probe_cursor, i, w, f);
@@ -274,7 +275,7 @@ namespace demfe::dem
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           if (tracking_energy)
           {
-            record_energy (k, i, w, true, false, f);
+            record_energy (k, i, w, true, false, f, c.velocity);
             stored += Law::stored_energy (k, law, h, elastic);
           }
           apply_to_wall (p, k, i, w, f);
@@ -342,8 +343,8 @@ namespace demfe::dem
     }
 
     void
-    create_bonds (const Particles<dim>              &p,
-                  const std::vector<PlaneWall<dim>> &walls) override
+    create_bonds (const Particles<dim>         &p,
+                  const std::vector<Wall<dim>> &walls) override
     {
       AssertThrow (!bond_table.empty (),
                    dealii::ExcMessage ("internal: bonds were not enabled"));
@@ -357,7 +358,7 @@ namespace demfe::dem
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
           const double distance =
-            (p.position[i] - walls[w].point) * walls[w].normal;
+            closest_point (walls[w], p.position[i]).distance;
           if (distance > 0. && distance - p.radius[i] <= bond_gap)
             wall_bonds.push_back ({i, w, true, dealii::Tensor<1, dim> ()});
         }
@@ -413,8 +414,8 @@ namespace demfe::dem
     }
 
     StiffestContact
-    stiffest_contact (const Particles<dim>              &p,
-                      const std::vector<PlaneWall<dim>> &walls) const override
+    stiffest_contact (const Particles<dim>         &p,
+                      const std::vector<Wall<dim>> &walls) const override
     {
       if (largest_squared_frequency == 0.)
         return {};
@@ -521,12 +522,12 @@ namespace demfe::dem
     }
 
     double
-    critical_time_step (const Particles<dim>              &p,
-                        const std::vector<PlaneWall<dim>> &walls,
+    critical_time_step (const Particles<dim>         &p,
+                        const std::vector<Wall<dim>> &walls,
                         const double impact_velocity) const override
     {
       std::set<unsigned int> wall_materials;
-      for (const PlaneWall<dim> &w : walls)
+      for (const Wall<dim> &w : walls)
         wall_materials.insert (w.material);
       if (surfaces != nullptr)
         for (const SurfaceMesh<dim> &s : *surfaces)
@@ -611,7 +612,7 @@ namespace demfe::dem
       dealii::Tensor<1, dim> arm_i;
       dealii::Tensor<1, dim> arm_j;
       ContactForce<dim>      force;
-      /// Velocity of the wall at the contact point (zero but for surfaces).
+      /// Velocity of the wall at the contact point (zero on planes).
       dealii::Tensor<1, dim> wall_velocity;
     };
 

@@ -88,9 +88,9 @@ namespace demfe::dem
     /// Find the contacts of the current positions, evaluate the law and add
     /// contact forces and moments to p.force and p.torque.
     virtual void
-    compute (Particles<dim>                    &p,
-             const std::vector<PlaneWall<dim>> &walls,
-             const double                       dt) = 0;
+    compute (Particles<dim>               &p,
+             const std::vector<Wall<dim>> &walls,
+             const double                  dt) = 0;
 
     /// Contact the particles with @p surfaces from now on (nullptr: none).
     /// The model keeps the pointer; the owner may change vertex data
@@ -107,8 +107,8 @@ namespace demfe::dem
     /// is at most the prm's bond gap (section 4.6); call once before the
     /// first step.
     virtual void
-    create_bonds (const Particles<dim>              &p,
-                  const std::vector<PlaneWall<dim>> &walls) = 0;
+    create_bonds (const Particles<dim>         &p,
+                  const std::vector<Wall<dim>> &walls) = 0;
 
     /// Verlet skin of the contact detection [m] (section 9); 0, the default,
     /// rebuilds the neighbour list whenever a particle moved.
@@ -142,8 +142,8 @@ namespace demfe::dem
     /// The contact of this step with the largest k_n / m* (tangent
     /// stiffness), and its critical step at that state; bonds excluded.
     virtual StiffestContact
-    stiffest_contact (const Particles<dim>              &p,
-                      const std::vector<PlaneWall<dim>> &walls) const = 0;
+    stiffest_contact (const Particles<dim>         &p,
+                      const std::vector<Wall<dim>> &walls) const = 0;
 
     /// From now on, keep what contact_power() and stored_energy() need
     /// (nothing is kept or computed for energy otherwise).
@@ -189,8 +189,8 @@ namespace demfe::dem
     /// the materials of its walls and surfaces (critical_time_step.h), after
     /// refusing parameters the law cannot serve.
     virtual double
-    critical_time_step (const Particles<dim>              &p,
-                        const std::vector<PlaneWall<dim>> &walls,
+    critical_time_step (const Particles<dim>         &p,
+                        const std::vector<Wall<dim>> &walls,
                         const double impact_velocity) const = 0;
 
     /// Stiffest state of a contact between @p i and @p j (materials

@@ -28,6 +28,7 @@ namespace demfe::dem
     unsigned int n_materials = 1;
     unsigned int n_particles = 0;
     unsigned int n_walls     = 0;
+    unsigned int n_cylinders = 0;
     unsigned int n_surfaces  = 0;
 
     static SceneCounts
@@ -67,11 +68,21 @@ namespace demfe::dem
   };
 
   /// Thermal boundary of a wall: adiabatic, or at a temperature [K] given as
-  /// a function of t.
+  /// a function of t; @p key is the wall's prm subsection.
   struct WallThermalInput
   {
     bool        adiabatic;
     std::string temperature;
+    std::string key;
+  };
+
+  /// Motion of an analytic wall (a cylinder) as muparser functions of t:
+  /// the translation velocity of its axis and its angular speed about it;
+  /// "0" for a wall at rest.
+  struct WallMotionInput
+  {
+    std::string velocity;
+    std::string angular_speed;
   };
 
   /// A surface wall of the prm: its mesh at t = 0 and a rigid motion, the
@@ -168,10 +179,12 @@ namespace demfe::dem
     ContactLawInput                 contact_law;
     std::vector<Material>           materials;
     std::vector<ParticleInput<dim>> particles;
-    std::vector<PlaneWall<dim>>     walls;
-    std::vector<WallThermalInput>   wall_thermal;
-    std::vector<SurfaceInput<dim>>  surfaces;
-    ThermalInput                    thermal;
+    /// The Wall k planes, the Cylinder k, then the Box planes.
+    std::vector<Wall<dim>>         walls;
+    std::vector<WallThermalInput>  wall_thermal;
+    std::vector<WallMotionInput>   wall_motion;
+    std::vector<SurfaceInput<dim>> surfaces;
+    ThermalInput                   thermal;
     /// Particles inserted at t = 0 are in @p particles already; pouring
     /// happens during the run.
     InsertionInput<dim> insertion;

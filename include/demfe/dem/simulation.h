@@ -9,6 +9,7 @@
 #include <demfe/dem/surface_mesh.h>
 #include <demfe/dem/surface_motion.h>
 #include <demfe/dem/thermal_model.h>
+#include <demfe/dem/wall_motion.h>
 
 #include <nlohmann/json.hpp>
 
@@ -90,6 +91,9 @@ namespace demfe::dem
     PrescribedMotions<dim>        prescribed;
     std::vector<SurfaceMesh<dim>> surfaces;
     SurfaceMotions<dim>           surface_motions;
+    /// The analytic walls at the current step, and how they move.
+    std::vector<Wall<dim>> walls;
+    WallMotions<dim>       wall_motions;
     /// Relative speed the critical step of Hertz-type laws assumes.
     double                             impact_velocity;
     std::unique_ptr<ContactModel<dim>> contacts;

@@ -35,11 +35,11 @@ namespace demfe::dem
     /// Safety factor times the stiffest contact's critical step; otherwise
     /// @p dt, and throws when that critical step fell below @p dt.
     double
-    next_time_step (const double                       t,
-                    const double                       dt,
-                    const ContactModel<dim>           &contacts,
-                    const Particles<dim>              &p,
-                    const std::vector<PlaneWall<dim>> &walls);
+    next_time_step (const double                  t,
+                    const double                  dt,
+                    const ContactModel<dim>      &contacts,
+                    const Particles<dim>         &p,
+                    const std::vector<Wall<dim>> &walls);
 
     /// Throws when the relative balance error stays above the prm's limit
     /// for several steps in a row.
