@@ -84,6 +84,8 @@ demfe_bad_prm(cylinder_axis_zero "Walls/Cylinder 0/Axis' = '0, 0, 0' must not be
 demfe_bad_prm(cylinder_axis_2d "Walls/Cylinder 0/Axis' = '0, 0, 1' is not used in 2D" "allowed: empty")
 demfe_bad_prm(cylinder_wrong_side "Walls/Cylinder 0/Radius' = 0.05 \\(Side = inside\\): particle 0" "wrong side" "allowed: centres on the inside")
 demfe_bad_prm(cylinder_overlap "Walls/Cylinder 0/Radius' = 0.05 \\(Side = outside\\): particle 0" "overlap of 0.6 of its radius" "at most 0.5")
+demfe_bad_prm(periodic_extent "Walls/Box periodic axes': the periodic extent 0.03 m along x" "allowed: extent >= 0.04")
+demfe_bad_prm(periodic_without_box "Walls/Box periodic axes' = 'x, y, z' needs 'Walls/Box'")
 demfe_bad_prm(cylinder_probe "Probe contacts' entry '0-w1'" "k below 1")
 add_test(NAME unit.bad_prm.missing_file
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
@@ -95,7 +97,7 @@ foreach(name linear_collision linear_static_loads sliding_friction linear_time_s
              hertz_collision walton_braun_collision thornton_collision
              storakers_compression rolling_resistance bond_breakage
              law_time_step_sweeps energy_balance law_walls_and_2d thermal
-             energy_conservation restart pouring pour_hopper cylinders)
+             energy_conservation restart pouring pour_hopper cylinders periodic)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)
@@ -112,7 +114,7 @@ add_test(NAME stability.step_above_critical
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm
           "at t = .* (the contact of particle 0 with particle 1 overlaps by|the energy created)")
 set_tests_properties(stability.step_above_critical PROPERTIES LABELS stability)
-foreach(name law_walls_and_2d cylinders)
+foreach(name law_walls_and_2d cylinders periodic)
   target_compile_definitions(test_${name} PRIVATE
     DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
 endforeach()

@@ -26,6 +26,15 @@ namespace demfe::dem
   }
 
   template <int dim>
+  void
+  NeighbourList<dim>::set_periodic (const PeriodicBoundaries<dim> &b)
+  {
+    periodic = b;
+    builds   = 0; // rebuild at the next update
+    built_position.clear ();
+  }
+
+  template <int dim>
   bool
   NeighbourList<dim>::needs_rebuild (const Particles<dim> &p) const
   {
@@ -35,8 +44,10 @@ namespace demfe::dem
     double first = 0., second = 0.;
     for (unsigned int i = 0; i < p.size (); ++i)
     {
-      const double share = (p.position[i] - built_position[i]).norm () +
-                           std::max (0., p.radius[i] - built_radius[i]);
+      // A particle wrapped across a periodic face moved by its image.
+      const double share =
+        periodic.minimum_image (p.position[i] - built_position[i]).norm () +
+        std::max (0., p.radius[i] - built_radius[i]);
       if (share > second)
       {
         second = std::min (share, first);
@@ -101,21 +112,36 @@ namespace demfe::dem
       double total = 1.;
       for (unsigned int d = 0; d < dim; ++d)
       {
-        extent[d]  = upper[d] - lower[d];
-        n_cells[d] = static_cast<unsigned int> (
-                       std::min (std::floor (extent[d] / edge), 1e6)) +
-                     1;
+        // A periodic axis: whole cells of at least the edge over the
+        // extent, which wrap.
+        extent[d] = periodic.axis[d] ? periodic.length[d] : upper[d] - lower[d];
+        n_cells[d] = periodic.axis[d]
+                       ? std::max (1u,
+                                   static_cast<unsigned int> (std::min (
+                                     std::floor (extent[d] / edge), 1e6)))
+                       : static_cast<unsigned int> (
+                           std::min (std::floor (extent[d] / edge), 1e6)) +
+                           1;
         total *= n_cells[d];
       }
       if (total <= max_cells)
         break;
       edge *= 2.;
     }
-    const unsigned int n_total = n_cells[0] * n_cells[1] * n_cells[2];
+    const unsigned int    n_total = n_cells[0] * n_cells[1] * n_cells[2];
+    std::array<double, 3> cell_size{{edge, edge, edge}};
+    for (unsigned int d = 0; d < dim; ++d)
+      if (periodic.axis[d])
+      {
+        lower[d]     = periodic.lower[d];
+        cell_size[d] = extent[d] / n_cells[d];
+      }
 
     const auto cell_coordinate = [&] (const double x, const unsigned int d)
     {
-      return std::min (static_cast<unsigned int> ((x - lower[d]) / edge),
+      // max: a position a round-off below a periodic lower face.
+      return std::min (static_cast<unsigned int> (
+                         std::max (0., (x - lower[d]) / cell_size[d])),
                        n_cells[d] - 1);
     };
 
@@ -147,19 +173,40 @@ namespace demfe::dem
       std::array<int, 3> c{};
       for (unsigned int d = 0; d < dim; ++d)
         c[d] = cell_coordinate (p.position[i][d], d);
-      const std::array<int, 3> lo{{std::max (c[0] - 1, 0),
-                                   std::max (c[1] - 1, 0),
-                                   dim == 3 ? std::max (c[2] - 1, 0) : 0}};
-      const std::array<int, 3> hi{
-        {std::min (c[0] + 1, static_cast<int> (n_cells[0]) - 1),
-         std::min (c[1] + 1, static_cast<int> (n_cells[1]) - 1),
-         dim == 3 ? std::min (c[2] + 1, static_cast<int> (n_cells[2]) - 1)
-                  : 0}};
+      // The neighbour cell range per axis; a periodic one wraps (an axis of
+      // fewer than three cells is taken whole).
+      std::array<int, 3> lo{}, hi{};
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        const int n_d = n_cells[d];
+        if (periodic.axis[d] && n_d >= 3)
+        {
+          lo[d] = c[d] - 1;
+          hi[d] = c[d] + 1;
+        }
+        else if (periodic.axis[d])
+        {
+          lo[d] = 0;
+          hi[d] = n_d - 1;
+        }
+        else
+        {
+          lo[d] = std::max (c[d] - 1, 0);
+          hi[d] = std::min (c[d] + 1, n_d - 1);
+        }
+      }
+      const auto wrapped = [&] (const int k, const unsigned int d)
+      {
+        const int n_d = n_cells[d];
+        return static_cast<unsigned int> ((k + n_d) % n_d);
+      };
       for (int cz = lo[2]; cz <= hi[2]; ++cz)
         for (int cy = lo[1]; cy <= hi[1]; ++cy)
           for (int cx = lo[0]; cx <= hi[0]; ++cx)
           {
-            const unsigned int cell = (cz * n_cells[1] + cy) * n_cells[0] + cx;
+            const unsigned int cell =
+              (wrapped (cz, 2) * n_cells[1] + wrapped (cy, 1)) * n_cells[0] +
+              wrapped (cx, 0);
             for (unsigned int k = cell_start[cell]; k < cell_start[cell + 1];
                  ++k)
             {
@@ -167,8 +214,8 @@ namespace demfe::dem
               if (j <= i)
                 continue;
               const double reach = p.radius[i] + p.radius[j] + skin_distance;
-              if ((p.position[j] - p.position[i]).norm_square () <
-                  reach * reach)
+              if (periodic.minimum_image (p.position[j] - p.position[i])
+                    .norm_square () < reach * reach)
                 list.push_back (j);
             }
           }

@@ -112,6 +112,8 @@ namespace demfe::dem
       const auto [lower, upper]     = parse_box<dim> (s, "Box");
       const char *const names[3][2] = {
         {"xmin", "xmax"}, {"ymin", "ymax"}, {"zmin", "zmax"}};
+      scene.periodic.lower  = lower;
+      scene.periodic.length = upper - lower;
       std::vector<std::string> open =
         dealii::Utilities::split_string_list (s.get ("Box open faces"), ',');
       for (std::string &face : open)
@@ -133,7 +135,8 @@ namespace demfe::dem
         for (unsigned int side = 0; side < 2; ++side)
         {
           if (std::find (open.begin (), open.end (), names[d][side]) !=
-              open.end ())
+                open.end () ||
+              scene.periodic.axis[d])
             continue;
           Wall<dim> wall;
           wall.point     = side == 0 ? lower : upper;
@@ -143,6 +146,59 @@ namespace demfe::dem
           scene.wall_thermal.push_back ({true, "293.15", s.path ("Box")});
           scene.wall_motion.push_back ({"0", "0"});
         }
+    }
+
+    /// The axes of 'Walls/Box periodic axes'; they need the Box.
+    template <int dim>
+    std::array<bool, dim>
+    parse_periodic_axes (const PrmScope &s)
+    {
+      const std::string     key  = "Box periodic axes";
+      const std::string     text = s.get (key);
+      std::array<bool, dim> axes{};
+      for (const std::string &a : dealii::Utilities::split_string_list (text))
+      {
+        const std::size_t d = std::string ("xyz").find (a);
+        AssertThrow (a.size () == 1 && d < dim,
+                     dealii::ExcMessage (
+                       "parameter '" + s.path (key) + "' = '" + text +
+                       "' names the axis '" + a +
+                       "'; allowed: " + (dim == 2 ? "x, y" : "x, y, z")));
+        axes[d] = true;
+      }
+      AssertThrow (text.empty () || !s.get ("Box").empty (),
+                   dealii::ExcMessage ("parameter '" + s.path (key) + "' = '" +
+                                       text +
+                                       "' needs 'Walls/Box' (the "
+                                       "periodic domain); it is empty"));
+      return axes;
+    }
+
+    /// Refuse a periodic extent in which a particle could reach two images
+    /// of another: L < 2 (largest diameter + skin).
+    template <int dim>
+    void
+    check_periodic_extent (const SceneParameters<dim> &s)
+    {
+      if (!s.periodic.any ())
+        return;
+      double largest = 0.;
+      for (const ParticleInput<dim> &in : s.particles)
+        largest = std::max (largest, in.radius);
+      if (s.insertion.method != InsertionMethod::none)
+        largest = std::max (largest, s.insertion.radius.largest ());
+      const double least = 2. * (2. * largest + s.neighbour_skin);
+      for (unsigned int d = 0; d < dim; ++d)
+        AssertThrow (
+          !s.periodic.axis[d] || s.periodic.length[d] >= least,
+          dealii::ExcMessage (
+            "parameter 'Walls/Box periodic axes': the periodic extent " +
+            core::format_number (s.periodic.length[d]) + " m along " +
+            std::string (1, "xyz"[d]) +
+            " ('Walls/Box') is below 2 (largest diameter + skin) = " +
+            core::format_number (least) +
+            " m; allowed: extent >= " + core::format_number (least) +
+            " m (a particle must not reach two images of another)"));
     }
 
     /// The wall of a 'Cylinder k' subsection, its thermal boundary and its
@@ -866,6 +922,12 @@ namespace demfe::dem
                        "upper and lower face of the last coordinate.");
     prm.declare_entry (
       "Box material", "0", Integer (0), "Material of the Box planes.");
+    prm.declare_entry ("Box periodic axes",
+                       "",
+                       Anything (),
+                       "Axes along which the Box is periodic instead of "
+                       "walled, comma separated: x, y[, z]; each needs an "
+                       "extent of at least 2 (largest diameter + skin).");
     for (unsigned int w = 0; w < counts.n_walls; ++w)
     {
       prm.enter_subsection (numbered ("Wall", w));
@@ -1277,6 +1339,7 @@ namespace demfe::dem
       for (unsigned int k = 0; k < counts.n_cylinders; ++k)
         add_cylinder (
           PrmScope (ws, numbered ("Cylinder", k)), check_material, s);
+      s.periodic.axis = parse_periodic_axes<dim> (ws);
       if (!ws.get ("Box").empty ())
         add_box_walls (ws, check_material (ws, "Box material"), s);
       AssertThrow (
@@ -1311,6 +1374,7 @@ namespace demfe::dem
            Insertion<dim> (s.insertion).fill (s.particles))
         s.particles.push_back (in);
     check_particles_against_cylinders (counts, s);
+    check_periodic_extent (s);
     return s;
   }
 

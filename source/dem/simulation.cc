@@ -324,6 +324,9 @@ namespace demfe::dem
 
     contacts = make_contact_model<dim> (p.materials, p.contact_law);
     contacts->set_neighbour_skin (p.neighbour_skin);
+    contacts->set_periodic (p.periodic);
+    for (dealii::Point<dim> &x : particles.position)
+      p.periodic.wrap (x);
     contacts->set_surfaces (&surfaces);
     dt_critical = contacts->critical_time_step (
       pouring ? with_poured_kinds (particles, p) : particles,
@@ -680,16 +683,19 @@ namespace demfe::dem
                                particles.mass[i],
                                walls[j],
                                closest_point (walls[j], particles.position[i]))
-            : particle_kinematics (particles.position[i],
-                                   synchronized_velocity (i),
-                                   synchronized_angular_velocity (i),
-                                   particles.radius[i],
-                                   particles.mass[i],
-                                   particles.position[j],
-                                   synchronized_velocity (j),
-                                   synchronized_angular_velocity (j),
-                                   particles.radius[j],
-                                   particles.mass[j]);
+            : particle_kinematics (
+                particles.position[i],
+                synchronized_velocity (i),
+                synchronized_angular_velocity (i),
+                particles.radius[i],
+                particles.mass[i],
+                particles.position[i] +
+                  s.periodic.minimum_image (particles.position[j] -
+                                            particles.position[i]),
+                synchronized_velocity (j),
+                synchronized_angular_velocity (j),
+                particles.radius[j],
+                particles.mass[j]);
         const auto &probe = contacts.probe (probe_ids[k]);
         monitors[k].update (
           {t,
@@ -976,6 +982,9 @@ namespace demfe::dem
       for (++step; step <= steps; ++step)
       {
         central_difference_step (particles, prescribed, t, dt, step == 1);
+        if (s.periodic.any ())
+          for (dealii::Point<dim> &x : particles.position)
+            s.periodic.wrap (x);
         surface_motions.advance (t, dt, surfaces);
         wall_motions.advance (t, dt, walls);
         t = t_base + (step - step_base) * dt;

@@ -25,6 +25,7 @@ namespace demfe::dem
       : input (scene.thermal)
       , cylinder_length (scene.cylinder_length)
       , walls (scene.walls)
+      , periodic (scene.periodic)
   {
     if (input.conductance_factor != "1")
       conductance_factor = std::make_unique<core::TimeFunction> (
@@ -183,7 +184,8 @@ namespace demfe::dem
     for (unsigned int i = 0; i < p.size (); ++i)
     {
       for (unsigned int j = i + 1; j < p.size (); ++j)
-        if ((p.position[j] - p.position[i]).norm () < p.radius[i] + p.radius[j])
+        if (periodic.minimum_image (p.position[j] - p.position[i]).norm () <
+            p.radius[i] + p.radius[j])
           c.push_back ({i,
                         j,
                         false,

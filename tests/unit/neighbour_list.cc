@@ -6,8 +6,12 @@
 // r_j, the same expression the contact loop evaluates; tolerance: none,
 // the sets must be identical and in the same (i, j) order. The contact
 // loop fed by the list must count the same contacts as the brute force.
+// With periodic boundaries (periodic.h; all axes, or x only with the other
+// axes bounded) the reference is the same search over minimum images,
+// particles that leave the box re-entering at the opposite face.
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/neighbour_list.h>
+#include <demfe/dem/periodic.h>
 
 #include "../test_tools.h"
 
@@ -22,14 +26,16 @@ namespace
 
   template <int dim>
   Pairs
-  brute_force_contacts (const Particles<dim> &p)
+  brute_force_contacts (const Particles<dim>          &p,
+                        const PeriodicBoundaries<dim> &periodic = {})
   {
     Pairs result;
     for (unsigned int i = 0; i < p.size (); ++i)
       for (unsigned int j = i + 1; j < p.size (); ++j)
       {
         const double reach = p.radius[i] + p.radius[j];
-        if ((p.position[j] - p.position[i]).norm_square () < reach * reach)
+        if (periodic.minimum_image (p.position[j] - p.position[i])
+              .norm_square () < reach * reach)
           result.emplace_back (i, j);
       }
     return result;
@@ -39,9 +45,10 @@ namespace
   /// row is not strictly increasing or holds a j <= i.
   template <int dim>
   Pairs
-  listed_contacts (const Particles<dim>     &p,
-                   const NeighbourList<dim> &list,
-                   bool                     &well_formed)
+  listed_contacts (const Particles<dim>          &p,
+                   const NeighbourList<dim>      &list,
+                   bool                          &well_formed,
+                   const PeriodicBoundaries<dim> &periodic = {})
   {
     Pairs result;
     for (unsigned int i = 0; i < p.size (); ++i)
@@ -52,7 +59,8 @@ namespace
             (c > list.row_begin (i) && list.neighbours ()[c - 1] >= j))
           well_formed = false;
         const double reach = p.radius[i] + p.radius[j];
-        if ((p.position[j] - p.position[i]).norm_square () < reach * reach)
+        if (periodic.minimum_image (p.position[j] - p.position[i])
+              .norm_square () < reach * reach)
           result.emplace_back (i, j);
       }
     return result;
@@ -95,15 +103,26 @@ namespace
     return p;
   }
 
+  /// Periodic along the axes of @p axes (none: all bounded) on the box
+  /// [0, side)^dim.
   template <int dim>
   void
-  check_case (testing::Checker &check, const Case &c, const unsigned int seed)
+  check_case (testing::Checker  &check,
+              const Case        &c,
+              const unsigned int seed,
+              const unsigned int n_periodic_axes = 0)
   {
     std::mt19937                           rng (seed);
     std::uniform_real_distribution<double> unit (-1., 1.);
     double                                 side = 0.;
-    Particles<dim> p    = random_particles<dim> (c, rng, side);
-    const double   skin = 0.5e-3; // half of r_min
+    Particles<dim>          p    = random_particles<dim> (c, rng, side);
+    const double            skin = 0.5e-3; // half of r_min
+    PeriodicBoundaries<dim> periodic;
+    for (unsigned int d = 0; d < n_periodic_axes; ++d)
+    {
+      periodic.axis[d]   = true;
+      periodic.length[d] = side;
+    }
     // Steps of up to 1.7 % of the skin, every 97th particle three times
     // faster: rebuilds every few tens of steps.
     for (unsigned int i = 0; i < p.size (); ++i)
@@ -111,33 +130,47 @@ namespace
         p.velocity[i][d] = (i % 97 == 0 ? 0.03 : 0.01) * skin * unit (rng);
 
     NeighbourList<dim> list (skin);
-    unsigned int       mismatched_steps = 0;
-    bool               well_formed      = true;
-    std::size_t        contacts         = 0;
+    list.set_periodic (periodic);
+    unsigned int mismatched_steps = 0;
+    bool         well_formed      = true;
+    std::size_t  contacts         = 0;
+    std::size_t  across           = 0;
     for (unsigned int step = 0; step < c.steps; ++step)
     {
       list.update (p, {});
-      const Pairs reference = brute_force_contacts (p);
-      if (listed_contacts (p, list, well_formed) != reference)
+      const Pairs reference = brute_force_contacts (p, periodic);
+      if (listed_contacts (p, list, well_formed, periodic) != reference)
         ++mismatched_steps;
       contacts += reference.size ();
+      for (const auto &[i, j] : reference)
+        if ((p.position[j] - p.position[i]).norm () > 0.5 * side)
+          ++across;
       for (unsigned int i = 0; i < p.size (); ++i)
       {
         p.radius[i] *= 1. + c.growth;
         for (unsigned int d = 0; d < dim; ++d)
         {
           p.position[i][d] += p.velocity[i][d];
-          if (p.position[i][d] < 0. || p.position[i][d] > side)
+          if (!periodic.axis[d] &&
+              (p.position[i][d] < 0. || p.position[i][d] > side))
             p.velocity[i][d] = -p.velocity[i][d]; // bounce back into the box
         }
+        periodic.wrap (p.position[i]);
       }
     }
     std::ostringstream name;
     name << dim << "D, N = " << c.n << ", size ratio 1:" << c.size_ratio
          << ", growth " << c.growth << "/step, " << c.steps << " steps";
+    if (n_periodic_axes > 0)
+      name << ", periodic along " << (n_periodic_axes == 1 ? "x" : "all axes");
     std::cout << "  " << name.str () << ": " << list.n_builds ()
               << " builds, mean contacts per step "
-              << double (contacts) / c.steps << std::endl;
+              << double (contacts) / c.steps << ", across a periodic face "
+              << double (across) / c.steps << std::endl;
+    if (n_periodic_axes > 0)
+      check.is_true (name.str () + ": contacts across a periodic face were "
+                                   "found",
+                     across > 0);
     check.absolute (name.str () + ": steps whose contact set differs from "
                                   "brute force",
                     mismatched_steps,
@@ -150,6 +183,68 @@ namespace
     check.is_true (name.str () + ": rebuilt more than 5 times, fewer than "
                                  "half the steps",
                    list.n_builds () > 5 && 2 * list.n_builds () < c.steps);
+  }
+
+  /// A periodic box only 2.2 cell edges across: two cells per axis, which
+  /// the search takes whole (fewer than three), so no pair may be listed
+  /// twice.
+  template <int dim>
+  void
+  check_two_cells (testing::Checker &check)
+  {
+    std::mt19937                           rng (5);
+    std::uniform_real_distribution<double> unit (0., 1.);
+    const double r = 1e-3, skin = 0.5e-3, side = 2.2 * (2. * r + skin);
+    PeriodicBoundaries<dim> periodic;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      periodic.axis[d]   = true;
+      periodic.length[d] = side;
+    }
+    Particles<dim> p;
+    for (unsigned int k = 0; k < (dim == 2 ? 12u : 40u); ++k)
+    {
+      dealii::Point<dim>     x;
+      dealii::Tensor<1, dim> v;
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        x[d] = side * unit (rng);
+        v[d] = 0.02 * skin * (2. * unit (rng) - 1.);
+      }
+      p.add (x, r, 1000., 1., 0, v, {});
+    }
+    NeighbourList<dim> list (skin);
+    list.set_periodic (periodic);
+    unsigned int mismatched_steps = 0;
+    bool         well_formed      = true;
+    std::size_t  across           = 0;
+    for (unsigned int step = 0; step < 300; ++step)
+    {
+      list.update (p, {});
+      const Pairs reference = brute_force_contacts (p, periodic);
+      if (listed_contacts (p, list, well_formed, periodic) != reference)
+        ++mismatched_steps;
+      for (const auto &[i, j] : reference)
+        if ((p.position[j] - p.position[i]).norm () > 0.5 * side)
+          ++across;
+      for (unsigned int i = 0; i < p.size (); ++i)
+      {
+        p.position[i] += p.velocity[i];
+        periodic.wrap (p.position[i]);
+      }
+    }
+    const std::string name =
+      std::to_string (dim) + "D periodic box of two cells per axis";
+    check.absolute (name + ": steps whose contact set differs from brute "
+                           "force",
+                    mismatched_steps,
+                    0.,
+                    0.);
+    check.is_true (name + ": rows strictly increasing, j > i (no pair twice)",
+                   well_formed);
+    check.is_true (name + ": contacts across a periodic face (" +
+                     std::to_string (across) + " contact-steps)",
+                   across > 0);
   }
 
   /// The worst cases of the rebuild rule: pairs that start just beyond the
@@ -230,11 +325,18 @@ namespace
   /// The contact loop, fed by the list, against the brute-force count.
   template <int dim>
   void
-  check_contact_loop (testing::Checker &check)
+  check_contact_loop (testing::Checker &check, const bool periodic_box = false)
   {
     std::mt19937   rng (7);
     double         side = 0.;
     Particles<dim> p    = random_particles<dim> ({800, 10., 0., 1}, rng, side);
+    PeriodicBoundaries<dim> periodic;
+    if (periodic_box)
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        periodic.axis[d]   = true;
+        periodic.length[d] = side;
+      }
     const std::vector<Material> materials = {{1000., 1e6, 0.3, 1.}};
     ContactLawInput             input;
     input.choice.normal  = NormalForceModel::linear;
@@ -242,25 +344,30 @@ namespace
     std::unique_ptr<ContactModel<dim>> model =
       make_contact_model<dim> (materials, input);
     model->set_neighbour_skin (0.5e-3);
+    model->set_periodic (periodic);
     std::uniform_real_distribution<double> unit (-1., 1.);
     unsigned int                           mismatched = 0;
     for (unsigned int step = 0; step < 100; ++step)
     {
       model->compute (p, {}, 1e-6);
-      if (model->n_pair_contacts () != brute_force_contacts (p).size ())
+      if (model->n_pair_contacts () !=
+          brute_force_contacts (p, periodic).size ())
         ++mismatched;
       for (unsigned int i = 0; i < p.size (); ++i)
+      {
         for (unsigned int d = 0; d < dim; ++d)
           p.position[i][d] += 2.5e-5 * unit (rng);
+        periodic.wrap (p.position[i]);
+      }
     }
-    check.absolute (std::to_string (dim) +
-                      "D contact loop: steps whose contact count differs "
-                      "from brute force",
+    const std::string name = std::to_string (dim) + "D contact loop" +
+                             (periodic_box ? ", periodic box" : "");
+    check.absolute (name + ": steps whose contact count differs "
+                           "from brute force",
                     mismatched,
                     0.,
                     0.);
-    check.is_true (std::to_string (dim) + "D contact loop: rebuilt between 2 "
-                                          "and 99 times",
+    check.is_true (name + ": rebuilt between 2 and 99 times",
                    model->n_neighbour_builds () > 1 &&
                      model->n_neighbour_builds () < 100);
   }
@@ -281,14 +388,26 @@ main ()
         check_case<2> (check, c, 1);
         check_case<3> (check, c, 2);
       }
+      for (const unsigned int axes : {1u, 3u})
+        for (const Case &c :
+             {Case{1500, 1., 0., 300}, Case{1500, 10., 2e-4, 300}})
+        {
+          check_case<2> (check, c, 3, std::min (axes, 2u));
+          check_case<3> (check, c, 4, axes);
+        }
       for (const bool growing : {false, true})
       {
         check_worst_cases<2> (check, growing);
         check_worst_cases<3> (check, growing);
       }
+      check_two_cells<2> (check);
+      check_two_cells<3> (check);
       check_extra_pairs (check);
-      check_contact_loop<2> (check);
-      check_contact_loop<3> (check);
+      for (const bool periodic_box : {false, true})
+      {
+        check_contact_loop<2> (check, periodic_box);
+        check_contact_loop<3> (check, periodic_box);
+      }
       return check.exit_code ();
     });
 }

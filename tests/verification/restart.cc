@@ -14,7 +14,8 @@
 // vertices and vertex velocities must be identical too, and the whole heat
 // balance (surface terms included) and the stability monitor's record; and
 // the rotating drum of rotating_drum.prm turning at 3 rad/s while it shakes
-// sideways, where the walls' state (axis point) must be identical too. A
+// sideways, where the walls' state (axis point) must be identical too; and
+// the gas of periodic_gas.prm in a box periodic along x, y and z. A
 // stale, truncated checkpoint.bin.tmp next to the checkpoint is ignored; a
 // damaged, truncated, foreign, old-format or mismatching checkpoint is
 // refused by name.
@@ -162,7 +163,8 @@ main (int argc, char **argv)
         {"rotating_drum",
          0.06,
          {{"Walls/Cylinder 0/Angular velocity", "3"},
-          {"Walls/Cylinder 0/Velocity", "0.01 * cos(50 * t); 0; 0"}}}};
+          {"Walls/Cylinder 0/Velocity", "0.01 * cos(50 * t); 0; 0"}}},
+        {"periodic_gas", 0.02, {}}};
       for (const Case &c : cases)
       {
         const std::string  file = prm + "/" + c.name + ".prm";

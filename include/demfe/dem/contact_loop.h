@@ -39,6 +39,8 @@ namespace demfe::dem
    * Candidate pairs come from a Verlet list built by linked cells
    * (NeighbourList), row by row in (i, j) order; pairs with an intact bond
    * are added to it, so a bond acting beyond contact is still visited.
+   * With periodic boundaries j acts from its minimum image x_i +
+   * min_image(x_j - x_i); the history stays keyed by (i, j).
    *
    * Analytic walls (planes and cylinders) are evaluated at their closest
    * point (closest_point, wall_kinematics) with the wall's velocity there.
@@ -142,10 +144,13 @@ namespace demfe::dem
              c < neighbours.row_end (i);
              ++c)
         {
-          const unsigned int j     = candidates[c];
-          const double       reach = p.radius[i] + p.radius[j];
-          const bool         overlapping =
-            (p.position[j] - p.position[i]).norm_square () < reach * reach;
+          const unsigned int       j     = candidates[c];
+          const double             reach = p.radius[i] + p.radius[j];
+          const dealii::Point<dim> x_j =
+            periodic_any ? image_of (p.position[i], p.position[j])
+                         : p.position[j];
+          const bool overlapping =
+            (x_j - p.position[i]).norm_square () < reach * reach;
           laws::BrittleBond::State<dim> *bond =
             bonds.empty () ? nullptr : intact_bond (bonds, bond_cursor, i, j);
           if (!overlapping && bond == nullptr)
@@ -156,7 +161,7 @@ namespace demfe::dem
                                  p.angular_velocity[i],
                                  p.radius[i],
                                  p.mass[i],
-                                 p.position[j],
+                                 x_j,
                                  p.velocity[j],
                                  p.angular_velocity[j],
                                  p.radius[j],
@@ -172,7 +177,7 @@ namespace demfe::dem
             {
               apply (p, k, i, j, f);
               if (recording)
-                record (k, 0, true, i, j, p.position[j], f);
+                record (k, 0, true, i, j, x_j, f);
               if (tracking_heat)
                 heat.push_back ({i, j, false, k.effective_radius, 0.});
               if (tracking_energy)
@@ -202,7 +207,7 @@ namespace demfe::dem
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           apply (p, k, i, j, f);
           if (recording)
-            record (k, 0, false, i, j, p.position[j], f);
+            record (k, 0, false, i, j, x_j, f);
           if (tracking_heat)
             heat.push_back (
               {i, j, false, k.effective_radius, f.slip_dissipation});
@@ -350,8 +355,9 @@ namespace demfe::dem
                    dealii::ExcMessage ("internal: bonds were not enabled"));
       for (unsigned int i = 0; i < p.size (); ++i)
         for (unsigned int j = i + 1; j < p.size (); ++j)
-          if ((p.position[j] - p.position[i]).norm () - p.radius[i] -
-                p.radius[j] <=
+          if ((image_of (p.position[i], p.position[j]) - p.position[i])
+                  .norm () -
+                p.radius[i] - p.radius[j] <=
               bond_gap)
             bonds.push_back ({i, j, true, dealii::Tensor<1, dim> ()});
       for (unsigned int i = 0; i < p.size (); ++i)
@@ -368,6 +374,15 @@ namespace demfe::dem
     set_neighbour_skin (const double skin) override
     {
       neighbours = NeighbourList<dim> (skin);
+      neighbours.set_periodic (periodic);
+    }
+
+    void
+    set_periodic (const PeriodicBoundaries<dim> &b) override
+    {
+      periodic     = b;
+      periodic_any = b.any ();
+      neighbours.set_periodic (b);
     }
 
     std::size_t
@@ -565,6 +580,14 @@ namespace demfe::dem
     }
 
   private:
+    /// Where j acts on i: its minimum image.
+    dealii::Point<dim>
+    image_of (const dealii::Point<dim> &x_i,
+              const dealii::Point<dim> &x_j) const
+    {
+      return x_i + periodic.minimum_image (x_j - x_i);
+    }
+
     /// Rebuild the list if needed, with the intact bonds as extra pairs.
     void
     update_neighbours (const Particles<dim> &p)
@@ -852,6 +875,8 @@ namespace demfe::dem
     std::vector<laws::BrittleBond::State<dim>>         wall_bonds;
     std::size_t                                        n_broken = 0;
     NeighbourList<dim>                                 neighbours;
+    PeriodicBoundaries<dim>                            periodic;
+    bool                                               periodic_any = false;
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;
     std::vector<Contact>                               pairs;
     std::vector<Contact>                               next_pairs;

@@ -8,6 +8,7 @@
 #include <demfe/dem/contact_side.h>
 #include <demfe/dem/material.h>
 #include <demfe/dem/particles.h>
+#include <demfe/dem/periodic.h>
 #include <demfe/dem/surface_mesh.h>
 #include <demfe/dem/walls.h>
 
@@ -30,7 +31,8 @@ namespace demfe::dem
   /// One contact of a step as the force-chain output shows it.
   template <int dim> struct ContactRecord
   {
-    /// 0: two particles, 1: a plane wall, 2: a surface facet.
+    /// 0: two particles, 1: an analytic wall (plane or cylinder), 2: a
+    /// surface facet.
     unsigned int kind;
     bool         bonded;
     unsigned int i;
@@ -114,6 +116,11 @@ namespace demfe::dem
     /// rebuilds the neighbour list whenever a particle moved.
     virtual void
     set_neighbour_skin (const double skin) = 0;
+
+    /// Pairs interact through their minimum image across the periodic
+    /// faces of @p b from now on (periodic.h).
+    virtual void
+    set_periodic (const PeriodicBoundaries<dim> &b) = 0;
 
     /// Neighbour-list builds so far.
     virtual std::size_t

@@ -4,6 +4,7 @@
 #include <deal.II/base/point.h>
 
 #include <demfe/dem/particles.h>
+#include <demfe/dem/periodic.h>
 
 #include <utility>
 #include <vector>
@@ -25,6 +26,11 @@ namespace demfe::dem
    * diameter plus the skin, so neighbours are in the 3^dim adjacent cells
    * for any size ratio; small particles then share a cell by the hundreds
    * at 1:100, correct but slower.
+   *
+   * With periodic boundaries the cells tile the periodic extent and wrap
+   * around it, and distances and displacements are minimum images
+   * (periodic.h); an axis of fewer than three cells is searched whole, so
+   * no pair is listed twice.
    */
   template <int dim> class NeighbourList
   {
@@ -33,6 +39,10 @@ namespace demfe::dem
 
     double
     skin () const;
+
+    /// Search across the periodic faces of @p b from the next build on.
+    void
+    set_periodic (const PeriodicBoundaries<dim> &b);
 
     /// Rebuild if a pair may have come into reach since the last build.
     /// @p extra_pairs, (i, j)-sorted with i < j, are added to the list on a
@@ -84,7 +94,8 @@ namespace demfe::dem
     bool
     needs_rebuild (const Particles<dim> &p) const;
 
-    double skin_distance;
+    double                  skin_distance;
+    PeriodicBoundaries<dim> periodic;
 
     /// State at the last build.
     std::vector<dealii::Point<dim>> built_position;

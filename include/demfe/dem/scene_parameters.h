@@ -7,6 +7,7 @@
 #include <demfe/dem/contact_law_input.h>
 #include <demfe/dem/insertion_input.h>
 #include <demfe/dem/material.h>
+#include <demfe/dem/periodic.h>
 #include <demfe/dem/surface_mesh.h>
 #include <demfe/dem/vector_ops.h>
 #include <demfe/dem/walls.h>
@@ -184,7 +185,9 @@ namespace demfe::dem
     std::vector<WallThermalInput>  wall_thermal;
     std::vector<WallMotionInput>   wall_motion;
     std::vector<SurfaceInput<dim>> surfaces;
-    ThermalInput                   thermal;
+    /// The Box's periodic axes (Walls/Box periodic axes); none by default.
+    PeriodicBoundaries<dim> periodic;
+    ThermalInput            thermal;
     /// Particles inserted at t = 0 are in @p particles already; pouring
     /// happens during the run.
     InsertionInput<dim> insertion;

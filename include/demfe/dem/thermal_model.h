@@ -173,6 +173,7 @@ namespace demfe::dem
     std::vector<std::unique_ptr<core::TimeFunction>> wall_theta;
     std::vector<double>                              wall_effusivity;
     std::vector<Wall<dim>>                           walls;
+    PeriodicBoundaries<dim>                          periodic;
     std::unique_ptr<core::TimeFunction>              conductance_factor;
     std::vector<double>                              material_effusivity;
     const std::vector<SurfaceMesh<dim>>             *surfaces = nullptr;
