@@ -25,6 +25,7 @@ namespace demfe::dem
       : input (scene.thermal)
       , cylinder_length (scene.cylinder_length)
       , walls (scene.walls)
+      , periodic (scene.periodic)
   {
     if (input.conductance_factor != "1")
       conductance_factor = std::make_unique<core::TimeFunction> (
@@ -36,12 +37,10 @@ namespace demfe::dem
     for (unsigned int w = 0; w < scene.walls.size (); ++w)
     {
       const WallThermalInput &t = scene.wall_thermal[w];
-      wall_theta.push_back (
-        t.adiabatic ? nullptr
-                    : std::make_unique<core::TimeFunction> (
-                        "Walls/Wall " + std::to_string (w) + "/Temperature",
-                        t.temperature,
-                        1));
+      wall_theta.push_back (t.adiabatic
+                              ? nullptr
+                              : std::make_unique<core::TimeFunction> (
+                                  t.key + "/Temperature", t.temperature, 1));
       wall_effusivity.push_back (
         scene.materials[scene.walls[w].material].effusivity ());
     }
@@ -185,15 +184,17 @@ namespace demfe::dem
     for (unsigned int i = 0; i < p.size (); ++i)
     {
       for (unsigned int j = i + 1; j < p.size (); ++j)
-        if ((p.position[j] - p.position[i]).norm () < p.radius[i] + p.radius[j])
+        if (periodic.minimum_image (p.position[j] - p.position[i]).norm () <
+            p.radius[i] + p.radius[j])
           c.push_back ({i,
                         j,
                         false,
                         p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
                         0.});
       for (unsigned int w = 0; w < walls.size (); ++w)
-        if ((p.position[i] - walls[w].point) * walls[w].normal < p.radius[i])
-          c.push_back ({i, w, true, p.radius[i], 0.});
+        if (closest_point (walls[w], p.position[i]).distance < p.radius[i])
+          c.push_back (
+            {i, w, true, wall_effective_radius (walls[w], p.radius[i]), 0.});
     }
     return c;
   }

@@ -6,7 +6,8 @@
 // order, so the final positions, half-step velocities, angular velocities,
 // forces and torques must be identical bit for bit, and so must the energy
 // balance (JSON doubles round-trip exactly); the runs with more than one
-// thread must have used the threaded loop at every step.
+// thread must have used the threaded loop at every step. The same for the
+// fully periodic gas of periodic_gas.prm (pairs through minimum images).
 #include "../test_tools.h"
 
 #include <cstring>
@@ -29,14 +30,15 @@ namespace
   run (const std::string &prm,
        const std::string &out,
        const unsigned int threads,
-       const bool         energy)
+       const bool         energy,
+       testing::Overrides o = {{"Time/End time", "0.12"}})
   {
-    testing::Overrides o = {
-      {"Parallel/Threads", std::to_string (threads)},
-      {"Time/End time", "0.12"},
-      {"Output/Energy balance", energy ? "true" : "false"},
-      {"Output/Directory", out + "/threads_" + std::to_string (threads)},
-      {"Output/Progress interval", "0"}};
+    o.insert (
+      o.end (),
+      {{"Parallel/Threads", std::to_string (threads)},
+       {"Output/Energy balance", energy ? "true" : "false"},
+       {"Output/Directory", out + "/threads_" + std::to_string (threads)},
+       {"Output/Progress interval", "0"}});
     dem::Simulation<3> simulation (dem::read_scene_parameters<3> (prm, o));
     State              s;
     s.summary                  = simulation.run ();
@@ -111,5 +113,18 @@ main (int argc, char **argv)
                            one.summary["energy"] == many.summary["energy"]);
         }
       }
+      // Pairs across the faces of a fully periodic box (periodic_gas.prm).
+      const State one  = run (prm_dir + "/periodic_gas.prm", out, 1, true, {});
+      const State many = run (prm_dir + "/periodic_gas.prm", out, 2, true, {});
+      check.is_true ("periodic gas, 2 threads: threaded at every step",
+                     many.summary["threaded_pair_steps"] ==
+                       one.summary["steps"].get<unsigned long> () + 1);
+      check.is_true ("periodic gas, 2 threads: positions, velocities, forces "
+                     "and torques bitwise, energy balance identical",
+                     same_bits (one.position, many.position) &&
+                       same_bits (one.velocity, many.velocity) &&
+                       same_bits (one.force, many.force) &&
+                       same_bits (one.torque, many.torque) &&
+                       one.summary["energy"] == many.summary["energy"]);
     });
 }

@@ -41,6 +41,8 @@ namespace demfe::dem
    * Candidate pairs come from a Verlet list built by linked cells
    * (NeighbourList), row by row in (i, j) order; pairs with an intact bond
    * are added to it, so a bond acting beyond contact is still visited.
+   * With periodic boundaries j acts from its minimum image x_i +
+   * min_image(x_j - x_i); the history stays keyed by (i, j).
    *
    * With more than one thread (set_threads) the particle pairs of a purely
    * mechanical step (no bonds, heat, temperature-dependent laws, probes or
@@ -48,8 +50,10 @@ namespace demfe::dem
    * their forces are then added in the serial (i, j) order, so the result
    * is bitwise that of one thread.
    *
-   * Surface contacts (SurfaceContactDetector) are evaluated like plane
-   * walls at the closest point of the facet, moving with the interpolated
+   * Analytic walls (planes and cylinders) are evaluated at their closest
+   * point (closest_point, wall_kinematics) with the wall's velocity there.
+   * Surface contacts (SurfaceContactDetector) are evaluated like them at
+   * the closest point of the facet, moving with the interpolated
    * vertex velocity. A surface contact's history is carried over from the
    * contact of the same particle and surface in the previous step whose
    * normal is closest to the new one (within 30 degrees), so that rolling
@@ -117,9 +121,9 @@ namespace demfe::dem
     /// GCC leaves the kinematics and slot helpers as calls, a third of the
     /// time of a packed bed (perf); inlining does not change the arithmetic.
     DEMFE_FLATTEN void
-    compute (Particles<dim>                    &p,
-             const std::vector<PlaneWall<dim>> &walls,
-             const double                       dt) override
+    compute (Particles<dim>               &p,
+             const std::vector<Wall<dim>> &walls,
+             const double                  dt) override
     {
       for (Probe &pr : probes)
         pr.in_contact = false;
@@ -157,10 +161,13 @@ namespace demfe::dem
              c < neighbours.row_end (i);
              ++c)
         {
-          const unsigned int j     = candidates[c];
-          const double       reach = p.radius[i] + p.radius[j];
-          const bool         overlapping =
-            (p.position[j] - p.position[i]).norm_square () < reach * reach;
+          const unsigned int       j     = candidates[c];
+          const double             reach = p.radius[i] + p.radius[j];
+          const dealii::Point<dim> x_j =
+            periodic_any ? image_of (p.position[i], p.position[j])
+                         : p.position[j];
+          const bool overlapping =
+            (x_j - p.position[i]).norm_square () < reach * reach;
           laws::BrittleBond::State<dim> *bond =
             bonds.empty () ? nullptr : intact_bond (bonds, bond_cursor, i, j);
           if (!overlapping && bond == nullptr)
@@ -171,7 +178,7 @@ namespace demfe::dem
                                  p.angular_velocity[i],
                                  p.radius[i],
                                  p.mass[i],
-                                 p.position[j],
+                                 x_j,
                                  p.velocity[j],
                                  p.angular_velocity[j],
                                  p.radius[j],
@@ -187,7 +194,7 @@ namespace demfe::dem
             {
               apply (p, k, i, j, f);
               if (recording)
-                record (k, 0, true, i, j, p.position[j], f);
+                record (k, 0, true, i, j, x_j, f);
               if (tracking_heat)
                 heat.push_back ({i, j, false, k.effective_radius, 0.});
               if (tracking_energy)
@@ -217,7 +224,7 @@ namespace demfe::dem
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           apply (p, k, i, j, f);
           if (recording)
-            record (k, 0, false, i, j, p.position[j], f);
+            record (k, 0, false, i, j, x_j, f);
           if (tracking_heat)
             heat.push_back (
               {i, j, false, k.effective_radius, f.slip_dissipation});
@@ -240,22 +247,21 @@ namespace demfe::dem
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
-          const bool overlapping =
-            (p.position[i] - walls[w].point) * walls[w].normal < p.radius[i];
+          const WallPoint<dim> c = closest_point (walls[w], p.position[i]);
+          const bool           overlapping = c.distance < p.radius[i];
           laws::BrittleBond::State<dim> *bond =
             wall_bonds.empty () ? nullptr
                                 : intact_bond (wall_bonds, bond_cursor, i, w);
           if (!overlapping && bond == nullptr)
             continue;
           const ContactKinematics<dim> k =
-            plane_kinematics (p.position[i],
-                              p.velocity[i],
-                              p.angular_velocity[i],
-                              p.radius[i],
-                              p.mass[i],
-                              walls[w].point,
-                              walls[w].normal,
-                              dealii::Tensor<1, dim> ());
+            wall_kinematics (p.position[i],
+                             p.velocity[i],
+                             p.angular_velocity[i],
+                             p.radius[i],
+                             p.mass[i],
+                             walls[w],
+                             c);
           if (bond != nullptr)
           {
             const laws::BrittleBond::Parameters &bp =
@@ -271,7 +277,7 @@ namespace demfe::dem
                 heat.push_back ({i, w, true, k.effective_radius, 0.});
               if (tracking_energy)
               {
-                record_energy (k, i, w, true, true, f);
+                record_energy (k, i, w, true, true, f, c.velocity);
                 stored.bond += laws::BrittleBond::stored_energy (k, bp, *bond);
               }
               record_if_probed (wall_probe_order, probe_cursor, i, w, f);
@@ -291,7 +297,7 @@ namespace demfe::dem
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           if (tracking_energy)
           {
-            record_energy (k, i, w, true, false, f);
+            record_energy (k, i, w, true, false, f, c.velocity);
             stored += Law::stored_energy (k, law, h, elastic);
           }
           apply_to_wall (p, k, i, w, f);
@@ -359,22 +365,23 @@ namespace demfe::dem
     }
 
     void
-    create_bonds (const Particles<dim>              &p,
-                  const std::vector<PlaneWall<dim>> &walls) override
+    create_bonds (const Particles<dim>         &p,
+                  const std::vector<Wall<dim>> &walls) override
     {
       AssertThrow (!bond_table.empty (),
                    dealii::ExcMessage ("internal: bonds were not enabled"));
       for (unsigned int i = 0; i < p.size (); ++i)
         for (unsigned int j = i + 1; j < p.size (); ++j)
-          if ((p.position[j] - p.position[i]).norm () - p.radius[i] -
-                p.radius[j] <=
+          if ((image_of (p.position[i], p.position[j]) - p.position[i])
+                  .norm () -
+                p.radius[i] - p.radius[j] <=
               bond_gap)
             bonds.push_back ({i, j, true, dealii::Tensor<1, dim> ()});
       for (unsigned int i = 0; i < p.size (); ++i)
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
           const double distance =
-            (p.position[i] - walls[w].point) * walls[w].normal;
+            closest_point (walls[w], p.position[i]).distance;
           if (distance > 0. && distance - p.radius[i] <= bond_gap)
             wall_bonds.push_back ({i, w, true, dealii::Tensor<1, dim> ()});
         }
@@ -384,6 +391,15 @@ namespace demfe::dem
     set_neighbour_skin (const double skin) override
     {
       neighbours = NeighbourList<dim> (skin);
+      neighbours.set_periodic (periodic);
+    }
+
+    void
+    set_periodic (const PeriodicBoundaries<dim> &b) override
+    {
+      periodic     = b;
+      periodic_any = b.any ();
+      neighbours.set_periodic (b);
     }
 
     void
@@ -442,8 +458,8 @@ namespace demfe::dem
     }
 
     StiffestContact
-    stiffest_contact (const Particles<dim>              &p,
-                      const std::vector<PlaneWall<dim>> &walls) const override
+    stiffest_contact (const Particles<dim>         &p,
+                      const std::vector<Wall<dim>> &walls) const override
     {
       if (largest_squared_frequency == 0.)
         return {};
@@ -550,12 +566,12 @@ namespace demfe::dem
     }
 
     double
-    critical_time_step (const Particles<dim>              &p,
-                        const std::vector<PlaneWall<dim>> &walls,
+    critical_time_step (const Particles<dim>         &p,
+                        const std::vector<Wall<dim>> &walls,
                         const double impact_velocity) const override
     {
       std::set<unsigned int> wall_materials;
-      for (const PlaneWall<dim> &w : walls)
+      for (const Wall<dim> &w : walls)
         wall_materials.insert (w.material);
       if (surfaces != nullptr)
         for (const SurfaceMesh<dim> &s : *surfaces)
@@ -593,6 +609,14 @@ namespace demfe::dem
     }
 
   private:
+    /// Where j acts on i: its minimum image.
+    dealii::Point<dim>
+    image_of (const dealii::Point<dim> &x_i,
+              const dealii::Point<dim> &x_j) const
+    {
+      return x_i + periodic.minimum_image (x_j - x_i);
+    }
+
     /// Rebuild the list if needed, with the intact bonds as extra pairs.
     void
     update_neighbours (const Particles<dim> &p)
@@ -640,7 +664,7 @@ namespace demfe::dem
       dealii::Tensor<1, dim> arm_i;
       dealii::Tensor<1, dim> arm_j;
       ContactForce<dim>      force;
-      /// Velocity of the wall at the contact point (zero but for surfaces).
+      /// Velocity of the wall at the contact point (zero on planes).
       dealii::Tensor<1, dim> wall_velocity;
     };
 
@@ -781,9 +805,12 @@ namespace demfe::dem
                c < neighbours.row_end (i);
                ++c)
           {
-            const unsigned int j     = candidates[c];
-            const double       reach = p.radius[i] + p.radius[j];
-            if ((p.position[j] - p.position[i]).norm_square () >= reach * reach)
+            const unsigned int       j     = candidates[c];
+            const double             reach = p.radius[i] + p.radius[j];
+            const dealii::Point<dim> x_j =
+              periodic_any ? image_of (p.position[i], p.position[j])
+                           : p.position[j];
+            if ((x_j - p.position[i]).norm_square () >= reach * reach)
               continue;
             const ContactKinematics<dim> k =
               particle_kinematics (p.position[i],
@@ -791,7 +818,7 @@ namespace demfe::dem
                                    p.angular_velocity[i],
                                    p.radius[i],
                                    p.mass[i],
-                                   p.position[j],
+                                   x_j,
                                    p.velocity[j],
                                    p.angular_velocity[j],
                                    p.radius[j],
@@ -1051,6 +1078,8 @@ namespace demfe::dem
     unsigned int                                       n_threads      = 1;
     std::size_t                                        threaded_steps = 0;
     std::vector<Chunk>                                 chunks;
+    PeriodicBoundaries<dim>                            periodic;
+    bool                                               periodic_any = false;
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;
     std::vector<Contact>                               pairs;
     std::vector<Contact>                               next_pairs;

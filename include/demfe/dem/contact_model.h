@@ -8,6 +8,7 @@
 #include <demfe/dem/contact_side.h>
 #include <demfe/dem/material.h>
 #include <demfe/dem/particles.h>
+#include <demfe/dem/periodic.h>
 #include <demfe/dem/surface_mesh.h>
 #include <demfe/dem/walls.h>
 
@@ -30,7 +31,8 @@ namespace demfe::dem
   /// One contact of a step as the force-chain output shows it.
   template <int dim> struct ContactRecord
   {
-    /// 0: two particles, 1: a plane wall, 2: a surface facet.
+    /// 0: two particles, 1: an analytic wall (plane or cylinder), 2: a
+    /// surface facet.
     unsigned int kind;
     bool         bonded;
     unsigned int i;
@@ -88,9 +90,9 @@ namespace demfe::dem
     /// Find the contacts of the current positions, evaluate the law and add
     /// contact forces and moments to p.force and p.torque.
     virtual void
-    compute (Particles<dim>                    &p,
-             const std::vector<PlaneWall<dim>> &walls,
-             const double                       dt) = 0;
+    compute (Particles<dim>               &p,
+             const std::vector<Wall<dim>> &walls,
+             const double                  dt) = 0;
 
     /// Contact the particles with @p surfaces from now on (nullptr: none).
     /// The model keeps the pointer; the owner may change vertex data
@@ -107,8 +109,8 @@ namespace demfe::dem
     /// is at most the prm's bond gap (section 4.6); call once before the
     /// first step.
     virtual void
-    create_bonds (const Particles<dim>              &p,
-                  const std::vector<PlaneWall<dim>> &walls) = 0;
+    create_bonds (const Particles<dim>         &p,
+                  const std::vector<Wall<dim>> &walls) = 0;
 
     /// Verlet skin of the contact detection [m] (section 9); 0, the default,
     /// rebuilds the neighbour list whenever a particle moved.
@@ -122,6 +124,11 @@ namespace demfe::dem
     /// Steps whose pairs were evaluated by the threaded loop so far.
     virtual std::size_t
     n_threaded_steps () const = 0;
+
+    /// Pairs interact through their minimum image across the periodic
+    /// faces of @p b from now on (periodic.h).
+    virtual void
+    set_periodic (const PeriodicBoundaries<dim> &b) = 0;
 
     /// Neighbour-list builds so far.
     virtual std::size_t
@@ -150,8 +157,8 @@ namespace demfe::dem
     /// The contact of this step with the largest k_n / m* (tangent
     /// stiffness), and its critical step at that state; bonds excluded.
     virtual StiffestContact
-    stiffest_contact (const Particles<dim>              &p,
-                      const std::vector<PlaneWall<dim>> &walls) const = 0;
+    stiffest_contact (const Particles<dim>         &p,
+                      const std::vector<Wall<dim>> &walls) const = 0;
 
     /// From now on, keep what contact_power() and stored_energy() need
     /// (nothing is kept or computed for energy otherwise).
@@ -197,8 +204,8 @@ namespace demfe::dem
     /// the materials of its walls and surfaces (critical_time_step.h), after
     /// refusing parameters the law cannot serve.
     virtual double
-    critical_time_step (const Particles<dim>              &p,
-                        const std::vector<PlaneWall<dim>> &walls,
+    critical_time_step (const Particles<dim>         &p,
+                        const std::vector<Wall<dim>> &walls,
                         const double impact_velocity) const = 0;
 
     /// Stiffest state of a contact between @p i and @p j (materials
