@@ -102,6 +102,19 @@ namespace demfe::dem
       return result;
     }
 
+    /// A wall's or surface's Thermal boundary and Temperature entries;
+    /// @p temperature documents the latter.
+    void
+    declare_thermal_boundary (ParameterHandler &prm, const char *temperature)
+    {
+      prm.declare_entry ("Thermal boundary",
+                         "adiabatic",
+                         Selection ("adiabatic|temperature"),
+                         "adiabatic, or conducting at the prescribed "
+                         "Temperature (thermal physics).");
+      prm.declare_entry ("Temperature", "293.15", Anything (), temperature);
+    }
+
     /// The planes of Walls/Box without its open faces, normals inwards.
     template <int dim>
     void
@@ -950,15 +963,8 @@ namespace demfe::dem
         "Normal pointing to the particles' side (normalized on input).");
       prm.declare_entry (
         "Material", "0", Integer (0), "Index of its material.");
-      prm.declare_entry ("Thermal boundary",
-                         "adiabatic",
-                         Selection ("adiabatic|temperature"),
-                         "adiabatic, or conducting at the prescribed "
-                         "Temperature (thermal physics).");
-      prm.declare_entry ("Temperature",
-                         "293.15",
-                         Anything (),
-                         "Wall temperature [K] as a function of t.");
+      declare_thermal_boundary (prm,
+                                "Wall temperature [K] as a function of t.");
       prm.leave_subsection ();
     }
     prm.declare_entry ("Number of cylinders",
@@ -998,15 +1004,8 @@ namespace demfe::dem
                          Anything (),
                          "Angular speed about the axis [rad/s] as a function "
                          "of t, right-handed about Axis (about z in 2D).");
-      prm.declare_entry ("Thermal boundary",
-                         "adiabatic",
-                         Selection ("adiabatic|temperature"),
-                         "adiabatic, or conducting at the prescribed "
-                         "Temperature (thermal physics).");
-      prm.declare_entry ("Temperature",
-                         "293.15",
-                         Anything (),
-                         "Wall temperature [K] as a function of t.");
+      declare_thermal_boundary (prm,
+                                "Wall temperature [K] as a function of t.");
       prm.leave_subsection ();
     }
     prm.declare_entry ("Number of surfaces",
@@ -1053,15 +1052,8 @@ namespace demfe::dem
                          Anything (),
                          "Centre of rotation at t = 0 [m]; it moves with "
                          "Velocity.");
-      prm.declare_entry ("Thermal boundary",
-                         "adiabatic",
-                         Selection ("adiabatic|temperature"),
-                         "adiabatic, or conducting at the prescribed "
-                         "Temperature (thermal physics).");
-      prm.declare_entry ("Temperature",
-                         "293.15",
-                         Anything (),
-                         "Temperature of every vertex [K] as a function of t.");
+      declare_thermal_boundary (
+        prm, "Temperature of every vertex [K] as a function of t.");
       prm.leave_subsection ();
     }
     prm.leave_subsection ();
