@@ -5,6 +5,7 @@
 # resident memory and contacts per particle for both, and one line
 # `speedup_vs_liggghts N=<N> <ratio>` per N; demfe also runs on
 # DEMFE_BENCH_THREADS threads (default 2), reported as `thread_speedup`.
+# N = 4 M for a shipped bed of M (200000) tiles that bed 2 x 2.
 #
 #   scripts/bench_packing.sh <demfe-dem> <bench dir> <output dir> [N ...]
 set -euo pipefail
@@ -23,11 +24,46 @@ command -v liggghts >/dev/null || die "liggghts is not installed"
 # Peak RSS [MB] from the output of /usr/bin/time -v.
 peak_mb() { awk -F': ' '/Maximum resident set size/ {printf "%.1f", $2 / 1024}' "$1"; }
 
+# A bed of N = 4 M particles that the scene does not ship: the shipped bed
+# of M tiled 2 x 2 in x and y (box side 2 L), written to $OUT/beds. Spheres
+# that touched the inner walls now touch their copies at the same overlap.
+tile_bed() {
+  local n="$1" m=$(($1 / 4))
+  [[ $((4 * m)) -eq "$n" && -f "$BENCH/data/bed_$m.xyz" && -f "$BENCH/data/bed_$m.data" ]] ||
+    die "no bed for N = $n in $BENCH/data, and none of N / 4 to tile"
+  mkdir -p "$OUT/beds"
+  /usr/bin/python3 - "$BENCH/data/bed_$m.xyz" "$OUT/beds/bed_$n" <<'PY'
+import re, sys
+src, dst = sys.argv[1], sys.argv[2]
+lines = open(src).read().splitlines()
+header = lines[0]
+L = float(re.search(r"L=([0-9.eE+-]+)", header).group(1))
+H = float(re.search(r"H=([0-9.eE+-]+)", header).group(1))
+R = float(re.search(r"R=([0-9.eE+-]+)", header).group(1))
+rho = float(re.search(r"RHO=([0-9.eE+-]+)", header).group(1))
+xyz = [tuple(map(float, l.split()[:3])) for l in lines[1:] if l.strip()]
+tiled = [(x + a * L, y + b * L, z) for a in (0, 1) for b in (0, 1) for x, y, z in xyz]
+with open(dst + ".xyz", "w") as f:
+    f.write("# L=%.9f H=%.6f R=%g RHO=%.1f (bed_%d tiled 2 x 2)\n" % (2 * L, H, R, rho, len(xyz)))
+    f.writelines("%.9f %.9f %.9f\n" % p for p in tiled)
+with open(dst + ".data", "w") as f:
+    f.write("bed N=%d d=%g rho=%.1f (bed_%d tiled 2 x 2)\n\n%d atoms\n1 atom types\n\n"
+            % (len(tiled), 2 * R, rho, len(xyz), len(tiled)))
+    f.write("-0.0005 %.6f xlo xhi\n-0.0005 %.6f ylo yhi\n-0.0005 %.6f zlo zhi\n\nAtoms\n\n"
+            % (2 * L + 0.0005, 2 * L + 0.0005, H))
+    f.writelines("%d 1 %g %.1f %.9f %.9f %.9f\n" % ((k + 1, 2 * R, rho) + p) for k, p in enumerate(tiled))
+PY
+}
+
 declare -A RESULT THREAD_RESULT
 for N in "${SIZES[@]}"; do
   XYZ="$BENCH/data/bed_$N.xyz"
   DATA="$BENCH/data/bed_$N.data"
-  [[ -f "$XYZ" && -f "$DATA" ]] || die "no bed for N = $N in $BENCH/data"
+  if [[ ! -f "$XYZ" || ! -f "$DATA" ]]; then
+    tile_bed "$N"
+    XYZ="$OUT/beds/bed_$N.xyz"
+    DATA="$OUT/beds/bed_$N.data"
+  fi
   case "$N" in
     10000) STEPS=10000 ;;
     50000) STEPS=3000 ;;

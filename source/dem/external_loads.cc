@@ -1,3 +1,5 @@
+#include <deal.II/base/parallel.h>
+
 #include <demfe/dem/external_loads.h>
 
 #include <cmath>
@@ -195,15 +197,29 @@ namespace demfe::dem
                            const bool                    first_step)
   {
     const double kick = first_step ? 0.5 * dt : dt;
-    for (unsigned int i = 0; i < p.size (); ++i)
+    // Each particle on its own: threads do not change the arithmetic.
+    const auto each_particle = [&p] (const auto &update)
     {
-      p.velocity[i] += kick * p.inverse_mass[i] * p.force[i]; // eqs. 8-9
-      p.angular_velocity[i] +=
-        kick * p.inverse_inertia[i] * p.torque[i]; // eqs. 11-12
-    }
+      dealii::parallel::apply_to_subranges (
+        0u,
+        p.size (),
+        [&] (const unsigned int begin, const unsigned int end)
+        {
+          for (unsigned int i = begin; i < end; ++i)
+            update (i);
+        },
+        4096);
+    };
+    each_particle (
+      [&] (const unsigned int i)
+      {
+        p.velocity[i] += kick * p.inverse_mass[i] * p.force[i]; // eqs. 8-9
+        p.angular_velocity[i] +=
+          kick * p.inverse_inertia[i] * p.torque[i]; // eqs. 11-12
+      });
     prescribed.set_velocities (time, dt, p);
-    for (unsigned int i = 0; i < p.size (); ++i)
-      p.position[i] += dt * p.velocity[i]; // eq. 10
+    each_particle ([&] (const unsigned int i)
+                   { p.position[i] += dt * p.velocity[i]; }); // eq. 10
   }
 
   template class ExternalLoads<2>;

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/parallel.h>
 
 #include <demfe/dem/neighbour_list.h>
 
@@ -40,20 +41,48 @@ namespace demfe::dem
   {
     if (p.size () != built_position.size () || builds == 0)
       return true;
-    // The two largest shares bound what any pair can have closed.
-    double first = 0., second = 0.;
-    for (unsigned int i = 0; i < p.size (); ++i)
+    // The two largest shares bound what any pair can have closed. Blocks
+    // of particles in parallel; their top two merge exactly.
+    struct Largest
     {
-      // A particle wrapped across a periodic face moved by its image.
-      const double share =
-        periodic.minimum_image (p.position[i] - built_position[i]).norm () +
-        std::max (0., p.radius[i] - built_radius[i]);
-      if (share > second)
+      double first = 0., second = 0.;
+
+      void
+      add (const double share)
       {
-        second = std::min (share, first);
-        first  = std::max (share, first);
+        if (share > second)
+        {
+          second = std::min (share, first);
+          first  = std::max (share, first);
+        }
       }
+    };
+    constexpr unsigned int block    = 4096;
+    const unsigned int     n_blocks = (p.size () + block - 1) / block;
+    std::vector<Largest>   largest (n_blocks);
+    dealii::parallel::apply_to_subranges (
+      0u,
+      n_blocks,
+      [&] (const unsigned int begin, const unsigned int end)
+      {
+        for (unsigned int b = begin; b < end; ++b)
+          for (unsigned int i = b * block;
+               i < std::min<unsigned int> ((b + 1) * block, p.size ());
+               ++i)
+            // A particle wrapped across a periodic face moved by its image.
+            largest[b].add (
+              periodic.minimum_image (p.position[i] - built_position[i])
+                .norm () +
+              std::max (0., p.radius[i] - built_radius[i]));
+      },
+      1);
+    Largest all;
+    for (const Largest &l : largest)
+    {
+      all.add (l.first);
+      all.add (l.second);
     }
+    const double first = all.first, second = all.second;
     // A relative margin for the round-off of the distances; with a zero
     // skin any motion rebuilds.
     return first + second > skin_distance * (1. - 1e-10);
@@ -84,7 +113,11 @@ namespace demfe::dem
     offsets.assign (n + 1, 0);
     list.clear ();
     if (n == 0)
+    {
+      if (with_incoming)
+        build_incoming ();
       return;
+    }
 
     dealii::Point<dim> lower = p.position[0], upper = p.position[0];
     double             largest_radius = 0.;
@@ -238,6 +271,40 @@ namespace demfe::dem
                     list.end ());
       offsets[i + 1] = list.size ();
     }
+    if (with_incoming)
+      build_incoming ();
+  }
+
+  template <int dim>
+  void
+  NeighbourList<dim>::keep_incoming (const bool on)
+  {
+    with_incoming = on;
+    builds        = 0; // rebuild at the next update
+  }
+
+  template <int dim>
+  void
+  NeighbourList<dim>::build_incoming ()
+  {
+    // A counting sort by j; rows are scanned in increasing i.
+    AssertThrow (list.size () < std::numeric_limits<unsigned int>::max (),
+                 dealii::ExcMessage ("the neighbour list has more than 2^32 "
+                                     "candidate pairs: too many for the "
+                                     "threaded contact loop"));
+    const unsigned int n = n_rows ();
+    incoming_offsets.assign (n + 1, 0);
+    for (const unsigned int j : list)
+      ++incoming_offsets[j + 1];
+    for (unsigned int k = 0; k < n; ++k)
+      incoming_offsets[k + 1] += incoming_offsets[k];
+    incoming_entries.resize (list.size ());
+    std::vector<std::size_t> cursor (incoming_offsets.begin (),
+                                     incoming_offsets.end () - 1);
+    for (unsigned int i = 0; i < n; ++i)
+      for (std::size_t c = offsets[i]; c < offsets[i + 1]; ++c)
+        incoming_entries[cursor[list[c]]++] = {i,
+                                               static_cast<unsigned int> (c)};
   }
 
   template class NeighbourList<2>;

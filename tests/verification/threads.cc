@@ -7,7 +7,9 @@
 // forces and torques must be identical bit for bit, and so must the energy
 // balance (JSON doubles round-trip exactly); the runs with more than one
 // thread must have used the threaded loop at every step. The same for the
-// fully periodic gas of periodic_gas.prm (pairs through minimum images).
+// fully periodic gas of periodic_gas.prm (pairs through minimum images) and
+// for the spinning drum of rotating_drum.prm (a turning cylinder wall and
+// two planes in the threaded wall pass, the force on each wall compared).
 #include "../test_tools.h"
 
 #include <cstring>
@@ -126,5 +128,26 @@ main (int argc, char **argv)
                        same_bits (one.force, many.force) &&
                        same_bits (one.torque, many.torque) &&
                        one.summary["energy"] == many.summary["energy"]);
+
+      // Moving walls: the drum spins up over its first 0.2 s.
+      const testing::Overrides drum_time{{"Time/End time", "0.25"}};
+      const State              drum =
+        run (prm_dir + "/rotating_drum.prm", out, 1, true, drum_time);
+      const State drum2 =
+        run (prm_dir + "/rotating_drum.prm", out, 2, true, drum_time);
+      check.is_true ("drum: the beads touch the walls at the end",
+                     drum.summary["final_contacts"]["particle_wall"] > 20);
+      check.is_true ("drum, 2 threads: threaded at every step",
+                     drum2.summary["threaded_pair_steps"] ==
+                       drum.summary["steps"].get<unsigned long> () + 1);
+      check.is_true ("drum, 2 threads: positions, velocities, forces, "
+                     "torques and the forces on the walls bitwise, energy "
+                     "balance identical",
+                     same_bits (drum.position, drum2.position) &&
+                       same_bits (drum.velocity, drum2.velocity) &&
+                       same_bits (drum.force, drum2.force) &&
+                       same_bits (drum.torque, drum2.torque) &&
+                       drum.summary["walls"] == drum2.summary["walls"] &&
+                       drum.summary["energy"] == drum2.summary["energy"]);
     });
 }

@@ -44,11 +44,13 @@ namespace demfe::dem
    * With periodic boundaries j acts from its minimum image x_i +
    * min_image(x_j - x_i); the history stays keyed by (i, j).
    *
-   * With more than one thread (set_threads) the particle pairs of a purely
+   * With more than one thread (set_threads) the pairs and walls of a purely
    * mechanical step (no bonds, heat, temperature-dependent laws, probes or
-   * recorded contacts) are evaluated in parallel over fixed chunks of rows;
-   * their forces are then added in the serial (i, j) order, so the result
-   * is bitwise that of one thread.
+   * recorded contacts) are evaluated in parallel over chunks of rows. A
+   * second parallel pass adds the forces per particle in the order of the
+   * serial loop: its contacts with lower rows (the neighbour list's
+   * transpose), its own row, its walls. Every sum is that of one thread,
+   * so the result is bitwise the same for any number of threads.
    *
    * Analytic walls (planes and cylinders) are evaluated at their closest
    * point (closest_point, wall_kinematics) with the wall's velocity there.
@@ -140,177 +142,21 @@ namespace demfe::dem
         slip_work_step = 0.;
       }
 
-      next_pairs.clear ();
-      std::size_t        old          = 0;
-      std::size_t        bond_cursor  = 0;
-      unsigned int       probe_cursor = 0;
-      const unsigned int n            = p.size ();
       update_neighbours (p);
-      const std::vector<unsigned int> &candidates = neighbours.neighbours ();
-      // The threaded evaluation does every row; the loop below then none.
-      const bool threaded = n_threads > 1 && bonds.empty () && !tracking_heat &&
-                            !recording && probes.empty () &&
-                            temperature == nullptr;
-      if (threaded)
+      wall_force.assign (walls.size (), dealii::Tensor<1, dim> ());
+      // Threads take the pairs and the walls of a purely mechanical step.
+      if (n_threads > 1 && bonds.empty () && wall_bonds.empty () &&
+          !tracking_heat && !recording && probes.empty () &&
+          temperature == nullptr)
       {
-        compute_pairs_threaded (p, dt);
+        compute_threaded (p, walls, dt);
         ++threaded_steps;
       }
-      for (unsigned int i = 0; i < (threaded ? 0 : n); ++i)
-        for (std::size_t c = neighbours.row_begin (i);
-             c < neighbours.row_end (i);
-             ++c)
-        {
-          const unsigned int       j     = candidates[c];
-          const double             reach = p.radius[i] + p.radius[j];
-          const dealii::Point<dim> x_j =
-            periodic_any ? image_of (p.position[i], p.position[j])
-                         : p.position[j];
-          const bool overlapping =
-            (x_j - p.position[i]).norm_square () < reach * reach;
-          laws::BrittleBond::State<dim> *bond =
-            bonds.empty () ? nullptr : intact_bond (bonds, bond_cursor, i, j);
-          if (!overlapping && bond == nullptr)
-            continue;
-          const ContactKinematics<dim> k =
-            particle_kinematics (p.position[i],
-                                 p.velocity[i],
-                                 p.angular_velocity[i],
-                                 p.radius[i],
-                                 p.mass[i],
-                                 x_j,
-                                 p.velocity[j],
-                                 p.angular_velocity[j],
-                                 p.radius[j],
-                                 p.mass[j]);
-          if (bond != nullptr)
-          {
-            const ContactForce<dim> f = laws::BrittleBond::evaluate (
-              k,
-              bond_table[p.material[i] * n_materials + p.material[j]],
-              *bond,
-              dt);
-            if (bond->intact)
-            {
-              apply (p, k, i, j, f);
-              if (recording)
-                record (k, 0, true, i, j, x_j, f);
-              if (tracking_heat)
-                heat.push_back ({i, j, false, k.effective_radius, 0.});
-              if (tracking_energy)
-              {
-                record_energy (k, i, j, false, true, f);
-                stored.bond += laws::BrittleBond::stored_energy (
-                  k,
-                  bond_table[p.material[i] * n_materials + p.material[j]],
-                  *bond);
-              }
-              record_if_probed (pair_probe_order, probe_cursor, i, j, f);
-              continue;
-            }
-            ++n_broken; // the cohesionless law takes over from this step
-            if (!overlapping)
-              continue;
-          }
-          History           h = carried_history (pairs, old, i, j);
-          const Parameters &law =
-            temperature
-              ? at_temperature (p.material[i],
-                                p.material[j],
-                                0.5 * ((*temperature)[i] + (*temperature)[j]),
-                                scaled)
-              : parameters (p.material[i], p.material[j]);
-          NormalElasticResult     elastic;
-          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-          apply (p, k, i, j, f);
-          if (recording)
-            record (k, 0, false, i, j, x_j, f);
-          if (tracking_heat)
-            heat.push_back (
-              {i, j, false, k.effective_radius, f.slip_dissipation});
-          if (tracking_energy)
-          {
-            record_energy (k, i, j, false, false, f);
-            stored += Law::stored_energy (k, law, h, elastic);
-          }
-          next_pairs.push_back ({i, j, h});
-          note_overlap (k, i, j, false, elastic);
-          record_if_probed (pair_probe_order, probe_cursor, i, j, f);
-        }
-      pairs.swap (next_pairs);
-
-      next_walls.clear ();
-      old          = 0;
-      probe_cursor = 0;
-      bond_cursor  = 0;
-      wall_force.assign (walls.size (), dealii::Tensor<1, dim> ());
-      for (unsigned int i = 0; i < n; ++i)
-        for (unsigned int w = 0; w < walls.size (); ++w)
-        {
-          const WallPoint<dim> c = closest_point (walls[w], p.position[i]);
-          const bool           overlapping = c.distance < p.radius[i];
-          laws::BrittleBond::State<dim> *bond =
-            wall_bonds.empty () ? nullptr
-                                : intact_bond (wall_bonds, bond_cursor, i, w);
-          if (!overlapping && bond == nullptr)
-            continue;
-          const ContactKinematics<dim> k =
-            wall_kinematics (p.position[i],
-                             p.velocity[i],
-                             p.angular_velocity[i],
-                             p.radius[i],
-                             p.mass[i],
-                             walls[w],
-                             c);
-          if (bond != nullptr)
-          {
-            const laws::BrittleBond::Parameters &bp =
-              bond_table[p.material[i] * n_materials + walls[w].material];
-            const ContactForce<dim> f =
-              laws::BrittleBond::evaluate (k, bp, *bond, dt);
-            if (bond->intact)
-            {
-              apply_to_wall (p, k, i, w, f);
-              if (recording)
-                record (k, 1, true, i, w, p.position[i] + k.arm_i, f);
-              if (tracking_heat)
-                heat.push_back ({i, w, true, k.effective_radius, 0.});
-              if (tracking_energy)
-              {
-                record_energy (k, i, w, true, true, f, c.velocity);
-                stored.bond += laws::BrittleBond::stored_energy (k, bp, *bond);
-              }
-              record_if_probed (wall_probe_order, probe_cursor, i, w, f);
-              continue;
-            }
-            ++n_broken;
-            if (!overlapping)
-              continue;
-          }
-          History           h = carried_history (wall_contacts, old, i, w);
-          const Parameters &law =
-            temperature
-              ? at_temperature (
-                  p.material[i], walls[w].material, (*temperature)[i], scaled)
-              : parameters (p.material[i], walls[w].material);
-          NormalElasticResult     elastic;
-          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-          if (tracking_energy)
-          {
-            record_energy (k, i, w, true, false, f, c.velocity);
-            stored += Law::stored_energy (k, law, h, elastic);
-          }
-          apply_to_wall (p, k, i, w, f);
-          if (recording)
-            record (k, 1, false, i, w, p.position[i] + k.arm_i, f);
-          if (tracking_heat)
-            heat.push_back (
-              {i, w, true, k.effective_radius, f.slip_dissipation});
-          next_walls.push_back ({i, w, h});
-          note_overlap (k, i, w, true, elastic);
-          record_if_probed (wall_probe_order, probe_cursor, i, w, f);
-        }
-      wall_contacts.swap (next_walls);
+      else
+      {
+        compute_pairs (p, dt);
+        compute_walls (p, walls, dt);
+      }
       if (surfaces != nullptr && !surfaces->empty ())
         compute_surfaces (p, dt);
       else if (!surface_states.empty ())
@@ -392,6 +238,7 @@ namespace demfe::dem
     {
       neighbours = NeighbourList<dim> (skin);
       neighbours.set_periodic (periodic);
+      neighbours.keep_incoming (n_threads > 1);
     }
 
     void
@@ -406,6 +253,7 @@ namespace demfe::dem
     set_threads (const unsigned int n) override
     {
       n_threads = std::max (1u, n);
+      neighbours.keep_incoming (n_threads > 1);
     }
 
     std::size_t
@@ -743,36 +591,265 @@ namespace demfe::dem
       }
     }
 
-    /// What a thread found for its rows, in (i, j) order.
-    struct Chunk
+    /// The particle pairs of a serial step, in (i, j) order.
+    void
+    compute_pairs (Particles<dim> &p, const double dt)
     {
-      unsigned int first_row;
-      unsigned int end_row;
-      /// Force on i and the moments on i and j of each contact.
-      std::vector<std::tuple<unsigned int,
-                             unsigned int,
-                             dealii::Tensor<1, dim>,
-                             AngularVector<dim>,
-                             AngularVector<dim>>>
-                                contributions;
-      std::vector<Contact>      contacts;
-      std::vector<EnergyRecord> energy;
-      std::vector<StoredEnergy> stored;
-      Extremes                  extremes;
+      next_pairs.clear ();
+      std::size_t                      old          = 0;
+      std::size_t                      bond_cursor  = 0;
+      unsigned int                     probe_cursor = 0;
+      const std::vector<unsigned int> &candidates   = neighbours.neighbours ();
+      for (unsigned int i = 0; i < p.size (); ++i)
+        for (std::size_t c = neighbours.row_begin (i);
+             c < neighbours.row_end (i);
+             ++c)
+        {
+          const unsigned int             j   = candidates[c];
+          const dealii::Point<dim>       x_j = partner_position (p, i, j);
+          const bool                     overlapping = overlap (p, i, j, x_j);
+          laws::BrittleBond::State<dim> *bond =
+            bonds.empty () ? nullptr : intact_bond (bonds, bond_cursor, i, j);
+          if (!overlapping && bond == nullptr)
+            continue;
+          const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
+          if (bond != nullptr)
+          {
+            const ContactForce<dim> f = laws::BrittleBond::evaluate (
+              k,
+              bond_table[p.material[i] * n_materials + p.material[j]],
+              *bond,
+              dt);
+            if (bond->intact)
+            {
+              apply (p, k, i, j, f);
+              if (recording)
+                record (k, 0, true, i, j, x_j, f);
+              if (tracking_heat)
+                heat.push_back ({i, j, false, k.effective_radius, 0.});
+              if (tracking_energy)
+              {
+                record_energy (k, i, j, false, true, f);
+                stored.bond += laws::BrittleBond::stored_energy (
+                  k,
+                  bond_table[p.material[i] * n_materials + p.material[j]],
+                  *bond);
+              }
+              record_if_probed (pair_probe_order, probe_cursor, i, j, f);
+              continue;
+            }
+            ++n_broken; // the cohesionless law takes over from this step
+            if (!overlapping)
+              continue;
+          }
+          History           h = carried_history (pairs, old, i, j);
+          const Parameters &law =
+            temperature
+              ? at_temperature (p.material[i],
+                                p.material[j],
+                                0.5 * ((*temperature)[i] + (*temperature)[j]),
+                                scaled)
+              : parameters (p.material[i], p.material[j]);
+          NormalElasticResult     elastic;
+          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
+          apply (p, k, i, j, f);
+          if (recording)
+            record (k, 0, false, i, j, x_j, f);
+          if (tracking_heat)
+            heat.push_back (
+              {i, j, false, k.effective_radius, f.slip_dissipation});
+          if (tracking_energy)
+          {
+            record_energy (k, i, j, false, false, f);
+            stored += Law::stored_energy (k, law, h, elastic);
+          }
+          next_pairs.push_back ({i, j, h});
+          note_overlap (k, i, j, false, elastic);
+          record_if_probed (pair_probe_order, probe_cursor, i, j, f);
+        }
+      pairs.swap (next_pairs);
+    }
+
+    /// The walls of a serial step, in (i, w) order.
+    void
+    compute_walls (Particles<dim>               &p,
+                   const std::vector<Wall<dim>> &walls,
+                   const double                  dt)
+    {
+      next_walls.clear ();
+      std::size_t  old          = 0;
+      unsigned int probe_cursor = 0;
+      std::size_t  bond_cursor  = 0;
+      for (unsigned int i = 0; i < p.size (); ++i)
+        for (unsigned int w = 0; w < walls.size (); ++w)
+        {
+          const WallPoint<dim> c = closest_point (walls[w], p.position[i]);
+          const bool           overlapping = c.distance < p.radius[i];
+          laws::BrittleBond::State<dim> *bond =
+            wall_bonds.empty () ? nullptr
+                                : intact_bond (wall_bonds, bond_cursor, i, w);
+          if (!overlapping && bond == nullptr)
+            continue;
+          const ContactKinematics<dim> k =
+            wall_kinematics (p.position[i],
+                             p.velocity[i],
+                             p.angular_velocity[i],
+                             p.radius[i],
+                             p.mass[i],
+                             walls[w],
+                             c);
+          if (bond != nullptr)
+          {
+            const laws::BrittleBond::Parameters &bp =
+              bond_table[p.material[i] * n_materials + walls[w].material];
+            const ContactForce<dim> f =
+              laws::BrittleBond::evaluate (k, bp, *bond, dt);
+            if (bond->intact)
+            {
+              apply_to_wall (p, k, i, w, f);
+              if (recording)
+                record (k, 1, true, i, w, p.position[i] + k.arm_i, f);
+              if (tracking_heat)
+                heat.push_back ({i, w, true, k.effective_radius, 0.});
+              if (tracking_energy)
+              {
+                record_energy (k, i, w, true, true, f, c.velocity);
+                stored.bond += laws::BrittleBond::stored_energy (k, bp, *bond);
+              }
+              record_if_probed (wall_probe_order, probe_cursor, i, w, f);
+              continue;
+            }
+            ++n_broken;
+            if (!overlapping)
+              continue;
+          }
+          History           h = carried_history (wall_contacts, old, i, w);
+          const Parameters &law =
+            temperature
+              ? at_temperature (
+                  p.material[i], walls[w].material, (*temperature)[i], scaled)
+              : parameters (p.material[i], walls[w].material);
+          NormalElasticResult     elastic;
+          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
+          if (tracking_energy)
+          {
+            record_energy (k, i, w, true, false, f, c.velocity);
+            stored += Law::stored_energy (k, law, h, elastic);
+          }
+          apply_to_wall (p, k, i, w, f);
+          if (recording)
+            record (k, 1, false, i, w, p.position[i] + k.arm_i, f);
+          if (tracking_heat)
+            heat.push_back (
+              {i, w, true, k.effective_radius, f.slip_dissipation});
+          next_walls.push_back ({i, w, h});
+          note_overlap (k, i, w, true, elastic);
+          record_if_probed (wall_probe_order, probe_cursor, i, w, f);
+        }
+      wall_contacts.swap (next_walls);
+    }
+
+    /// Where j acts on i: its minimum image with periodic boundaries.
+    dealii::Point<dim>
+    partner_position (const Particles<dim> &p,
+                      const unsigned int    i,
+                      const unsigned int    j) const
+    {
+      return periodic_any ? image_of (p.position[i], p.position[j])
+                          : p.position[j];
+    }
+
+    static bool
+    overlap (const Particles<dim>     &p,
+             const unsigned int        i,
+             const unsigned int        j,
+             const dealii::Point<dim> &x_j)
+    {
+      const double reach = p.radius[i] + p.radius[j];
+      return (x_j - p.position[i]).norm_square () < reach * reach;
+    }
+
+    static ContactKinematics<dim>
+    pair_kinematics (const Particles<dim>     &p,
+                     const unsigned int        i,
+                     const unsigned int        j,
+                     const dealii::Point<dim> &x_j)
+    {
+      return particle_kinematics (p.position[i],
+                                  p.velocity[i],
+                                  p.angular_velocity[i],
+                                  p.radius[i],
+                                  p.mass[i],
+                                  x_j,
+                                  p.velocity[j],
+                                  p.angular_velocity[j],
+                                  p.radius[j],
+                                  p.mass[j]);
+    }
+
+    /// The first contact of row @p i or later in the sorted @p contacts.
+    static std::size_t
+    first_of_row (const std::vector<Contact> &contacts, const unsigned int i)
+    {
+      return std::lower_bound (contacts.begin (),
+                               contacts.end (),
+                               i,
+                               [] (const Contact &a, const unsigned int row)
+                               { return a.i < row; }) -
+             contacts.begin ();
+    }
+
+    /// What a pair contact adds to its two particles (eq. 7): kept by the
+    /// thread of its row until the forces are added per particle.
+    struct PairContribution
+    {
+      dealii::Tensor<1, dim> force_on_i;
+      AngularVector<dim>     moment_on_i;
+      AngularVector<dim>     moment_on_j;
     };
 
-    /// The particle pairs on n_threads threads (see the class
-    /// documentation): the same arithmetic per contact as the serial loop,
-    /// and the same order of the sums.
+    /// What a thread found for a range of rows, in (i, j) and (i, w) order.
+    struct Chunk
+    {
+      unsigned int                  first_row;
+      unsigned int                  end_row;
+      std::vector<PairContribution> contributions;
+      std::vector<Contact>          contacts;
+      std::vector<EnergyRecord>     energy;
+      std::vector<StoredEnergy>     stored;
+      Extremes                      extremes;
+      std::vector<Contact>          wall_contacts;
+      /// The wall and the force on the particle of each wall contact.
+      std::vector<std::pair<unsigned int, dealii::Tensor<1, dim>>> wall_forces;
+      std::vector<EnergyRecord>                                    wall_energy;
+      std::vector<StoredEnergy>                                    wall_stored;
+      Extremes wall_extremes;
+      /// Where this chunk's contacts go in next_pairs and next_walls.
+      std::size_t pair_offset;
+      std::size_t wall_offset;
+    };
+
+    /// No contact at this candidate pair in this step.
+    static constexpr unsigned int no_contact =
+      std::numeric_limits<unsigned int>::max ();
+
+    /// A threaded step (see the class documentation) in three parallel
+    /// passes over chunks of rows: the pair laws; the forces added per
+    /// particle in the serial order, then its walls; the contact lists
+    /// copied into place. Each particle's sums are those of one thread.
     void
-    compute_pairs_threaded (Particles<dim> &p, const double dt)
+    compute_threaded (Particles<dim>               &p,
+                      const std::vector<Wall<dim>> &walls,
+                      const double                  dt)
     {
       // Chunks of about equal candidate counts, a few per thread so that
       // uneven rows balance.
-      const unsigned int n_rows   = p.size ();
-      const unsigned int n_chunks = std::min (4 * n_threads, n_rows);
-      const std::size_t  total    = neighbours.row_begin (n_rows);
+      const unsigned int n_rows = p.size ();
+      const unsigned int n_chunks =
+        std::max (1u, std::min (4 * n_threads, n_rows));
+      const std::size_t total = neighbours.row_begin (n_rows);
       chunks.resize (n_chunks);
+      chunk_of_row.resize (n_rows);
       unsigned int row = 0;
       for (unsigned int c = 0; c < n_chunks; ++c)
       {
@@ -783,94 +860,192 @@ namespace demfe::dem
           ++row;
         chunks[c].end_row = c + 1 == n_chunks ? n_rows : row;
         row               = chunks[c].end_row;
+        std::fill (chunk_of_row.begin () + chunks[c].first_row,
+                   chunk_of_row.begin () + chunks[c].end_row,
+                   c);
       }
-      const std::vector<unsigned int> &candidates = neighbours.neighbours ();
-      const auto                       evaluate   = [&] (Chunk &chunk)
+      contribution_of.resize (total);
+      const auto each_chunk = [this, n_chunks] (const auto &work)
       {
-        chunk.contributions.clear ();
-        chunk.contacts.clear ();
-        chunk.energy.clear ();
-        chunk.stored.clear ();
-        chunk.extremes = Extremes ();
-        // The old contacts of these rows start at (first_row, 0).
-        std::size_t old =
-          std::lower_bound (pairs.begin (),
-                            pairs.end (),
-                            chunk.first_row,
-                            [] (const Contact &a, const unsigned int i)
-                            { return a.i < i; }) -
-          pairs.begin ();
-        for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
-          for (std::size_t c = neighbours.row_begin (i);
-               c < neighbours.row_end (i);
-               ++c)
+        dealii::parallel::apply_to_subranges (
+          0u,
+          n_chunks,
+          [&] (const unsigned int begin, const unsigned int end)
           {
-            const unsigned int       j     = candidates[c];
-            const double             reach = p.radius[i] + p.radius[j];
-            const dealii::Point<dim> x_j =
-              periodic_any ? image_of (p.position[i], p.position[j])
-                           : p.position[j];
-            if ((x_j - p.position[i]).norm_square () >= reach * reach)
-              continue;
-            const ContactKinematics<dim> k =
-              particle_kinematics (p.position[i],
-                                   p.velocity[i],
-                                   p.angular_velocity[i],
-                                   p.radius[i],
-                                   p.mass[i],
-                                   x_j,
-                                   p.velocity[j],
-                                   p.angular_velocity[j],
-                                   p.radius[j],
-                                   p.mass[j]);
-            History             h   = carried_history (pairs, old, i, j);
-            const Parameters   &law = parameters (p.material[i], p.material[j]);
-            NormalElasticResult elastic;
-            const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-            const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
-            chunk.contributions.emplace_back (
-              i,
-              j,
-              f_ij,
-              moment_of (k.arm_i, f_ij) + f.moment,
-              moment_of (k.arm_j, f_ij) + f.moment);
-            if (tracking_energy)
-            {
-              chunk.energy.push_back (
-                {i, j, false, false, k.normal, k.arm_i, k.arm_j, f, {}});
-              chunk.stored.push_back (Law::stored_energy (k, law, h, elastic));
-            }
-            chunk.contacts.push_back ({i, j, h});
-            chunk.extremes.note (k, i, j, false, elastic);
-          }
+            for (unsigned int c = begin; c < end; ++c)
+              work (chunks[c]);
+          },
+          1);
       };
-      dealii::parallel::apply_to_subranges (
-        0u,
-        n_chunks,
-        [&] (const unsigned int begin, const unsigned int end)
+      each_chunk ([&] (Chunk &chunk) { evaluate_pairs (chunk, p, dt); });
+      each_chunk ([&] (Chunk &chunk)
+                  { add_forces_and_walls (chunk, p, walls, dt); });
+
+      std::size_t n_pairs = 0, n_walls = 0;
+      for (Chunk &chunk : chunks)
+      {
+        chunk.pair_offset = n_pairs;
+        chunk.wall_offset = n_walls;
+        n_pairs += chunk.contacts.size ();
+        n_walls += chunk.wall_contacts.size ();
+      }
+      next_pairs.resize (n_pairs);
+      next_walls.resize (n_walls);
+      each_chunk (
+        [&] (const Chunk &chunk)
         {
-          for (unsigned int c = begin; c < end; ++c)
-            evaluate (chunks[c]);
-        },
-        1);
+          std::copy (chunk.contacts.begin (),
+                     chunk.contacts.end (),
+                     next_pairs.begin () + chunk.pair_offset);
+          std::copy (chunk.wall_contacts.begin (),
+                     chunk.wall_contacts.end (),
+                     next_walls.begin () + chunk.wall_offset);
+        });
+      pairs.swap (next_pairs);
+      wall_contacts.swap (next_walls);
+
+      // The serial order of the sums: all pairs, then all walls.
+      const auto add_energy = [this] (const std::vector<EnergyRecord> &records,
+                                      const std::vector<StoredEnergy> &energy)
+      {
+        for (std::size_t c = 0; c < records.size (); ++c)
+        {
+          energy_records.push_back (records[c]);
+          slip_work_step += records[c].force.slip_dissipation;
+          stored += energy[c];
+        }
+      };
       for (const Chunk &chunk : chunks)
       {
-        for (const auto &[i, j, f_ij, moment_i, moment_j] : chunk.contributions)
-        {
-          p.force[i] += f_ij;
-          p.force[j] -= f_ij;
-          p.torque[i] += moment_i;
-          p.torque[j] -= moment_j;
-        }
-        next_pairs.insert (
-          next_pairs.end (), chunk.contacts.begin (), chunk.contacts.end ());
-        for (std::size_t c = 0; c < chunk.energy.size (); ++c)
-        {
-          energy_records.push_back (chunk.energy[c]);
-          slip_work_step += chunk.energy[c].force.slip_dissipation;
-          stored += chunk.stored[c];
-        }
+        add_energy (chunk.energy, chunk.stored);
         take (chunk.extremes);
+      }
+      for (const Chunk &chunk : chunks)
+      {
+        add_energy (chunk.wall_energy, chunk.wall_stored);
+        take (chunk.wall_extremes);
+        for (const auto &[w, f_ij] : chunk.wall_forces)
+          wall_force[w] -= f_ij;
+      }
+    }
+
+    /// First pass of a threaded step: the pair contacts of the chunk's rows,
+    /// with the same arithmetic as compute_pairs().
+    DEMFE_FLATTEN void
+    evaluate_pairs (Chunk &chunk, const Particles<dim> &p, const double dt)
+    {
+      chunk.contributions.clear ();
+      chunk.contacts.clear ();
+      chunk.energy.clear ();
+      chunk.stored.clear ();
+      chunk.extremes  = Extremes ();
+      std::size_t old = first_of_row (pairs, chunk.first_row);
+      const std::vector<unsigned int> &candidates = neighbours.neighbours ();
+      for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
+        for (std::size_t c = neighbours.row_begin (i);
+             c < neighbours.row_end (i);
+             ++c)
+        {
+          const unsigned int       j   = candidates[c];
+          const dealii::Point<dim> x_j = partner_position (p, i, j);
+          if (!overlap (p, i, j, x_j))
+          {
+            contribution_of[c] = no_contact;
+            continue;
+          }
+          const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
+          History                      h = carried_history (pairs, old, i, j);
+          const Parameters   &law = parameters (p.material[i], p.material[j]);
+          NormalElasticResult elastic;
+          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
+          const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+          contribution_of[c]                = chunk.contributions.size ();
+          chunk.contributions.push_back (
+            {f_ij,
+             moment_of (k.arm_i, f_ij) + f.moment,
+             moment_of (k.arm_j, f_ij) + f.moment});
+          if (tracking_energy)
+          {
+            chunk.energy.push_back (
+              {i, j, false, false, k.normal, k.arm_i, k.arm_j, f, {}});
+            chunk.stored.push_back (Law::stored_energy (k, law, h, elastic));
+          }
+          chunk.contacts.push_back ({i, j, h});
+          chunk.extremes.note (k, i, j, false, elastic);
+        }
+    }
+
+    /// Second pass: the forces on each particle of the chunk's rows in the
+    /// order of one thread, that is its contacts (i, k) with lower rows i,
+    /// its own row, then its walls, evaluated here as in compute_walls().
+    DEMFE_FLATTEN void
+    add_forces_and_walls (Chunk                        &chunk,
+                          Particles<dim>               &p,
+                          const std::vector<Wall<dim>> &walls,
+                          const double                  dt)
+    {
+      chunk.wall_contacts.clear ();
+      chunk.wall_forces.clear ();
+      chunk.wall_energy.clear ();
+      chunk.wall_stored.clear ();
+      chunk.wall_extremes = Extremes ();
+      std::size_t old     = first_of_row (wall_contacts, chunk.first_row);
+      const std::vector<typename NeighbourList<dim>::Incoming> &incoming =
+        neighbours.incoming ();
+      for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
+      {
+        for (std::size_t e = neighbours.incoming_begin (i);
+             e < neighbours.incoming_end (i);
+             ++e)
+        {
+          const unsigned int l = contribution_of[incoming[e].candidate];
+          if (l == no_contact)
+            continue;
+          const PairContribution &f =
+            chunks[chunk_of_row[incoming[e].row]].contributions[l];
+          p.force[i] -= f.force_on_i;
+          p.torque[i] -= f.moment_on_j;
+        }
+        for (std::size_t c = neighbours.row_begin (i);
+             c < neighbours.row_end (i);
+             ++c)
+          if (contribution_of[c] != no_contact)
+          {
+            const PairContribution &f = chunk.contributions[contribution_of[c]];
+            p.force[i] += f.force_on_i;
+            p.torque[i] += f.moment_on_i;
+          }
+        for (unsigned int w = 0; w < walls.size (); ++w)
+        {
+          const WallPoint<dim> c = closest_point (walls[w], p.position[i]);
+          if (!(c.distance < p.radius[i]))
+            continue;
+          const ContactKinematics<dim> k =
+            wall_kinematics (p.position[i],
+                             p.velocity[i],
+                             p.angular_velocity[i],
+                             p.radius[i],
+                             p.mass[i],
+                             walls[w],
+                             c);
+          History           h   = carried_history (wall_contacts, old, i, w);
+          const Parameters &law = parameters (p.material[i], walls[w].material);
+          NormalElasticResult     elastic;
+          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
+          if (tracking_energy)
+          {
+            chunk.wall_energy.push_back (
+              {i, w, true, false, k.normal, k.arm_i, k.arm_j, f, c.velocity});
+            chunk.wall_stored.push_back (
+              Law::stored_energy (k, law, h, elastic));
+          }
+          const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+          p.force[i] += f_ij;
+          p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
+          chunk.wall_forces.emplace_back (w, f_ij);
+          chunk.wall_contacts.push_back ({i, w, h});
+          chunk.wall_extremes.note (k, i, w, true, elastic);
+        }
       }
     }
 
@@ -1061,23 +1236,26 @@ namespace demfe::dem
       }
     }
 
-    std::vector<Material>                              materials;
-    ContactLawInput                                    input;
-    const std::vector<double>                         *temperature = nullptr;
-    std::unique_ptr<core::TimeFunction>                modulus_factor;
-    std::unique_ptr<core::TimeFunction>                mu_factor;
-    Parameters                                         scaled;
-    std::size_t                                        n_materials;
-    std::vector<Parameters>                            table;
-    double                                             bond_gap;
-    std::vector<laws::BrittleBond::Parameters>         bond_table;
-    std::vector<laws::BrittleBond::State<dim>>         bonds;
-    std::vector<laws::BrittleBond::State<dim>>         wall_bonds;
-    std::size_t                                        n_broken = 0;
-    NeighbourList<dim>                                 neighbours;
-    unsigned int                                       n_threads      = 1;
-    std::size_t                                        threaded_steps = 0;
-    std::vector<Chunk>                                 chunks;
+    std::vector<Material>                      materials;
+    ContactLawInput                            input;
+    const std::vector<double>                 *temperature = nullptr;
+    std::unique_ptr<core::TimeFunction>        modulus_factor;
+    std::unique_ptr<core::TimeFunction>        mu_factor;
+    Parameters                                 scaled;
+    std::size_t                                n_materials;
+    std::vector<Parameters>                    table;
+    double                                     bond_gap;
+    std::vector<laws::BrittleBond::Parameters> bond_table;
+    std::vector<laws::BrittleBond::State<dim>> bonds;
+    std::vector<laws::BrittleBond::State<dim>> wall_bonds;
+    std::size_t                                n_broken = 0;
+    NeighbourList<dim>                         neighbours;
+    unsigned int                               n_threads      = 1;
+    std::size_t                                threaded_steps = 0;
+    std::vector<Chunk>                         chunks;
+    std::vector<unsigned int>                  chunk_of_row;
+    /// Index of each candidate pair's contribution in its chunk.
+    std::vector<unsigned int>                          contribution_of;
     PeriodicBoundaries<dim>                            periodic;
     bool                                               periodic_any = false;
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;

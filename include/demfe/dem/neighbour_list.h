@@ -31,6 +31,11 @@ namespace demfe::dem
    * around it, and distances and displacements are minimum images
    * (periodic.h); an axis of fewer than three cells is searched whole, so
    * no pair is listed twice.
+   *
+   * On request (keep_incoming) the build also keeps the transpose: for
+   * each particle k the candidates (i, k) with i < k, in increasing i, so
+   * that a threaded contact loop can add the forces of a particle's
+   * contacts in the serial order.
    */
   template <int dim> class NeighbourList
   {
@@ -90,9 +95,43 @@ namespace demfe::dem
       return builds;
     }
 
+    /// Keep the transpose of the list from the next build on.
+    void
+    keep_incoming (const bool on);
+
+    /// Candidates (i, k) of particle k as the j of a lower row, in
+    /// increasing i: [incoming_begin (k), incoming_end (k)) into incoming().
+    std::size_t
+    incoming_begin (const unsigned int k) const
+    {
+      return incoming_offsets[k];
+    }
+
+    std::size_t
+    incoming_end (const unsigned int k) const
+    {
+      return incoming_offsets[k + 1];
+    }
+
+    /// The row i and the index into neighbours () of each incoming entry.
+    struct Incoming
+    {
+      unsigned int row;
+      unsigned int candidate;
+    };
+
+    const std::vector<Incoming> &
+    incoming () const
+    {
+      return incoming_entries;
+    }
+
   private:
     bool
     needs_rebuild (const Particles<dim> &p) const;
+
+    void
+    build_incoming ();
 
     double                  skin_distance;
     PeriodicBoundaries<dim> periodic;
@@ -110,6 +149,10 @@ namespace demfe::dem
     std::vector<unsigned int> cell_of;
     std::vector<unsigned int> cell_start;
     std::vector<unsigned int> by_cell;
+
+    bool                     with_incoming = false;
+    std::vector<std::size_t> incoming_offsets;
+    std::vector<Incoming>    incoming_entries;
 
     std::size_t builds = 0;
   };
