@@ -35,9 +35,11 @@ namespace demfe::dem
     void
     run_scene (const std::string &prm_file)
     {
-      const SceneParameters<dim> parameters =
-        read_scene_parameters<dim> (prm_file);
-      Simulation<dim> simulation (parameters);
+      SceneParameters<dim> parameters = read_scene_parameters<dim> (prm_file);
+      Simulation<dim>      simulation (parameters);
+      // The simulation has its particles: free the input list.
+      parameters.particles.clear ();
+      parameters.particles.shrink_to_fit ();
       std::cout << "demfe-dem: " << prm_file << ": "
                 << simulation.description () << std::endl;
       print_results (simulation.run ());

@@ -1,7 +1,9 @@
 #include <deal.II/base/parallel.h>
+#include <deal.II/base/utilities.h>
 
 #include <demfe/dem/external_loads.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace demfe::dem
@@ -30,8 +32,23 @@ namespace demfe::dem
       , damping (scene.background_damping)
       , damping_coefficient (scene.background_damping_coefficient)
   {
+    // Literal zeros (the default of every particle of a file) need no
+    // parser: building one per particle was most of the setup of a bed.
+    const auto literal_zero =
+      [] (const std::string &expression, const unsigned int n_components)
+    {
+      const std::vector<std::string> c =
+        dealii::Utilities::split_string_list (expression, ';');
+      return c.size () == n_components &&
+             std::all_of (c.begin (),
+                          c.end (),
+                          [] (const std::string &x) { return x == "0"; });
+    };
     for (unsigned int i = 0; i < scene.particles.size (); ++i)
     {
+      if (literal_zero (scene.particles[i].force, dim) &&
+          literal_zero (scene.particles[i].moment, rotation_dim<dim>))
+        continue;
       auto force = std::make_unique<core::TimeFunction> (
         particle_key (i, "Force"), scene.particles[i].force, dim);
       auto moment =

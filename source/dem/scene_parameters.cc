@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 
 namespace demfe::dem
@@ -563,9 +564,11 @@ namespace demfe::dem
       "Threads",
       "1",
       Integer (0),
-      "Threads of the particle-pair loop (TBB); 0: one per core. The results "
-      "do not depend on it (bitwise); scenes with bonds, thermal physics, "
-      "probed contacts or contact-network output use one thread.");
+      "Threads of the contact loop (pairs and walls), the integration and "
+      "the neighbour-list check (TBB); 0: one per core. The results do not "
+      "depend on it (bitwise); scenes with bonds, thermal physics, probed "
+      "contacts or contact-network output evaluate their contacts on one "
+      "thread. Pays off from a few thousand particles.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Thermal");
@@ -1313,12 +1316,15 @@ namespace demfe::dem
         std::filesystem::path path (file);
         if (path.is_relative ())
           path = std::filesystem::path (prm_file).parent_path () / path;
-        for (const ParticleInput<dim> &in :
-             read_particle_file<dim> (path.string (),
-                                      ps.path ("Particle file"),
-                                      counts.n_materials,
-                                      293.15))
-          s.particles.push_back (in);
+        // Moved, not copied: a file may hold millions of particles.
+        std::vector<ParticleInput<dim>> from_file =
+          read_particle_file<dim> (path.string (),
+                                   ps.path ("Particle file"),
+                                   counts.n_materials,
+                                   293.15);
+        s.particles.insert (s.particles.end (),
+                            std::make_move_iterator (from_file.begin ()),
+                            std::make_move_iterator (from_file.end ()));
       }
     }
     {

@@ -437,6 +437,10 @@ namespace demfe::dem
                             core::format_number (saved_step * dt) +
                             " s; allowed 'Time/End time': beyond that"));
     }
+    // From here on the particles live in `particles`: the input list (a
+    // few hundred bytes per particle) is not read again.
+    parameters.particles.clear ();
+    parameters.particles.shrink_to_fit ();
   }
 
   template <int dim>
