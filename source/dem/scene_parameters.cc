@@ -116,6 +116,31 @@ namespace demfe::dem
       prm.declare_entry ("Temperature", "293.15", Anything (), temperature);
     }
 
+    /// The entries of declare_thermal_boundary() of the subsection @p p.
+    WallThermalInput
+    read_thermal_boundary (const PrmScope &p)
+    {
+      WallThermalInput thermal{p.get ("Thermal boundary") == "adiabatic",
+                               p.get ("Temperature"),
+                               p.path ("")};
+      thermal.key.pop_back (); // the subsection, without the trailing '/'
+      core::TimeFunction (p.path ("Temperature"), thermal.temperature, 1);
+      return thermal;
+    }
+
+    /// The unit vector along the entry @p key, which must not be zero.
+    template <int dim>
+    dealii::Tensor<1, dim>
+    read_direction (const PrmScope &p, const std::string &key)
+    {
+      const dealii::Tensor<1, dim> a = p.get_tensor<dim> (key);
+      AssertThrow (a.norm () > 0.,
+                   dealii::ExcMessage ("parameter '" + p.path (key) + "' = '" +
+                                       p.get (key) +
+                                       "' must not be the zero vector"));
+      return a / a.norm ();
+    }
+
     /// The planes of Walls/Box without its open faces, normals inwards.
     template <int dim>
     void
@@ -243,21 +268,11 @@ namespace demfe::dem
                      dealii::ExcMessage ("parameter '" + p.path ("Axis") +
                                          "' = '' must be given in 3D: the "
                                          "axis direction 'ax, ay, az'"));
-        const dealii::Tensor<1, dim> a = p.get_tensor<dim> ("Axis");
-        AssertThrow (a.norm () > 0.,
-                     dealii::ExcMessage ("parameter '" + p.path ("Axis") +
-                                         "' = '" + axis +
-                                         "' must not be the zero vector"));
-        wall.normal = a / a.norm ();
+        wall.normal = read_direction<dim> (p, "Axis");
       }
       wall.material = check_material (p);
       scene.walls.push_back (wall);
-      WallThermalInput thermal{p.get ("Thermal boundary") == "adiabatic",
-                               p.get ("Temperature"),
-                               p.path ("")};
-      thermal.key.pop_back (); // the subsection, without the trailing '/'
-      core::TimeFunction (p.path ("Temperature"), thermal.temperature, 1);
-      scene.wall_thermal.push_back (thermal);
+      scene.wall_thermal.push_back (read_thermal_boundary (p));
       const WallMotionInput motion{p.get ("Velocity"),
                                    p.get ("Angular velocity")};
       core::TimeFunction (p.path ("Velocity"), motion.velocity, dim);
@@ -1333,19 +1348,11 @@ namespace demfe::dem
       {
         PrmScope  p (ws, numbered ("Wall", w));
         Wall<dim> wall;
-        wall.point = dealii::Point<dim> (p.get_tensor<dim> ("Point"));
-        const dealii::Tensor<1, dim> n = p.get_tensor<dim> ("Normal");
-        AssertThrow (n.norm () > 0.,
-                     dealii::ExcMessage ("parameter '" + p.path ("Normal") +
-                                         "' must not be the zero vector"));
-        wall.normal   = n / n.norm ();
+        wall.point    = dealii::Point<dim> (p.get_tensor<dim> ("Point"));
+        wall.normal   = read_direction<dim> (p, "Normal");
         wall.material = check_material (p);
         s.walls.push_back (wall);
-        WallThermalInput thermal{p.get ("Thermal boundary") == "adiabatic",
-                                 p.get ("Temperature"),
-                                 ws.path (numbered ("Wall", w))};
-        core::TimeFunction (p.path ("Temperature"), thermal.temperature, 1);
-        s.wall_thermal.push_back (thermal);
+        s.wall_thermal.push_back (read_thermal_boundary (p));
         s.wall_motion.push_back ({"0", "0"});
       }
       for (unsigned int k = 0; k < counts.n_cylinders; ++k)
@@ -1370,13 +1377,10 @@ namespace demfe::dem
         in.velocity = p.get ("Velocity");
         in.angular_velocity = p.get ("Angular velocity");
         in.centre           = dealii::Point<dim> (p.get_tensor<dim> ("Centre"));
-        in.thermal          = {p.get ("Thermal boundary") == "adiabatic",
-                               p.get ("Temperature"),
-                               ws.path (numbered ("Surface", k))};
+        in.thermal          = read_thermal_boundary (p);
         core::TimeFunction (p.path ("Velocity"), in.velocity, dim);
         core::TimeFunction (
           p.path ("Angular velocity"), in.angular_velocity, rotation_dim<dim>);
-        core::TimeFunction (p.path ("Temperature"), in.thermal.temperature, 1);
         s.surfaces.push_back (in);
       }
     }

@@ -691,13 +691,7 @@ namespace demfe::dem
           if (!overlapping && bond == nullptr)
             continue;
           const ContactKinematics<dim> k =
-            wall_kinematics (p.position[i],
-                             p.velocity[i],
-                             p.angular_velocity[i],
-                             p.radius[i],
-                             p.mass[i],
-                             walls[w],
-                             c);
+            particle_wall_kinematics (p, i, walls[w], c);
           if (bond != nullptr)
           {
             const laws::BrittleBond::Parameters &bp =
@@ -785,6 +779,21 @@ namespace demfe::dem
                                   p.angular_velocity[j],
                                   p.radius[j],
                                   p.mass[j]);
+    }
+
+    static ContactKinematics<dim>
+    particle_wall_kinematics (const Particles<dim> &p,
+                              const unsigned int    i,
+                              const Wall<dim>      &wall,
+                              const WallPoint<dim> &c)
+    {
+      return wall_kinematics (p.position[i],
+                              p.velocity[i],
+                              p.angular_velocity[i],
+                              p.radius[i],
+                              p.mass[i],
+                              wall,
+                              c);
     }
 
     /// The first contact of row @p i or later in the sorted @p contacts.
@@ -1021,13 +1030,7 @@ namespace demfe::dem
           if (!(c.distance < p.radius[i]))
             continue;
           const ContactKinematics<dim> k =
-            wall_kinematics (p.position[i],
-                             p.velocity[i],
-                             p.angular_velocity[i],
-                             p.radius[i],
-                             p.mass[i],
-                             walls[w],
-                             c);
+            particle_wall_kinematics (p, i, walls[w], c);
           History           h   = carried_history (wall_contacts, old, i, w);
           const Parameters &law = parameters (p.material[i], walls[w].material);
           NormalElasticResult     elastic;
