@@ -9,6 +9,15 @@ find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
 deal_ii_initialize_cached_variables()
 project(demfe CXX)
 
+# Debian's deal.II flags carry its package build's -g. With the DEM module's
+# templates every test binary then holds ~360 MB of debug information
+# (12 GB for the suite), which filled the CI machine's disk. Debug
+# information is opt-in.
+option(DEMFE_DEBUG_INFO "Compile with debug information (-g)" OFF)
+if(NOT DEMFE_DEBUG_INFO)
+  string(REGEX REPLACE "(^| )-g( |$)" " " DEAL_II_CXX_FLAGS "${DEAL_II_CXX_FLAGS}")
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
