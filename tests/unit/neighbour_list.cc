@@ -9,9 +9,15 @@
 // With periodic boundaries (periodic.h; all axes, or x only with the other
 // axes bounded) the reference is the same search over minimum images,
 // particles that leave the box re-entering at the opposite face.
+// The walls in reach (wall_reach.h) must, at every step, include every wall
+// a particle touches (reference: all particle-wall pairs with
+// closest_point distance < r; tolerance: none) for the box faces, an
+// oblique plane, a fixed cylinder and a translating one, while leaving most
+// particle-wall tests out.
 #include <demfe/dem/contact_model.h>
 #include <demfe/dem/neighbour_list.h>
 #include <demfe/dem/periodic.h>
+#include <demfe/dem/wall_reach.h>
 
 #include "../test_tools.h"
 
@@ -103,6 +109,76 @@ namespace
     return p;
   }
 
+  /// The faces of the box [0, side]^dim, an oblique plane through its
+  /// centre, a cylinder (a circle in 2D) holding the particles, and a post
+  /// that the caller translates, last.
+  template <int dim>
+  std::vector<Wall<dim>>
+  test_walls (const double side)
+  {
+    std::vector<Wall<dim>> walls;
+    for (unsigned int d = 0; d < dim; ++d)
+      for (const double direction : {1., -1.})
+      {
+        Wall<dim> face;
+        face.point[d]  = direction > 0. ? 0. : side;
+        face.normal[d] = direction;
+        walls.push_back (face);
+      }
+    Wall<dim> oblique;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      oblique.point[d]  = 0.5 * side;
+      oblique.normal[d] = 1. / std::sqrt (double (dim));
+    }
+    walls.push_back (oblique);
+    Wall<dim> drum;
+    drum.shape           = WallShape::cylinder;
+    drum.point           = oblique.point;
+    drum.normal[dim - 1] = 1.;
+    drum.radius          = 0.45 * side;
+    walls.push_back (drum);
+    Wall<dim> post = drum;
+    post.radius    = 0.1 * side;
+    post.inside    = false;
+    walls.push_back (post);
+    return walls;
+  }
+
+  /// Particle-wall tests of one case for WallReach.
+  struct WallTally
+  {
+    std::size_t tests    = 0;
+    std::size_t skipped  = 0;
+    std::size_t touching = 0;
+    /// Touching, but not in reach: must stay 0.
+    std::size_t missed = 0;
+    /// The post left out after it moved since the build: must stay 0.
+    std::size_t moving_skipped = 0;
+  };
+
+  template <int dim>
+  void
+  tally_walls (const Particles<dim>         &p,
+               const std::vector<Wall<dim>> &walls,
+               const WallReach<dim>         &reach,
+               const bool                    rebuilt,
+               WallTally                    &t)
+  {
+    for (unsigned int i = 0; i < p.size (); ++i)
+      for (unsigned int w = 0; w < walls.size (); ++w)
+      {
+        const bool touching =
+          closest_point (walls[w], p.position[i]).distance < p.radius[i];
+        const bool in_reach = WallReach<dim>::includes (reach.of (i), w);
+        ++t.tests;
+        t.touching += touching;
+        t.skipped += !in_reach;
+        t.missed += touching && !in_reach;
+        t.moving_skipped += !rebuilt && w + 1 == walls.size () && !in_reach;
+      }
+  }
+
   /// Periodic along the axes of @p axes (none: all bounded) on the box
   /// [0, side)^dim.
   template <int dim>
@@ -131,13 +207,19 @@ namespace
 
     NeighbourList<dim> list (skin);
     list.set_periodic (periodic);
-    unsigned int mismatched_steps = 0;
-    bool         well_formed      = true;
-    std::size_t  contacts         = 0;
-    std::size_t  across           = 0;
+    std::vector<Wall<dim>> walls = test_walls<dim> (side);
+    WallReach<dim>         reach;
+    WallTally              wall_tally;
+    unsigned int           mismatched_steps = 0;
+    bool                   well_formed      = true;
+    std::size_t            contacts         = 0;
+    std::size_t            across           = 0;
     for (unsigned int step = 0; step < c.steps; ++step)
     {
-      list.update (p, {});
+      const bool rebuilt = list.update (p, {});
+      reach.update (p, walls, skin, rebuilt, periodic, false);
+      tally_walls (p, walls, reach, rebuilt, wall_tally);
+      walls.back ().point[0] += 0.01 * skin;
       const Pairs reference = brute_force_contacts (p, periodic);
       if (listed_contacts (p, list, well_formed, periodic) != reference)
         ++mismatched_steps;
@@ -179,6 +261,22 @@ namespace
     check.is_true (name.str () + ": rows strictly increasing, j > i",
                    well_formed);
     check.is_true (name.str () + ": contacts were found", contacts > 0);
+    std::cout << "    walls: " << wall_tally.touching << " touching of "
+              << wall_tally.tests << " particle-wall tests, "
+              << wall_tally.skipped << " left out" << std::endl;
+    check.absolute (
+      name.str () + ": touching walls out of reach", wall_tally.missed, 0., 0.);
+    check.absolute (name.str () + ": post left out after it moved",
+                    wall_tally.moving_skipped,
+                    0.,
+                    0.);
+    check.is_true (name.str () + ": walls touched", wall_tally.touching > 0);
+    // Without periodic axes the faces, the oblique plane and the drum are
+    // within r + skin of only a few per cent of the particles; with them
+    // most walls are shifted by a period and tested by every particle.
+    if (n_periodic_axes == 0)
+      check.is_true (name.str () + ": more than half the wall tests left out",
+                     2 * wall_tally.skipped > wall_tally.tests);
     // Reused between builds, yet rebuilt often enough to test rebuilds.
     check.is_true (name.str () + ": rebuilt more than 5 times, fewer than "
                                  "half the steps",

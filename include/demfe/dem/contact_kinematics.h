@@ -76,7 +76,7 @@ namespace demfe::dem
     ContactKinematics<dim>       k;
     const dealii::Tensor<1, dim> d        = x_j - x_i;
     const double                 distance = d.norm ();            // eq. 21
-    k.normal                              = d / distance;         // eq. 18
+    k.normal                              = (1. / distance) * d;  // eq. 18
     k.gap                                 = distance - r_i - r_j; // eq. 20
     k.overlap                             = -k.gap;               // eq. 29
     k.arm_i                               = (r_i - 0.5 * k.overlap) * k.normal;

@@ -12,10 +12,12 @@
 #include <demfe/dem/neighbour_list.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/surface_detection.h>
+#include <demfe/dem/wall_reach.h>
 #include <demfe/dem/walls.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <set>
@@ -49,11 +51,14 @@ namespace demfe::dem
    * recorded contacts) are evaluated in parallel over chunks of rows. A
    * second parallel pass adds the forces per particle in the order of the
    * serial loop: its contacts with lower rows (the neighbour list's
-   * transpose), its own row, its walls. Every sum is that of one thread,
-   * so the result is bitwise the same for any number of threads.
+   * transpose), the sum of its own row (which the serial loop, too, forms
+   * before adding it), its walls. Every sum is that of one thread, so the
+   * result is bitwise the same for any number of threads.
    *
    * Analytic walls (planes and cylinders) are evaluated at their closest
-   * point (closest_point, wall_kinematics) with the wall's velocity there.
+   * point (closest_point, wall_kinematics) with the wall's velocity there;
+   * a particle tests only the walls in its reach at the last neighbour
+   * build (WallReach).
    * Surface contacts (SurfaceContactDetector) are evaluated like them at
    * the closest point of the facet, moving with the interpolated
    * vertex velocity. A surface contact's history is carried over from the
@@ -142,7 +147,9 @@ namespace demfe::dem
         slip_work_step = 0.;
       }
 
-      update_neighbours (p);
+      const bool rebuilt = update_neighbours (p);
+      wall_reach.update (
+        p, walls, neighbours.skin (), rebuilt, periodic, !wall_bonds.empty ());
       wall_force.assign (walls.size (), dealii::Tensor<1, dim> ());
       // Threads take the pairs and the walls of a purely mechanical step.
       if (n_threads > 1 && bonds.empty () && wall_bonds.empty () &&
@@ -466,14 +473,15 @@ namespace demfe::dem
     }
 
     /// Rebuild the list if needed, with the intact bonds as extra pairs.
-    void
+    /// Returns true when the list was rebuilt.
+    bool
     update_neighbours (const Particles<dim> &p)
     {
       bonded_pairs.clear ();
       for (const laws::BrittleBond::State<dim> &b : bonds)
         if (b.intact)
           bonded_pairs.emplace_back (b.i, b.j);
-      neighbours.update (p, bonded_pairs);
+      return neighbours.update (p, bonded_pairs);
     }
 
     struct Contact
@@ -481,6 +489,15 @@ namespace demfe::dem
       unsigned int i;
       unsigned int j;
       History      history;
+    };
+
+    /// The forces and moments of particle i's own row (its contacts (i, j),
+    /// j > i), summed before they are added to it: the serial and the
+    /// threaded loop then form the same sums.
+    struct RowSum
+    {
+      dealii::Tensor<1, dim> force;
+      AngularVector<dim>     torque;
     };
 
     /// The law's parameters at the contact temperature @p theta, kept in
@@ -601,6 +618,8 @@ namespace demfe::dem
       unsigned int                     probe_cursor = 0;
       const std::vector<unsigned int> &candidates   = neighbours.neighbours ();
       for (unsigned int i = 0; i < p.size (); ++i)
+      {
+        RowSum row;
         for (std::size_t c = neighbours.row_begin (i);
              c < neighbours.row_end (i);
              ++c)
@@ -622,7 +641,7 @@ namespace demfe::dem
               dt);
             if (bond->intact)
             {
-              apply (p, k, i, j, f);
+              apply (p, k, j, f, row);
               if (recording)
                 record (k, 0, true, i, j, x_j, f);
               if (tracking_heat)
@@ -652,7 +671,7 @@ namespace demfe::dem
               : parameters (p.material[i], p.material[j]);
           NormalElasticResult     elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-          apply (p, k, i, j, f);
+          apply (p, k, j, f, row);
           if (recording)
             record (k, 0, false, i, j, x_j, f);
           if (tracking_heat)
@@ -667,6 +686,8 @@ namespace demfe::dem
           note_overlap (k, i, j, false, elastic);
           record_if_probed (pair_probe_order, probe_cursor, i, j, f);
         }
+        add (p, i, row);
+      }
       pairs.swap (next_pairs);
     }
 
@@ -681,8 +702,12 @@ namespace demfe::dem
       unsigned int probe_cursor = 0;
       std::size_t  bond_cursor  = 0;
       for (unsigned int i = 0; i < p.size (); ++i)
+      {
+        const std::uint64_t reach = wall_reach.of (i);
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
+          if (!WallReach<dim>::includes (reach, w))
+            continue;
           const WallPoint<dim> c = closest_point (walls[w], p.position[i]);
           const bool           overlapping = c.distance < p.radius[i];
           laws::BrittleBond::State<dim> *bond =
@@ -740,6 +765,7 @@ namespace demfe::dem
           note_overlap (k, i, w, true, elastic);
           record_if_probed (wall_probe_order, probe_cursor, i, w, f);
         }
+      }
       wall_contacts.swap (next_walls);
     }
 
@@ -808,12 +834,12 @@ namespace demfe::dem
              contacts.begin ();
     }
 
-    /// What a pair contact adds to its two particles (eq. 7): kept by the
-    /// thread of its row until the forces are added per particle.
+    /// What a pair contact adds to the particle j of its row (eq. 7, with
+    /// the opposite sign): kept by the thread of the row until the forces
+    /// are added per particle.
     struct PairContribution
     {
       dealii::Tensor<1, dim> force_on_i;
-      AngularVector<dim>     moment_on_i;
       AngularVector<dim>     moment_on_j;
     };
 
@@ -823,11 +849,13 @@ namespace demfe::dem
       unsigned int                  first_row;
       unsigned int                  end_row;
       std::vector<PairContribution> contributions;
-      std::vector<Contact>          contacts;
-      std::vector<EnergyRecord>     energy;
-      std::vector<StoredEnergy>     stored;
-      Extremes                      extremes;
-      std::vector<Contact>          wall_contacts;
+      /// Each row's sum, first_row first.
+      std::vector<RowSum>       rows;
+      std::vector<Contact>      contacts;
+      std::vector<EnergyRecord> energy;
+      std::vector<StoredEnergy> stored;
+      Extremes                  extremes;
+      std::vector<Contact>      wall_contacts;
       /// The wall and the force on the particle of each wall contact.
       std::vector<std::pair<unsigned int, dealii::Tensor<1, dim>>> wall_forces;
       std::vector<EnergyRecord>                                    wall_energy;
@@ -944,6 +972,7 @@ namespace demfe::dem
     evaluate_pairs (Chunk &chunk, const Particles<dim> &p, const double dt)
     {
       chunk.contributions.clear ();
+      chunk.rows.clear ();
       chunk.contacts.clear ();
       chunk.energy.clear ();
       chunk.stored.clear ();
@@ -951,6 +980,8 @@ namespace demfe::dem
       std::size_t old = first_of_row (pairs, chunk.first_row);
       const std::vector<unsigned int> &candidates = neighbours.neighbours ();
       for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
+      {
+        RowSum row;
         for (std::size_t c = neighbours.row_begin (i);
              c < neighbours.row_end (i);
              ++c)
@@ -970,9 +1001,9 @@ namespace demfe::dem
           const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
           contribution_of[c]                = chunk.contributions.size ();
           chunk.contributions.push_back (
-            {f_ij,
-             moment_of (k.arm_i, f_ij) + f.moment,
-             moment_of (k.arm_j, f_ij) + f.moment});
+            {f_ij, moment_of (k.arm_j, f_ij) + f.moment});
+          row.force += f_ij;
+          row.torque += moment_of (k.arm_i, f_ij) + f.moment;
           if (tracking_energy)
           {
             chunk.energy.push_back (
@@ -982,11 +1013,14 @@ namespace demfe::dem
           chunk.contacts.push_back ({i, j, h});
           chunk.extremes.note (k, i, j, false, elastic);
         }
+        chunk.rows.push_back (row);
+      }
     }
 
     /// Second pass: the forces on each particle of the chunk's rows in the
     /// order of one thread, that is its contacts (i, k) with lower rows i,
-    /// its own row, then its walls, evaluated here as in compute_walls().
+    /// its own row's sum, then its walls, evaluated here as in
+    /// compute_walls().
     DEMFE_FLATTEN void
     add_forces_and_walls (Chunk                        &chunk,
                           Particles<dim>               &p,
@@ -1015,17 +1049,12 @@ namespace demfe::dem
           p.force[i] -= f.force_on_i;
           p.torque[i] -= f.moment_on_j;
         }
-        for (std::size_t c = neighbours.row_begin (i);
-             c < neighbours.row_end (i);
-             ++c)
-          if (contribution_of[c] != no_contact)
-          {
-            const PairContribution &f = chunk.contributions[contribution_of[c]];
-            p.force[i] += f.force_on_i;
-            p.torque[i] += f.moment_on_i;
-          }
+        add (p, i, chunk.rows[i - chunk.first_row]);
+        const std::uint64_t reach = wall_reach.of (i);
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
+          if (!WallReach<dim>::includes (reach, w))
+            continue;
           const WallPoint<dim> c = closest_point (walls[w], p.position[i]);
           if (!(c.distance < p.radius[i]))
             continue;
@@ -1053,19 +1082,26 @@ namespace demfe::dem
     }
 
     /// Add the force of a contact between particles i and j (Newton's
-    /// third law, eq. 7 for the moments).
+    /// third law, eq. 7 for the moments): to j at once, to i's @p row sum.
     static void
     apply (Particles<dim>               &p,
            const ContactKinematics<dim> &k,
-           const unsigned int            i,
            const unsigned int            j,
-           const ContactForce<dim>      &f)
+           const ContactForce<dim>      &f,
+           RowSum                       &row)
     {
       const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
-      p.force[i] += f_ij;
+      row.force += f_ij;
       p.force[j] -= f_ij;
-      p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
+      row.torque += moment_of (k.arm_i, f_ij) + f.moment;
       p.torque[j] -= moment_of (k.arm_j, f_ij) + f.moment;
+    }
+
+    static void
+    add (Particles<dim> &p, const unsigned int i, const RowSum &row)
+    {
+      p.force[i] += row.force;
+      p.torque[i] += row.torque;
     }
 
     /// Add the force of the contact of particle i with wall w.
@@ -1253,6 +1289,7 @@ namespace demfe::dem
     std::vector<laws::BrittleBond::State<dim>> wall_bonds;
     std::size_t                                n_broken = 0;
     NeighbourList<dim>                         neighbours;
+    WallReach<dim>                             wall_reach;
     unsigned int                               n_threads      = 1;
     std::size_t                                threaded_steps = 0;
     std::vector<Chunk>                         chunks;

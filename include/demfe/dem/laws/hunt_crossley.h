@@ -46,15 +46,16 @@ namespace demfe::dem::laws
               const Parameters             &p,
               const NormalElasticResult    &elastic)
     {
-      const double eta =
-        std::sqrt (5. * k.effective_mass * elastic.law_stiffness) *
-        p.alpha; // eq. 69
+      // eta_n h^p with eta_n of eq. 69; for Tsuji's p = 1/4 as
+      // sqrt(5 m* K sqrt(h)), a root less.
+      const double m_k = 5. * k.effective_mass * elastic.law_stiffness;
+      const double eta_h_p =
+        p.alpha * (p.p == 0.25 ? std::sqrt (m_k * std::sqrt (k.overlap))
+                               : std::sqrt (m_k) * std::pow (k.overlap, p.p));
       const double v = k.normal_velocity;
       const double v_q =
         p.q == 1. ? v : std::copysign (std::pow (std::abs (v), p.q), v);
-      const double h_p = p.p == 0.25 ? std::sqrt (std::sqrt (k.overlap))
-                                     : std::pow (k.overlap, p.p);
-      return eta * h_p * v_q; // eq. 67
+      return eta_h_p * v_q; // eq. 67
     }
 
     /// With Hertz and Tsuji's exponents the dashpot is a fixed fraction of

@@ -69,13 +69,13 @@ namespace demfe::dem::laws
         dt * k.tangential_velocity;                 // eq. 73
       const dealii::Tensor<1, dim> trial = k_t * u; // eq. 70
       const double                 limit = p.friction * std::abs (normal_force);
-      const double                 trial_norm = trial.norm ();
-      if (trial_norm <= limit) // eq. 74
+      // eq. 74 on squares: the root only when slipping.
+      if (trial.norm_square () <= limit * limit)
       {
         history.displacement = u;
         return {trial, false, 0.};
       }
-      const double scale   = limit / trial_norm;
+      const double scale   = limit / trial.norm ();
       history.displacement = scale * u;
       return {scale * trial, true, limit * (1. - scale) * u.norm ()};
     }

@@ -67,8 +67,9 @@ namespace demfe::dem::laws
                      const dealii::Tensor<1, dim> &n)
   {
     const dealii::Tensor<1, dim> projected = t - (t * n) * n;
-    const double                 length    = projected.norm ();
-    return length > 0. ? projected * (t.norm () / length) : projected;
+    const double                 length2   = projected.norm_square ();
+    return length2 > 0. ? projected * std::sqrt (t.norm_square () / length2)
+                        : projected;
   }
 
   /**
@@ -113,19 +114,20 @@ namespace demfe::dem::laws
       const dealii::Tensor<1, dim> trial =
         rotate_into_plane (history.force, k.normal) +
         k_t * dt * k.tangential_velocity; // eq. 40
-      const double          limit      = p.friction * std::abs (normal_force);
-      const double          trial_norm = trial.norm ();
+      const double          limit = p.friction * std::abs (normal_force);
       TangentialResult<dim> r;
-      if (trial_norm - limit <= 0.) // eq. 41
+      // eq. 41 on squares: the root only when slipping.
+      if (trial.norm_square () <= limit * limit)
       {
         r = {trial, false, 0.}; // eq. 42
       }
       else
       {
         // eq. 43; the slider takes the excess (trial_norm - limit) / k_t.
-        r = {trial * (limit / trial_norm),
-             true,
-             limit * (trial_norm - limit) / k_t};
+        const double trial_norm = trial.norm ();
+        r                       = {trial * (limit / trial_norm),
+                                   true,
+                                   limit * (trial_norm - limit) / k_t};
       }
       history.force = r.force;
       return r;
