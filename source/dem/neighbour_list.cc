@@ -298,13 +298,12 @@ namespace demfe::dem
       ++incoming_offsets[j + 1];
     for (unsigned int k = 0; k < n; ++k)
       incoming_offsets[k + 1] += incoming_offsets[k];
-    incoming_entries.resize (list.size ());
+    incoming_positions.resize (list.size ());
     std::vector<std::size_t> cursor (incoming_offsets.begin (),
                                      incoming_offsets.end () - 1);
     for (unsigned int i = 0; i < n; ++i)
       for (std::size_t c = offsets[i]; c < offsets[i + 1]; ++c)
-        incoming_entries[cursor[list[c]]++] = {i,
-                                               static_cast<unsigned int> (c)};
+        incoming_positions[c] = cursor[list[c]]++;
   }
 
   template class NeighbourList<2>;

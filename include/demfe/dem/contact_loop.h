@@ -835,8 +835,8 @@ namespace demfe::dem
     }
 
     /// What a pair contact adds to the particle j of its row (eq. 7, with
-    /// the opposite sign): kept by the thread of the row until the forces
-    /// are added per particle.
+    /// the opposite sign), written by the thread of the row where the force
+    /// pass of j reads it in order.
     struct PairContribution
     {
       dealii::Tensor<1, dim> force_on_i;
@@ -846,9 +846,8 @@ namespace demfe::dem
     /// What a thread found for a range of rows, in (i, j) and (i, w) order.
     struct Chunk
     {
-      unsigned int                  first_row;
-      unsigned int                  end_row;
-      std::vector<PairContribution> contributions;
+      unsigned int first_row;
+      unsigned int end_row;
       /// Each row's sum, first_row first.
       std::vector<RowSum>       rows;
       std::vector<Contact>      contacts;
@@ -866,10 +865,6 @@ namespace demfe::dem
       std::size_t wall_offset;
     };
 
-    /// No contact at this candidate pair in this step.
-    static constexpr unsigned int no_contact =
-      std::numeric_limits<unsigned int>::max ();
-
     /// A threaded step (see the class documentation) in three parallel
     /// passes over chunks of rows: the pair laws; the forces added per
     /// particle in the serial order, then its walls; the contact lists
@@ -886,7 +881,6 @@ namespace demfe::dem
         std::max (1u, std::min (4 * n_threads, n_rows));
       const std::size_t total = neighbours.row_begin (n_rows);
       chunks.resize (n_chunks);
-      chunk_of_row.resize (n_rows);
       unsigned int row = 0;
       for (unsigned int c = 0; c < n_chunks; ++c)
       {
@@ -897,11 +891,8 @@ namespace demfe::dem
           ++row;
         chunks[c].end_row = c + 1 == n_chunks ? n_rows : row;
         row               = chunks[c].end_row;
-        std::fill (chunk_of_row.begin () + chunks[c].first_row,
-                   chunk_of_row.begin () + chunks[c].end_row,
-                   c);
       }
-      contribution_of.resize (total);
+      received.resize (total);
       const auto each_chunk = [this, n_chunks] (const auto &work)
       {
         dealii::parallel::apply_to_subranges (
@@ -971,7 +962,6 @@ namespace demfe::dem
     DEMFE_FLATTEN void
     evaluate_pairs (Chunk &chunk, const Particles<dim> &p, const double dt)
     {
-      chunk.contributions.clear ();
       chunk.rows.clear ();
       chunk.contacts.clear ();
       chunk.energy.clear ();
@@ -990,7 +980,7 @@ namespace demfe::dem
           const dealii::Point<dim> x_j = partner_position (p, i, j);
           if (!overlap (p, i, j, x_j))
           {
-            contribution_of[c] = no_contact;
+            received[neighbours.incoming_position (c)] = PairContribution ();
             continue;
           }
           const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
@@ -998,10 +988,9 @@ namespace demfe::dem
           const Parameters   &law = parameters (p.material[i], p.material[j]);
           NormalElasticResult elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-          const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
-          contribution_of[c]                = chunk.contributions.size ();
-          chunk.contributions.push_back (
-            {f_ij, moment_of (k.arm_j, f_ij) + f.moment});
+          const dealii::Tensor<1, dim> f_ij          = f.on_i (k.normal);
+          received[neighbours.incoming_position (c)] = {
+            f_ij, moment_of (k.arm_j, f_ij) + f.moment};
           row.force += f_ij;
           row.torque += moment_of (k.arm_i, f_ij) + f.moment;
           if (tracking_energy)
@@ -1033,21 +1022,15 @@ namespace demfe::dem
       chunk.wall_stored.clear ();
       chunk.wall_extremes = Extremes ();
       std::size_t old     = first_of_row (wall_contacts, chunk.first_row);
-      const std::vector<typename NeighbourList<dim>::Incoming> &incoming =
-        neighbours.incoming ();
       for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
       {
         for (std::size_t e = neighbours.incoming_begin (i);
              e < neighbours.incoming_end (i);
              ++e)
         {
-          const unsigned int l = contribution_of[incoming[e].candidate];
-          if (l == no_contact)
-            continue;
-          const PairContribution &f =
-            chunks[chunk_of_row[incoming[e].row]].contributions[l];
-          p.force[i] -= f.force_on_i;
-          p.torque[i] -= f.moment_on_j;
+          // Zero for a candidate out of contact; x - 0 is x, bit for bit.
+          p.force[i] -= received[e].force_on_i;
+          p.torque[i] -= received[e].moment_on_j;
         }
         add (p, i, chunk.rows[i - chunk.first_row]);
         const std::uint64_t reach = wall_reach.of (i);
@@ -1293,9 +1276,9 @@ namespace demfe::dem
     unsigned int                               n_threads      = 1;
     std::size_t                                threaded_steps = 0;
     std::vector<Chunk>                         chunks;
-    std::vector<unsigned int>                  chunk_of_row;
-    /// Index of each candidate pair's contribution in its chunk.
-    std::vector<unsigned int>                          contribution_of;
+    /// What each candidate pair gives its j, in the order of the
+    /// neighbour list's transpose.
+    std::vector<PairContribution>                      received;
     PeriodicBoundaries<dim>                            periodic;
     bool                                               periodic_any = false;
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;

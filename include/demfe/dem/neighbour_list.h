@@ -35,7 +35,9 @@ namespace demfe::dem
    * On request (keep_incoming) the build also keeps the transpose: for
    * each particle k the candidates (i, k) with i < k, in increasing i, so
    * that a threaded contact loop can add the forces of a particle's
-   * contacts in the serial order.
+   * contacts in the serial order. The transpose is given as the position of
+   * each candidate in it: a loop over the rows writes what k receives
+   * where k will read it in order.
    */
   template <int dim> class NeighbourList
   {
@@ -100,7 +102,8 @@ namespace demfe::dem
     keep_incoming (const bool on);
 
     /// Candidates (i, k) of particle k as the j of a lower row, in
-    /// increasing i: [incoming_begin (k), incoming_end (k)) into incoming().
+    /// increasing i: the positions [incoming_begin (k), incoming_end (k)) of
+    /// the transpose.
     std::size_t
     incoming_begin (const unsigned int k) const
     {
@@ -113,17 +116,11 @@ namespace demfe::dem
       return incoming_offsets[k + 1];
     }
 
-    /// The row i and the index into neighbours () of each incoming entry.
-    struct Incoming
+    /// Position in the transpose of candidate @p c of neighbours ().
+    unsigned int
+    incoming_position (const std::size_t c) const
     {
-      unsigned int row;
-      unsigned int candidate;
-    };
-
-    const std::vector<Incoming> &
-    incoming () const
-    {
-      return incoming_entries;
+      return incoming_positions[c];
     }
 
   private:
@@ -150,9 +147,9 @@ namespace demfe::dem
     std::vector<unsigned int> cell_start;
     std::vector<unsigned int> by_cell;
 
-    bool                     with_incoming = false;
-    std::vector<std::size_t> incoming_offsets;
-    std::vector<Incoming>    incoming_entries;
+    bool                      with_incoming = false;
+    std::vector<std::size_t>  incoming_offsets;
+    std::vector<unsigned int> incoming_positions;
 
     std::size_t builds = 0;
   };
