@@ -59,22 +59,24 @@ namespace demfe::dem
       for (unsigned int w = 0; w < n_tracked; ++w)
         if (!same_geometry (walls[w], walls_at_build[w]))
           everyone |= std::uint64_t (1) << w;
-      if (every_wall)
-        everyone = ~std::uint64_t (0);
-      return;
     }
-    walls_at_build = walls;
-    untracked      = 0;
-    for (unsigned int w = 0; w < n_tracked; ++w)
-      if (!shift_invariant (walls[w], periodic))
-        untracked |= std::uint64_t (1) << w;
-    near.assign (p.size (), 0);
-    for (unsigned int i = 0; i < p.size (); ++i)
+    else
+    {
+      walls_at_build = walls;
+      untracked      = 0;
       for (unsigned int w = 0; w < n_tracked; ++w)
-        if (closest_point (walls[w], p.position[i]).distance <
-            p.radius[i] + skin)
-          near[i] |= std::uint64_t (1) << w;
-    everyone = every_wall ? ~std::uint64_t (0) : untracked;
+        if (!shift_invariant (walls[w], periodic))
+          untracked |= std::uint64_t (1) << w;
+      near.assign (p.size (), 0);
+      for (unsigned int i = 0; i < p.size (); ++i)
+        for (unsigned int w = 0; w < n_tracked; ++w)
+          if (closest_point (walls[w], p.position[i]).distance <
+              p.radius[i] + skin)
+            near[i] |= std::uint64_t (1) << w;
+      everyone = untracked;
+    }
+    if (every_wall)
+      everyone = ~std::uint64_t (0);
   }
 
   template class WallReach<2>;

@@ -988,11 +988,7 @@ namespace demfe::dem
           const Parameters   &law = parameters (p.material[i], p.material[j]);
           NormalElasticResult elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-          const dealii::Tensor<1, dim> f_ij          = f.on_i (k.normal);
-          received[neighbours.incoming_position (c)] = {
-            f_ij, moment_of (k.arm_j, f_ij) + f.moment};
-          row.force += f_ij;
-          row.torque += moment_of (k.arm_i, f_ij) + f.moment;
+          received[neighbours.incoming_position (c)] = add_to_row (row, k, f);
           if (tracking_energy)
           {
             chunk.energy.push_back (
@@ -1064,8 +1060,22 @@ namespace demfe::dem
       }
     }
 
-    /// Add the force of a contact between particles i and j (Newton's
-    /// third law, eq. 7 for the moments): to j at once, to i's @p row sum.
+    /// Add the force and moment of a contact between particles i and j on
+    /// i (eq. 7) to i's @p row sum; returns what j receives, with the
+    /// opposite sign (Newton's third law).
+    static PairContribution
+    add_to_row (RowSum                       &row,
+                const ContactKinematics<dim> &k,
+                const ContactForce<dim>      &f)
+    {
+      const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+      row.force += f_ij;
+      row.torque += moment_of (k.arm_i, f_ij) + f.moment;
+      return {f_ij, moment_of (k.arm_j, f_ij) + f.moment};
+    }
+
+    /// Add the force of a contact between particles i and j: to j at once,
+    /// to i's @p row sum.
     static void
     apply (Particles<dim>               &p,
            const ContactKinematics<dim> &k,
@@ -1073,11 +1083,9 @@ namespace demfe::dem
            const ContactForce<dim>      &f,
            RowSum                       &row)
     {
-      const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
-      row.force += f_ij;
-      p.force[j] -= f_ij;
-      row.torque += moment_of (k.arm_i, f_ij) + f.moment;
-      p.torque[j] -= moment_of (k.arm_j, f_ij) + f.moment;
+      const PairContribution received_by_j = add_to_row (row, k, f);
+      p.force[j] -= received_by_j.force_on_i;
+      p.torque[j] -= received_by_j.moment_on_j;
     }
 
     static void
