@@ -10,6 +10,9 @@
 // fully periodic gas of periodic_gas.prm (pairs through minimum images) and
 // for the spinning drum of rotating_drum.prm (a turning cylinder wall and
 // two planes in the threaded wall pass, the force on each wall compared).
+// On one thread the bed with the energy balance off takes the plain loop
+// (ContactLoop::compute_pairs<true>, no observers), with it on the general
+// one: the two must give the same bits too.
 #include "../test_tools.h"
 
 #include <cstring>
@@ -82,11 +85,24 @@ main (int argc, char **argv)
         testing::Checker  &check)
     {
       const std::string prm = prm_dir + "/restart_settling_bed.prm";
+      State             observed;
       for (const bool energy : {true, false})
       {
-        const std::string tag   = energy ? "energy on" : "energy off";
-        const State       one   = run (prm, out, 1, energy);
-        const auto        steps = one.summary["steps"].get<unsigned long> ();
+        const std::string tag = energy ? "energy on" : "energy off";
+        const State       one = run (prm, out, 1, energy);
+        if (energy)
+          observed = one;
+        else
+          check.is_true (
+            "one thread, energy balance off (plain loop) and on (general "
+            "loop): positions, velocities, angular velocities, forces and "
+            "torques bitwise",
+            same_bits (observed.position, one.position) &&
+              same_bits (observed.velocity, one.velocity) &&
+              same_bits (observed.angular_velocity, one.angular_velocity) &&
+              same_bits (observed.force, one.force) &&
+              same_bits (observed.torque, one.torque));
+        const auto steps = one.summary["steps"].get<unsigned long> ();
         check.is_true (tag + ": one thread never uses the threaded loop",
                        one.summary["threaded_pair_steps"] == 0);
         check.is_true (tag + ": the bed has contacts at the end",

@@ -24,10 +24,16 @@
 #include <tuple>
 #include <vector>
 
+// A hot loop is one function with everything it calls inlined, except
+// the cold paths, which stay calls so that they do not crowd its registers.
 #if defined(__GNUC__)
 #define DEMFE_FLATTEN __attribute__ ((flatten))
+#define DEMFE_HOT_LOOP __attribute__ ((flatten, noinline))
+#define DEMFE_COLD __attribute__ ((noinline, cold))
 #else
 #define DEMFE_FLATTEN
+#define DEMFE_HOT_LOOP
+#define DEMFE_COLD
 #endif
 
 namespace demfe::dem
@@ -124,10 +130,11 @@ namespace demfe::dem
     }
 
     /// Find the contacts of the current positions, evaluate the law and add
-    /// contact forces and moments to p.force and p.torque. Flattened: at -O2
-    /// GCC leaves the kinematics and slot helpers as calls, a third of the
-    /// time of a packed bed (perf); inlining does not change the arithmetic.
-    DEMFE_FLATTEN void
+    /// contact forces and moments to p.force and p.torque. The loops are
+    /// flattened: at -O2 GCC leaves the kinematics and slot helpers as calls,
+    /// a third of the time of a packed bed (perf); inlining does not change
+    /// the arithmetic.
+    void
     compute (Particles<dim>               &p,
              const std::vector<Wall<dim>> &walls,
              const double                  dt) override
@@ -159,10 +166,16 @@ namespace demfe::dem
         compute_threaded (p, walls, dt);
         ++threaded_steps;
       }
+      else if (bonds.empty () && wall_bonds.empty () && !observing () &&
+               temperature == nullptr && !periodic_any)
+      {
+        compute_pairs<true> (p, dt);
+        compute_walls<true> (p, walls, dt);
+      }
       else
       {
-        compute_pairs (p, dt);
-        compute_walls (p, walls, dt);
+        compute_pairs<false> (p, dt);
+        compute_walls<false> (p, walls, dt);
       }
       if (surfaces != nullptr && !surfaces->empty ())
         compute_surfaces (p, dt);
@@ -502,7 +515,7 @@ namespace demfe::dem
 
     /// The law's parameters at the contact temperature @p theta, kept in
     /// @p storage.
-    const Parameters &
+    DEMFE_COLD const Parameters &
     at_temperature (const unsigned int material_i,
                     const unsigned int material_j,
                     const double       theta,
@@ -609,9 +622,22 @@ namespace demfe::dem
     }
 
     /// The particle pairs of a serial step, in (i, j) order.
-    void
+    ///
+    /// A @p plain step, one with nothing but the law (no bonds, observers,
+    /// temperature-dependent law or periodic images), is its own function
+    /// without their branches and calls: with them compiled in but switched
+    /// off a plain step ran about 15 % slower (doc/benchmarks.md, item 7).
+    /// The calls are out of line and take their arguments by value, so that
+    /// no address of the loop's locals escapes and GCC keeps the
+    /// kinematics, history and force in registers.
+    template <bool plain>
+    DEMFE_HOT_LOOP void
     compute_pairs (Particles<dim> &p, const double dt)
     {
+      const bool with_bonds  = !plain && !bonds.empty ();
+      const bool observed    = !plain && observing ();
+      const bool thermal_law = !plain && temperature != nullptr;
+      const bool images      = !plain && periodic_any;
       next_pairs.clear ();
       std::size_t                      old          = 0;
       std::size_t                      bond_cursor  = 0;
@@ -624,37 +650,25 @@ namespace demfe::dem
              c < neighbours.row_end (i);
              ++c)
         {
-          const unsigned int             j   = candidates[c];
-          const dealii::Point<dim>       x_j = partner_position (p, i, j);
+          const unsigned int       j = candidates[c];
+          const dealii::Point<dim> x_j =
+            images ? image_of (p.position[i], p.position[j]) : p.position[j];
           const bool                     overlapping = overlap (p, i, j, x_j);
           laws::BrittleBond::State<dim> *bond =
-            bonds.empty () ? nullptr : intact_bond (bonds, bond_cursor, i, j);
+            with_bonds ? intact_bond (bonds, bond_cursor, i, j) : nullptr;
           if (!overlapping && bond == nullptr)
             continue;
           const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
           if (bond != nullptr)
           {
-            const ContactForce<dim> f = laws::BrittleBond::evaluate (
-              k,
-              bond_table[p.material[i] * n_materials + p.material[j]],
-              *bond,
-              dt);
+            const unsigned int m = p.material[i] * n_materials + p.material[j];
+            const ContactForce<dim> f = bond_force (k, m, *bond, dt);
             if (bond->intact)
             {
               apply (p, k, j, f, row);
-              if (recording)
-                record (k, 0, true, i, j, x_j, f);
-              if (tracking_heat)
-                heat.push_back ({i, j, false, k.effective_radius, 0.});
-              if (tracking_energy)
-              {
-                record_energy (k, i, j, false, true, f);
-                stored.bond += laws::BrittleBond::stored_energy (
-                  k,
-                  bond_table[p.material[i] * n_materials + p.material[j]],
-                  *bond);
-              }
-              record_if_probed (pair_probe_order, probe_cursor, i, j, f);
+              if (observed)
+                probe_cursor = observe_bond (
+                  k, false, i, j, x_j, f, m, *bond, {}, probe_cursor);
               continue;
             }
             ++n_broken; // the cohesionless law takes over from this step
@@ -663,7 +677,7 @@ namespace demfe::dem
           }
           History           h = carried_history (pairs, old, i, j);
           const Parameters &law =
-            temperature
+            thermal_law
               ? at_temperature (p.material[i],
                                 p.material[j],
                                 0.5 * ((*temperature)[i] + (*temperature)[j]),
@@ -672,31 +686,27 @@ namespace demfe::dem
           NormalElasticResult     elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           apply (p, k, j, f, row);
-          if (recording)
-            record (k, 0, false, i, j, x_j, f);
-          if (tracking_heat)
-            heat.push_back (
-              {i, j, false, k.effective_radius, f.slip_dissipation});
-          if (tracking_energy)
-          {
-            record_energy (k, i, j, false, false, f);
-            stored += Law::stored_energy (k, law, h, elastic);
-          }
+          if (observed)
+            probe_cursor = observe (
+              k, false, i, j, x_j, f, law, h, elastic, {}, probe_cursor);
           next_pairs.push_back ({i, j, h});
           note_overlap (k, i, j, false, elastic);
-          record_if_probed (pair_probe_order, probe_cursor, i, j, f);
         }
         add (p, i, row);
       }
       pairs.swap (next_pairs);
     }
 
-    /// The walls of a serial step, in (i, w) order.
-    void
+    /// The walls of a serial step, in (i, w) order, like compute_pairs().
+    template <bool plain>
+    DEMFE_HOT_LOOP void
     compute_walls (Particles<dim>               &p,
                    const std::vector<Wall<dim>> &walls,
                    const double                  dt)
     {
+      const bool with_bonds  = !plain && !wall_bonds.empty ();
+      const bool observed    = !plain && observing ();
+      const bool thermal_law = !plain && temperature != nullptr;
       next_walls.clear ();
       std::size_t  old          = 0;
       unsigned int probe_cursor = 0;
@@ -711,31 +721,30 @@ namespace demfe::dem
           const WallPoint<dim> c = closest_point (walls[w], p.position[i]);
           const bool           overlapping = c.distance < p.radius[i];
           laws::BrittleBond::State<dim> *bond =
-            wall_bonds.empty () ? nullptr
-                                : intact_bond (wall_bonds, bond_cursor, i, w);
+            with_bonds ? intact_bond (wall_bonds, bond_cursor, i, w) : nullptr;
           if (!overlapping && bond == nullptr)
             continue;
           const ContactKinematics<dim> k =
             particle_wall_kinematics (p, i, walls[w], c);
           if (bond != nullptr)
           {
-            const laws::BrittleBond::Parameters &bp =
-              bond_table[p.material[i] * n_materials + walls[w].material];
-            const ContactForce<dim> f =
-              laws::BrittleBond::evaluate (k, bp, *bond, dt);
+            const unsigned int m =
+              p.material[i] * n_materials + walls[w].material;
+            const ContactForce<dim> f = bond_force (k, m, *bond, dt);
             if (bond->intact)
             {
               apply_to_wall (p, k, i, w, f);
-              if (recording)
-                record (k, 1, true, i, w, p.position[i] + k.arm_i, f);
-              if (tracking_heat)
-                heat.push_back ({i, w, true, k.effective_radius, 0.});
-              if (tracking_energy)
-              {
-                record_energy (k, i, w, true, true, f, c.velocity);
-                stored.bond += laws::BrittleBond::stored_energy (k, bp, *bond);
-              }
-              record_if_probed (wall_probe_order, probe_cursor, i, w, f);
+              if (observed)
+                probe_cursor = observe_bond (k,
+                                             true,
+                                             i,
+                                             w,
+                                             p.position[i] + k.arm_i,
+                                             f,
+                                             m,
+                                             *bond,
+                                             c.velocity,
+                                             probe_cursor);
               continue;
             }
             ++n_broken;
@@ -744,29 +753,105 @@ namespace demfe::dem
           }
           History           h = carried_history (wall_contacts, old, i, w);
           const Parameters &law =
-            temperature
+            thermal_law
               ? at_temperature (
                   p.material[i], walls[w].material, (*temperature)[i], scaled)
               : parameters (p.material[i], walls[w].material);
           NormalElasticResult     elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-          if (tracking_energy)
-          {
-            record_energy (k, i, w, true, false, f, c.velocity);
-            stored += Law::stored_energy (k, law, h, elastic);
-          }
           apply_to_wall (p, k, i, w, f);
-          if (recording)
-            record (k, 1, false, i, w, p.position[i] + k.arm_i, f);
-          if (tracking_heat)
-            heat.push_back (
-              {i, w, true, k.effective_radius, f.slip_dissipation});
+          if (observed)
+            probe_cursor = observe (k,
+                                    true,
+                                    i,
+                                    w,
+                                    p.position[i] + k.arm_i,
+                                    f,
+                                    law,
+                                    h,
+                                    elastic,
+                                    c.velocity,
+                                    probe_cursor);
           next_walls.push_back ({i, w, h});
           note_overlap (k, i, w, true, elastic);
-          record_if_probed (wall_probe_order, probe_cursor, i, w, f);
         }
       }
       wall_contacts.swap (next_walls);
+    }
+
+    /// Whether a serial step has per-contact work besides the law.
+    bool
+    observing () const
+    {
+      return recording || tracking_heat || tracking_energy || !probes.empty ();
+    }
+
+    /// The observers of a law contact of i with particle or wall @p j in a
+    /// serial step: its record (ending at @p end), heat source, energy and
+    /// probe. Returns the probe cursor advanced to (i, j).
+    DEMFE_COLD unsigned int
+    observe (const ContactKinematics<dim> k,
+             const bool                   wall,
+             const unsigned int           i,
+             const unsigned int           j,
+             const dealii::Point<dim>     end,
+             const ContactForce<dim>      f,
+             const Parameters            &law,
+             const History                h,
+             const NormalElasticResult    elastic,
+             const dealii::Tensor<1, dim> wall_velocity,
+             unsigned int                 probe_cursor)
+    {
+      if (recording)
+        record (k, wall ? 1 : 0, false, i, j, end, f);
+      if (tracking_heat)
+        heat.push_back ({i, j, wall, k.effective_radius, f.slip_dissipation});
+      if (tracking_energy)
+      {
+        record_energy (k, i, j, wall, false, f, wall_velocity);
+        stored += Law::stored_energy (k, law, h, elastic);
+      }
+      record_if_probed (
+        wall ? wall_probe_order : pair_probe_order, probe_cursor, i, j, f);
+      return probe_cursor;
+    }
+
+    /// The same for an intact bond of material pair @p m.
+    DEMFE_COLD unsigned int
+    observe_bond (const ContactKinematics<dim>         k,
+                  const bool                           wall,
+                  const unsigned int                   i,
+                  const unsigned int                   j,
+                  const dealii::Point<dim>             end,
+                  const ContactForce<dim>              f,
+                  const unsigned int                   m,
+                  const laws::BrittleBond::State<dim> &bond,
+                  const dealii::Tensor<1, dim>         wall_velocity,
+                  unsigned int                         probe_cursor)
+    {
+      if (recording)
+        record (k, wall ? 1 : 0, true, i, j, end, f);
+      if (tracking_heat)
+        heat.push_back ({i, j, wall, k.effective_radius, 0.});
+      if (tracking_energy)
+      {
+        record_energy (k, i, j, wall, true, f, wall_velocity);
+        stored.bond +=
+          laws::BrittleBond::stored_energy (k, bond_table[m], bond);
+      }
+      record_if_probed (
+        wall ? wall_probe_order : pair_probe_order, probe_cursor, i, j, f);
+      return probe_cursor;
+    }
+
+    /// The force of a bond of material pair @p m; updates the bond's state.
+    DEMFE_COLD ContactForce<dim>
+               bond_force (const ContactKinematics<dim>   k,
+                           const unsigned int             m,
+                           laws::BrittleBond::State<dim> &bond,
+                           const double                   dt) const
+    {
+      return laws::BrittleBond::evaluate (k, bond_table[m], bond, dt);
     }
 
     /// Where j acts on i: its minimum image with periodic boundaries.
@@ -1120,7 +1205,7 @@ namespace demfe::dem
 
     /// The contacts of the particles with the surfaces (see the class
     /// documentation).
-    void
+    DEMFE_HOT_LOOP void
     compute_surfaces (Particles<dim> &p, const double dt)
     {
       // cos 30 degrees: the least alignment of the normals of one contact
