@@ -72,6 +72,16 @@ namespace
     return a.size () == b.size () &&
            std::memcmp (a.data (), b.data (), a.size () * sizeof (T)) == 0;
   }
+
+  /// Positions, velocities, angular velocities, forces and torques.
+  bool
+  same_motion (const State &a, const State &b)
+  {
+    return same_bits (a.position, b.position) &&
+           same_bits (a.velocity, b.velocity) &&
+           same_bits (a.angular_velocity, b.angular_velocity) &&
+           same_bits (a.force, b.force) && same_bits (a.torque, b.torque);
+  }
 } // namespace
 
 int
@@ -97,11 +107,7 @@ main (int argc, char **argv)
             "one thread, energy balance off (plain loop) and on (general "
             "loop): positions, velocities, angular velocities, forces and "
             "torques bitwise",
-            same_bits (observed.position, one.position) &&
-              same_bits (observed.velocity, one.velocity) &&
-              same_bits (observed.angular_velocity, one.angular_velocity) &&
-              same_bits (observed.force, one.force) &&
-              same_bits (observed.torque, one.torque));
+            same_motion (observed, one));
         const auto steps = one.summary["steps"].get<unsigned long> ();
         check.is_true (tag + ": one thread never uses the threaded loop",
                        one.summary["threaded_pair_steps"] == 0);
@@ -137,12 +143,10 @@ main (int argc, char **argv)
       check.is_true ("periodic gas, 2 threads: threaded at every step",
                      many.summary["threaded_pair_steps"] ==
                        one.summary["steps"].get<unsigned long> () + 1);
-      check.is_true ("periodic gas, 2 threads: positions, velocities, forces "
-                     "and torques bitwise, energy balance identical",
-                     same_bits (one.position, many.position) &&
-                       same_bits (one.velocity, many.velocity) &&
-                       same_bits (one.force, many.force) &&
-                       same_bits (one.torque, many.torque) &&
+      check.is_true ("periodic gas, 2 threads: positions, velocities, angular "
+                     "velocities, forces and torques bitwise, energy balance "
+                     "identical",
+                     same_motion (one, many) &&
                        one.summary["energy"] == many.summary["energy"]);
 
       // Moving walls: the drum spins up over its first 0.2 s.
@@ -156,13 +160,10 @@ main (int argc, char **argv)
       check.is_true ("drum, 2 threads: threaded at every step",
                      drum2.summary["threaded_pair_steps"] ==
                        drum.summary["steps"].get<unsigned long> () + 1);
-      check.is_true ("drum, 2 threads: positions, velocities, forces, "
-                     "torques and the forces on the walls bitwise, energy "
-                     "balance identical",
-                     same_bits (drum.position, drum2.position) &&
-                       same_bits (drum.velocity, drum2.velocity) &&
-                       same_bits (drum.force, drum2.force) &&
-                       same_bits (drum.torque, drum2.torque) &&
+      check.is_true ("drum, 2 threads: positions, velocities, angular "
+                     "velocities, forces, torques and the forces on the "
+                     "walls bitwise, energy balance identical",
+                     same_motion (drum, drum2) &&
                        drum.summary["walls"] == drum2.summary["walls"] &&
                        drum.summary["energy"] == drum2.summary["energy"]);
     });
