@@ -30,10 +30,12 @@
 #define DEMFE_FLATTEN __attribute__ ((flatten))
 #define DEMFE_HOT_LOOP __attribute__ ((flatten, noinline))
 #define DEMFE_COLD __attribute__ ((noinline, cold))
+#define DEMFE_NOINLINE __attribute__ ((noinline))
 #else
 #define DEMFE_FLATTEN
 #define DEMFE_HOT_LOOP
 #define DEMFE_COLD
+#define DEMFE_NOINLINE
 #endif
 
 namespace demfe::dem
@@ -514,8 +516,9 @@ namespace demfe::dem
     };
 
     /// The law's parameters at the contact temperature @p theta, kept in
-    /// @p storage.
-    DEMFE_COLD const Parameters &
+    /// @p storage. A call, not inlined, so that the plain loop does not carry
+    /// it; not cold, since thermal scenes call it for every contact.
+    DEMFE_NOINLINE const Parameters &
     at_temperature (const unsigned int material_i,
                     const unsigned int material_j,
                     const double       theta,
@@ -650,10 +653,9 @@ namespace demfe::dem
              c < neighbours.row_end (i);
              ++c)
         {
-          const unsigned int       j = candidates[c];
-          const dealii::Point<dim> x_j =
-            images ? image_of (p.position[i], p.position[j]) : p.position[j];
-          const bool                     overlapping = overlap (p, i, j, x_j);
+          const unsigned int       j   = candidates[c];
+          const dealii::Point<dim> x_j = partner_position (p, i, j, images);
+          const bool               overlapping = overlap (p, i, j, x_j);
           laws::BrittleBond::State<dim> *bond =
             with_bonds ? intact_bond (bonds, bond_cursor, i, j) : nullptr;
           if (!overlapping && bond == nullptr)
@@ -788,7 +790,8 @@ namespace demfe::dem
 
     /// The observers of a law contact of i with particle or wall @p j in a
     /// serial step: its record (ending at @p end), heat source, energy and
-    /// probe. Returns the probe cursor advanced to (i, j).
+    /// probe. Returns the probe cursor advanced to (i, j). The arguments are
+    /// values: an address of the loop's locals would keep them in memory.
     DEMFE_COLD unsigned int
     observe (const ContactKinematics<dim> k,
              const bool                   wall,
@@ -800,23 +803,24 @@ namespace demfe::dem
              const History                h,
              const NormalElasticResult    elastic,
              const dealii::Tensor<1, dim> wall_velocity,
-             unsigned int                 probe_cursor)
+             const unsigned int           probe_cursor)
     {
-      if (recording)
-        record (k, wall ? 1 : 0, false, i, j, end, f);
-      if (tracking_heat)
-        heat.push_back ({i, j, wall, k.effective_radius, f.slip_dissipation});
       if (tracking_energy)
-      {
-        record_energy (k, i, j, wall, false, f, wall_velocity);
         stored += Law::stored_energy (k, law, h, elastic);
-      }
-      record_if_probed (
-        wall ? wall_probe_order : pair_probe_order, probe_cursor, i, j, f);
-      return probe_cursor;
+      return observe_contact (k,
+                              wall,
+                              false,
+                              i,
+                              j,
+                              end,
+                              f,
+                              f.slip_dissipation,
+                              wall_velocity,
+                              probe_cursor);
     }
 
-    /// The same for an intact bond of material pair @p m.
+    /// The same for an intact bond of material pair @p m, which does not
+    /// slip: no heat source.
     DEMFE_COLD unsigned int
     observe_bond (const ContactKinematics<dim>         k,
                   const bool                           wall,
@@ -827,18 +831,35 @@ namespace demfe::dem
                   const unsigned int                   m,
                   const laws::BrittleBond::State<dim> &bond,
                   const dealii::Tensor<1, dim>         wall_velocity,
-                  unsigned int                         probe_cursor)
+                  const unsigned int                   probe_cursor)
     {
-      if (recording)
-        record (k, wall ? 1 : 0, true, i, j, end, f);
-      if (tracking_heat)
-        heat.push_back ({i, j, wall, k.effective_radius, 0.});
       if (tracking_energy)
-      {
-        record_energy (k, i, j, wall, true, f, wall_velocity);
         stored.bond +=
           laws::BrittleBond::stored_energy (k, bond_table[m], bond);
-      }
+      return observe_contact (
+        k, wall, true, i, j, end, f, 0., wall_velocity, probe_cursor);
+    }
+
+    /// What observe() and observe_bond() share: the record, the heat source
+    /// @p slip_heat, the energy record and the probe.
+    unsigned int
+    observe_contact (const ContactKinematics<dim> &k,
+                     const bool                    wall,
+                     const bool                    bonded,
+                     const unsigned int            i,
+                     const unsigned int            j,
+                     const dealii::Point<dim>     &end,
+                     const ContactForce<dim>      &f,
+                     const double                  slip_heat,
+                     const dealii::Tensor<1, dim> &wall_velocity,
+                     unsigned int                  probe_cursor)
+    {
+      if (recording)
+        record (k, wall ? 1 : 0, bonded, i, j, end, f);
+      if (tracking_heat)
+        heat.push_back ({i, j, wall, k.effective_radius, slip_heat});
+      if (tracking_energy)
+        record_energy (k, i, j, wall, bonded, f, wall_velocity);
       record_if_probed (
         wall ? wall_probe_order : pair_probe_order, probe_cursor, i, j, f);
       return probe_cursor;
@@ -854,14 +875,15 @@ namespace demfe::dem
       return laws::BrittleBond::evaluate (k, bond_table[m], bond, dt);
     }
 
-    /// Where j acts on i: its minimum image with periodic boundaries.
+    /// Where j acts on i: its minimum image when @p images (periodic
+    /// boundaries in the scene and in the loop's instantiation).
     dealii::Point<dim>
     partner_position (const Particles<dim> &p,
                       const unsigned int    i,
-                      const unsigned int    j) const
+                      const unsigned int    j,
+                      const bool            images) const
     {
-      return periodic_any ? image_of (p.position[i], p.position[j])
-                          : p.position[j];
+      return images ? image_of (p.position[i], p.position[j]) : p.position[j];
     }
 
     static bool
@@ -1061,8 +1083,9 @@ namespace demfe::dem
              c < neighbours.row_end (i);
              ++c)
         {
-          const unsigned int       j   = candidates[c];
-          const dealii::Point<dim> x_j = partner_position (p, i, j);
+          const unsigned int       j = candidates[c];
+          const dealii::Point<dim> x_j =
+            partner_position (p, i, j, periodic_any);
           if (!overlap (p, i, j, x_j))
           {
             received[neighbours.incoming_position (c)] = PairContribution ();
