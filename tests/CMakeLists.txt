@@ -87,6 +87,9 @@ demfe_bad_prm(cylinder_overlap "Walls/Cylinder 0/Radius' = 0.05 \\(Side = outsid
 demfe_bad_prm(periodic_extent "Walls/Box periodic axes': the periodic extent 0.03 m along x" "allowed: extent >= 0.04")
 demfe_bad_prm(periodic_without_box "Walls/Box periodic axes' = 'x, y, z' needs 'Walls/Box'")
 demfe_bad_prm(cylinder_probe "Probe contacts' entry '0-w1'" "k below 1")
+demfe_bad_prm(removal_energy "Removal/Box' = '-1, -1, -1; 1, 1, 1' is not supported with 'Output/Energy balance' = true" "allowed: an empty 'Removal/Box'")
+demfe_bad_prm(removal_box "Removal/Box' = '1, 1, 1; -1, -1, -1'" "lower < upper")
+demfe_bad_prm(removal_load "Removal/Box' is not supported with point loads" "Particles/Particle k/Force")
 add_test(NAME unit.bad_prm.missing_file
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
           /nonexistent/scene.prm "/nonexistent/scene.prm' does not exist")
@@ -98,7 +101,7 @@ foreach(name linear_collision linear_static_loads sliding_friction linear_time_s
              storakers_compression rolling_resistance bond_breakage
              law_time_step_sweeps energy_balance law_walls_and_2d thermal
              energy_conservation restart pouring pour_hopper cylinders periodic
-             threads)
+             threads removal)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)

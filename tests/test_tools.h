@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -71,6 +72,28 @@ namespace demfe::testing
     }
     summary["stepping_wall_time"] = best;
     return summary;
+  }
+
+  /// Whether two arrays hold the same bytes (doubles bit for bit).
+  template <typename T>
+  bool
+  same_bits (const std::vector<T> &a, const std::vector<T> &b)
+  {
+    return a.size () == b.size () &&
+           std::memcmp (a.data (), b.data (), a.size () * sizeof (T)) == 0;
+  }
+
+  /// Whether two final states (anything with the particle arrays below)
+  /// agree bit for bit in positions, velocities, angular velocities,
+  /// forces and torques.
+  template <typename State>
+  bool
+  same_motion (const State &a, const State &b)
+  {
+    return same_bits (a.position, b.position) &&
+           same_bits (a.velocity, b.velocity) &&
+           same_bits (a.angular_velocity, b.angular_velocity) &&
+           same_bits (a.force, b.force) && same_bits (a.torque, b.torque);
   }
 
   /**

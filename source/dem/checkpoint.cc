@@ -14,8 +14,9 @@ namespace demfe::dem
   {
     constexpr char magic[8] = {'D', 'E', 'M', 'F', 'E', 'C', 'K', '1'};
     // 2: surface motion and contacts, the thermal surface terms and the
-    // stability monitor's counters joined the payload.
-    constexpr std::uint32_t version = 3;
+    // stability monitor's counters joined the payload. 4: the particles'
+    // global ids.
+    constexpr std::uint32_t version = 4;
 
     struct Header
     {
@@ -151,6 +152,8 @@ namespace demfe::dem
     out.put (p.inverse_mass);
     out.put (p.inverse_inertia);
     out.put (p.material);
+    out.put (p.id);
+    out.put<std::uint64_t> (p.next_id);
   }
 
   template <int dim>
@@ -167,12 +170,15 @@ namespace demfe::dem
     in.get (p.inverse_mass);
     in.get (p.inverse_inertia);
     in.get (p.material);
+    in.get (p.id);
+    in.get (p.next_id);
     const std::size_t n = p.size ();
     AssertThrow (p.velocity.size () == n && p.angular_velocity.size () == n &&
                    p.force.size () == n && p.torque.size () == n &&
                    p.radius.size () == n && p.mass.size () == n &&
                    p.inverse_mass.size () == n &&
-                   p.inverse_inertia.size () == n && p.material.size () == n,
+                   p.inverse_inertia.size () == n && p.material.size () == n &&
+                   p.id.size () == n,
                  dealii::ExcMessage ("the checkpoint is inconsistent: "
                                      "particle arrays of different sizes"));
   }

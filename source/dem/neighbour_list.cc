@@ -39,7 +39,7 @@ namespace demfe::dem
   bool
   NeighbourList<dim>::needs_rebuild (const Particles<dim> &p) const
   {
-    if (p.size () != built_position.size () || builds == 0)
+    if (stale || p.size () != built_position.size () || builds == 0)
       return true;
     // The two largest shares bound what any pair can have closed. Blocks
     // of particles in parallel; their top two merge exactly.
@@ -107,6 +107,7 @@ namespace demfe::dem
     const std::vector<std::pair<unsigned int, unsigned int>> &extra_pairs)
   {
     ++builds;
+    stale                = false;
     const unsigned int n = p.size ();
     built_position       = p.position;
     built_radius         = p.radius;

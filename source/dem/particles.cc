@@ -1,6 +1,10 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/types.h>
+
 #include <demfe/dem/particles.h>
 
 #include <cmath>
+#include <string>
 
 namespace demfe::dem
 {
@@ -28,6 +32,44 @@ namespace demfe::dem
     inverse_inertia.push_back (1. /
                                (inertia_factor<dim> * m * r * r)); // eqs. 4-5
     material.push_back (material_id);
+    id.push_back (next_id++);
+  }
+
+  template <int dim>
+  std::vector<unsigned int>
+  Particles<dim>::remove (const std::vector<bool> &removed)
+  {
+    AssertThrow (removed.size () == size (),
+                 dealii::ExcMessage ("internal: removal mask of " +
+                                     std::to_string (removed.size ()) +
+                                     " entries for " +
+                                     std::to_string (size ()) + " particles"));
+    std::vector<unsigned int> new_index (size (),
+                                         dealii::numbers::invalid_unsigned_int);
+    unsigned int              kept    = 0;
+    const auto                compact = [&] (auto &v)
+    {
+      unsigned int k = 0;
+      for (unsigned int i = 0; i < v.size (); ++i)
+        if (!removed[i])
+          v[k++] = v[i];
+      v.resize (k);
+    };
+    for (unsigned int i = 0; i < size (); ++i)
+      if (!removed[i])
+        new_index[i] = kept++;
+    compact (position);
+    compact (velocity);
+    compact (angular_velocity);
+    compact (force);
+    compact (torque);
+    compact (radius);
+    compact (mass);
+    compact (inverse_mass);
+    compact (inverse_inertia);
+    compact (material);
+    compact (id);
+    return new_index;
   }
 
   template struct Particles<2>;

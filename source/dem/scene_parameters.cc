@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <iterator>
 #include <limits>
+#include <tuple>
 
 namespace demfe::dem
 {
@@ -561,6 +562,19 @@ namespace demfe::dem
       "Checkpoint to continue from (relative to the prm file), "
       "written by a run of the same scene and time step; empty: start at "
       "t = 0.");
+    prm.leave_subsection ();
+
+    prm.enter_subsection ("Removal");
+    prm.declare_entry (
+      "Box",
+      "",
+      Anything (),
+      "Particles whose centre leaves this box, 'xmin, ymin[, zmin]; xmax, "
+      "ymax[, zmax]' [m], are removed with their contacts and bonds (an "
+      "outlet, the end of a domain); the others keep their global ids. "
+      "Empty: none. Not with thermal physics, the energy balance, probes, "
+      "point loads or prescribed motions, which refer to particles by "
+      "index.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Contact detection");
@@ -1385,6 +1399,27 @@ namespace demfe::dem
       }
     }
     s.insertion = parse_insertion_parameters<dim> (prm, counts.n_materials);
+    {
+      PrmScope r (prm, "Removal");
+      s.removal = !r.get ("Box").empty ();
+      if (s.removal)
+      {
+        std::tie (s.removal_lower, s.removal_upper) = parse_box<dim> (r, "Box");
+        const auto refuse = [&] (const bool used, const std::string &what)
+        {
+          AssertThrow (!used,
+                       dealii::ExcMessage (
+                         "parameter '" + r.path ("Box") + "' = '" +
+                         r.get ("Box") + "' is not supported with " + what +
+                         " (they refer to particles by index); allowed: an "
+                         "empty 'Removal/Box', or switch that off"));
+        };
+        refuse (s.thermal.enabled, "'Thermal/Enabled' = true");
+        refuse (s.energy_balance, "'Output/Energy balance' = true");
+        refuse (!s.probe_particles.empty (), "'Output/Probe particles'");
+        refuse (!s.probe_contacts.empty (), "'Output/Probe contacts'");
+      }
+    }
     if (s.insertion.method != InsertionMethod::none && !s.insertion.pouring ())
       for (const ParticleInput<dim> &in :
            Insertion<dim> (s.insertion).fill (s.particles))

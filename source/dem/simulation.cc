@@ -437,6 +437,15 @@ namespace demfe::dem
                             core::format_number (saved_step * dt) +
                             " s; allowed 'Time/End time': beyond that"));
     }
+    // Removal renumbers the particles; point loads and prescribed motions
+    // name them by index.
+    AssertThrow (!p.removal ||
+                   (!loads.has_point_loads () && !prescribed.any ()),
+                 dealii::ExcMessage (
+                   "parameter 'Removal/Box' is not supported with point "
+                   "loads or prescribed motions ('Particles/Particle k/Force', "
+                   "'Moment' or 'Motion'), which refer to particles by index; "
+                   "allowed: an empty 'Removal/Box', or no such particle"));
     // From here on the particles live in `particles`: the input list (a
     // few hundred bytes per particle) is not read again.
     parameters.particles.clear ();
@@ -785,7 +794,7 @@ namespace demfe::dem
         for (unsigned int i = 0; i < n; ++i)
         {
           material[i]  = particles.material[i];
-          id[i]        = i;
+          id[i]        = particles.id[i];
           const auto v = synchronized_velocity (i);
           const auto w = synchronized_angular_velocity (i);
           for (unsigned int d = 0; d < dim; ++d)
@@ -873,6 +882,30 @@ namespace demfe::dem
         energy.note_inserted (first);
     };
 
+    // Particles whose centre left Removal/Box go, with their contacts.
+    std::uint64_t     n_removed = 0;
+    std::vector<bool> outside;
+    const auto        remove_escaped = [&] ()
+    {
+      if (!s.removal)
+        return;
+      outside.assign (particles.size (), false);
+      bool any = false;
+      for (unsigned int i = 0; i < particles.size (); ++i)
+        for (unsigned int d = 0; d < dim; ++d)
+          if (!(particles.position[i][d] >= s.removal_lower[d] &&
+                particles.position[i][d] <= s.removal_upper[d]))
+          {
+            outside[i] = true;
+            any        = true;
+          }
+      if (!any)
+        return;
+      const std::size_t before = particles.size ();
+      contacts.renumber (particles.remove (outside));
+      n_removed += before - particles.size ();
+    };
+
     // The state after a step: what the next step starts from.
     const auto write_checkpoint = [&] (const unsigned long step)
     {
@@ -901,6 +934,7 @@ namespace demfe::dem
       surface_motions.save (out, surfaces);
       wall_motions.save (out, walls);
       monitor.save (out);
+      out.put (n_removed);
       write_checkpoint_file (
         s.output_directory + "/checkpoint.bin", dim, out.payload ());
     };
@@ -945,6 +979,7 @@ namespace demfe::dem
       surface_motions.load (in, surfaces, s.restart_file);
       wall_motions.load (in, walls, s.restart_file);
       monitor.load (in);
+      in.get (n_removed);
       AssertThrow (in.at_end (),
                    dealii::ExcMessage ("parameter 'Restart/File' = '" +
                                        s.restart_file +
@@ -985,6 +1020,7 @@ namespace demfe::dem
       else
       {
         insert_due (t);
+        remove_escaped ();
         compute_forces (step, t);
         check_state (t);
         observe (step, t);
@@ -1002,6 +1038,7 @@ namespace demfe::dem
         wall_motions.advance (t, dt, walls);
         t = t_base + (step - step_base) * dt;
         insert_due (t);
+        remove_escaped ();
         compute_forces (step, t);
         check_state (t);
         observe (step, t);
@@ -1041,6 +1078,8 @@ namespace demfe::dem
     summary["number_of_particles"] = particles.size ();
     if (pouring)
       summary["inserted_particles"] = pouring->n_inserted ();
+    if (s.removal)
+      summary["removed_particles"] = n_removed;
     summary["stability_monitor"]  = monitor.summary ();
     summary["final_time_step"]    = dt;
     summary["status"]             = "completed";

@@ -47,17 +47,17 @@ namespace
   /// The particle arrays of a 3D checkpoint (after the 32-byte header and
   /// dt, step, snapshot count): positions, half-step velocities, angular
   /// velocities, forces, torques, radii, masses, inverse masses and
-  /// inertias, materials. The contact records that follow hold the laws'
-  /// History structs, whose padding bytes (an empty slot's byte and its
-  /// alignment) are indeterminate and never read, so the records are
-  /// compared through their effect (the forces) and the balances.
+  /// inertias, materials, global ids, and the next id. The contact records that
+  /// follow hold the laws' History structs, whose padding bytes (an empty
+  /// slot's byte and its alignment) are indeterminate and never read, so the
+  /// records are compared through their effect (the forces) and the balances.
   std::string
   particle_section (const std::string &file)
   {
     const std::string  bytes   = bytes_of (file);
     std::size_t        offset  = 32 + 8 + 8 + 4;
     const std::size_t  begin   = offset;
-    const unsigned int sizes[] = {24, 24, 24, 24, 24, 8, 8, 8, 8, 4};
+    const unsigned int sizes[] = {24, 24, 24, 24, 24, 8, 8, 8, 8, 4, 8};
     for (const unsigned int size : sizes)
     {
       std::uint64_t n = 0;
@@ -66,6 +66,7 @@ namespace
       std::memcpy (&n, bytes.data () + offset, 8);
       offset += 8 + n * size;
     }
+    offset += 8; // the next id
     AssertThrow (offset <= bytes.size (),
                  dealii::ExcMessage ("short checkpoint " + file));
     return bytes.substr (begin, offset - begin);

@@ -15,8 +15,6 @@
 // one: the two must give the same bits too.
 #include "../test_tools.h"
 
-#include <cstring>
-
 using namespace demfe;
 
 namespace
@@ -65,23 +63,6 @@ namespace
     return s;
   }
 
-  template <typename T>
-  bool
-  same_bits (const std::vector<T> &a, const std::vector<T> &b)
-  {
-    return a.size () == b.size () &&
-           std::memcmp (a.data (), b.data (), a.size () * sizeof (T)) == 0;
-  }
-
-  /// Positions, velocities, angular velocities, forces and torques.
-  bool
-  same_motion (const State &a, const State &b)
-  {
-    return same_bits (a.position, b.position) &&
-           same_bits (a.velocity, b.velocity) &&
-           same_bits (a.angular_velocity, b.angular_velocity) &&
-           same_bits (a.force, b.force) && same_bits (a.torque, b.torque);
-  }
 } // namespace
 
 int
@@ -107,7 +88,7 @@ main (int argc, char **argv)
             "one thread, energy balance off (plain loop) and on (general "
             "loop): positions, velocities, angular velocities, forces and "
             "torques bitwise",
-            same_motion (observed, one));
+            testing::same_motion (observed, one));
         const auto steps = one.summary["steps"].get<unsigned long> ();
         check.is_true (tag + ": one thread never uses the threaded loop",
                        one.summary["threaded_pair_steps"] == 0);
@@ -122,16 +103,16 @@ main (int argc, char **argv)
           check.is_true (what + "the threaded loop ran at every step",
                          many.summary["threaded_pair_steps"] == steps + 1);
           check.is_true (what + "positions bitwise as with one thread",
-                         same_bits (one.position, many.position));
+                         testing::same_bits (one.position, many.position));
           check.is_true (what + "velocities bitwise",
-                         same_bits (one.velocity, many.velocity));
+                         testing::same_bits (one.velocity, many.velocity));
           check.is_true (
             what + "angular velocities bitwise",
-            same_bits (one.angular_velocity, many.angular_velocity));
+            testing::same_bits (one.angular_velocity, many.angular_velocity));
           check.is_true (what + "forces bitwise",
-                         same_bits (one.force, many.force));
+                         testing::same_bits (one.force, many.force));
           check.is_true (what + "torques bitwise",
-                         same_bits (one.torque, many.torque));
+                         testing::same_bits (one.torque, many.torque));
           if (energy)
             check.is_true (what + "energy balance identical",
                            one.summary["energy"] == many.summary["energy"]);
@@ -146,7 +127,7 @@ main (int argc, char **argv)
       check.is_true ("periodic gas, 2 threads: positions, velocities, angular "
                      "velocities, forces and torques bitwise, energy balance "
                      "identical",
-                     same_motion (one, many) &&
+                     testing::same_motion (one, many) &&
                        one.summary["energy"] == many.summary["energy"]);
 
       // Moving walls: the drum spins up over its first 0.2 s.
@@ -163,7 +144,7 @@ main (int argc, char **argv)
       check.is_true ("drum, 2 threads: positions, velocities, angular "
                      "velocities, forces, torques and the forces on the "
                      "walls bitwise, energy balance identical",
-                     same_motion (drum, drum2) &&
+                     testing::same_motion (drum, drum2) &&
                        drum.summary["walls"] == drum2.summary["walls"] &&
                        drum.summary["energy"] == drum2.summary["energy"]);
     });

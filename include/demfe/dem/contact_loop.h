@@ -264,6 +264,60 @@ namespace demfe::dem
     }
 
     void
+    renumber (const std::vector<unsigned int> &new_index) override
+    {
+      AssertThrow (probes.empty (),
+                   dealii::ExcMessage ("internal: probed contacts cannot "
+                                       "follow a removal of particles"));
+      const unsigned int gone = dealii::numbers::invalid_unsigned_int;
+      // Renumbering keeps the order of the survivors, so the lists stay
+      // sorted by (i, j) as the history merge needs.
+      const auto follow = [&] (auto &list, auto &&i_of, auto &&j_of)
+      {
+        std::size_t k = 0;
+        for (std::size_t c = 0; c < list.size (); ++c)
+        {
+          unsigned int &i = i_of (list[c]);
+          if (new_index[i] == gone ||
+              (j_of (list[c]) != nullptr && new_index[*j_of (list[c])] == gone))
+            continue;
+          i = new_index[i];
+          if (unsigned int *j = j_of (list[c]))
+            *j = new_index[*j];
+          list[k++] = list[c];
+        }
+        list.resize (k);
+      };
+      const auto pair_j = [] (auto &c) { return &c.j; };
+      const auto no_j   = [] (auto &) -> unsigned int   *{ return nullptr; };
+      follow (
+        pairs, [] (Contact &c) -> unsigned int & { return c.i; }, pair_j);
+      follow (
+        wall_contacts, [] (Contact &c) -> unsigned int & { return c.i; }, no_j);
+      follow (
+        bonds,
+        [] (laws::BrittleBond::State<dim> &b) -> unsigned int & { return b.i; },
+        pair_j);
+      follow (
+        wall_bonds,
+        [] (laws::BrittleBond::State<dim> &b) -> unsigned int & { return b.i; },
+        no_j);
+      follow (
+        surface_states,
+        [] (SurfaceState &c) -> unsigned int & { return c.i; },
+        no_j);
+      follow (
+        surface_out,
+        [] (SurfaceContact<dim> &c) -> unsigned int & { return c.particle; },
+        no_j);
+      // This step's records are made again by the next compute().
+      heat.clear ();
+      records.clear ();
+      energy_records.clear ();
+      neighbours.invalidate ();
+    }
+
+    void
     set_periodic (const PeriodicBoundaries<dim> &b) override
     {
       periodic     = b;

@@ -117,6 +117,12 @@ namespace demfe::dem
     virtual void
     set_neighbour_skin (const double skin) = 0;
 
+    /// The particles were renumbered (removal): particle i is now
+    /// @p new_index[i], or numbers::invalid_unsigned_int when removed. The
+    /// contact histories and bonds follow; those of removed particles go.
+    virtual void
+    renumber (const std::vector<unsigned int> &new_index) = 0;
+
     /// Threads for the pair loop (1: serial); results do not depend on it.
     virtual void
     set_threads (const unsigned int n) = 0;

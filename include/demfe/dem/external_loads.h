@@ -40,6 +40,13 @@ namespace demfe::dem
     void
     set_load_factor (const double factor);
 
+    /// Whether any particle carries a point force or moment.
+    bool
+    has_point_loads () const
+    {
+      return !loads.empty ();
+    }
+
   private:
     struct Load
     {
@@ -85,6 +92,13 @@ namespace demfe::dem
 
     bool
     is_driven (const unsigned int i) const;
+
+    /// Whether any particle is driven.
+    bool
+    any () const
+    {
+      return !motions.empty ();
+    }
 
   private:
     struct Motion

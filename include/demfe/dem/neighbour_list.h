@@ -101,6 +101,13 @@ namespace demfe::dem
     void
     keep_incoming (const bool on);
 
+    /// Rebuild at the next update: the particles were renumbered.
+    void
+    invalidate ()
+    {
+      stale = true;
+    }
+
     /// Candidates (i, k) of particle k as the j of a lower row, in
     /// increasing i: the positions [incoming_begin (k), incoming_end (k)) of
     /// the transpose.
@@ -152,6 +159,7 @@ namespace demfe::dem
     std::vector<unsigned int> incoming_positions;
 
     std::size_t builds = 0;
+    bool        stale  = false;
   };
 } // namespace demfe::dem
 

@@ -5,6 +5,7 @@
 
 #include <demfe/dem/vector_ops.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace demfe::dem
@@ -28,6 +29,11 @@ namespace demfe::dem
     /// 1 / J with J of eq. 4 (cylinder) or eq. 5 (sphere).
     std::vector<double>       inverse_inertia;
     std::vector<unsigned int> material;
+    /// Global id of each particle: given once, in the order of add(), and
+    /// kept when particles are removed (the index of a particle is not).
+    std::vector<std::uint64_t> id;
+    /// The id that the next added particle gets.
+    std::uint64_t next_id = 0;
 
     std::size_t
     size () const
@@ -45,6 +51,12 @@ namespace demfe::dem
          const unsigned int            material_id,
          const dealii::Tensor<1, dim> &v,
          const AngularVector<dim>     &omega);
+
+    /// Remove the particles with @p removed[i], keeping the order of the
+    /// others. Returns the new index of each old one, and
+    /// numbers::invalid_unsigned_int for a removed one.
+    std::vector<unsigned int>
+    remove (const std::vector<bool> &removed);
   };
 
   /// Moment of inertia factor J / (m R^2): 1/2 for a cylinder (eq. 4), 2/5

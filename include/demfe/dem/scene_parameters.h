@@ -193,6 +193,11 @@ namespace demfe::dem
     /// Particles inserted at t = 0 are in @p particles already; pouring
     /// happens during the run.
     InsertionInput<dim> insertion;
+    /// Particles whose centre leaves [removal_lower, removal_upper] are
+    /// removed (Removal/Box).
+    bool               removal = false;
+    dealii::Point<dim> removal_lower;
+    dealii::Point<dim> removal_upper;
   };
 
   /// Declare every key of the DEM application for the given counts.
