@@ -150,11 +150,12 @@ main (int argc, char **argv)
       check.is_true ("the bed ends bit for bit as without the removed "
                      "spheres (1 thread)",
                      testing::same_motion (ab, b));
-      check.is_true (
-        "the bed has contacts at the end (their histories were "
-        "renumbered)",
-        ab.summary["final_contacts"]["particle_particle"].get<std::size_t> () >
-          100);
+      const std::size_t bed_contacts =
+        ab.summary["final_contacts"]["particle_particle"].get<std::size_t> ();
+      check.is_true ("the bed ends with " + std::to_string (bed_contacts) +
+                       " pair contacts (> 100), whose tangential and rolling "
+                       "histories crossed the removals",
+                     bed_contacts > 100);
 
       testing::Overrides two = end;
       two.emplace_back ("Parallel/Threads", "2");
