@@ -992,7 +992,10 @@ namespace demfe::dem
     };
 
     dealii::Timer stepping;
-    const auto    monitor_step = [&] ()
+    // The particles each step of this run moved (pouring and removal
+    // change their number; a restart starts counting at its step).
+    std::uint64_t particle_steps = 0;
+    const auto    monitor_step   = [&] ()
     {
       const double dt_new =
         monitor.next_time_step (t, dt, contacts, particles, walls);
@@ -1030,6 +1033,7 @@ namespace demfe::dem
       first_step = false;
       for (++step; step <= steps; ++step)
       {
+        particle_steps += particles.size ();
         central_difference_step (particles, prescribed, t, dt, step == 1);
         if (s.periodic.any ())
           for (dealii::Point<dim> &x : particles.position)
@@ -1088,9 +1092,7 @@ namespace demfe::dem
     summary["wall_time"]          = timer.wall_time ();
     summary["stepping_wall_time"] = stepping.wall_time ();
     summary["particle_steps_per_second"] =
-      stepping.wall_time () > 0.
-        ? particles.size () * steps / stepping.wall_time ()
-        : 0.;
+      stepping.wall_time () > 0. ? particle_steps / stepping.wall_time () : 0.;
     if (s.energy_balance)
       summary["energy"] = energy.summary ();
     if (thermal)
