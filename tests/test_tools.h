@@ -74,6 +74,40 @@ namespace demfe::testing
     return summary;
   }
 
+  /// The final particle arrays and the summary of a 3D run.
+  struct FinalState
+  {
+    std::vector<dealii::Point<3>>      position;
+    std::vector<dealii::Tensor<1, 3>>  velocity;
+    std::vector<dem::AngularVector<3>> angular_velocity;
+    std::vector<dealii::Tensor<1, 3>>  force;
+    std::vector<dem::AngularVector<3>> torque;
+    std::vector<std::uint64_t>         id;
+    nlohmann::json                     summary;
+  };
+
+  /// Run @p prm with @p overrides and keep what the run ends with.
+  inline FinalState
+  run_to_final_state (const std::string &prm, const Overrides &overrides)
+  {
+    dem::Simulation<3> simulation (
+      dem::read_scene_parameters<3> (prm, overrides));
+    FinalState s;
+    s.summary                  = simulation.run ();
+    const dem::Particles<3> &p = simulation.particle_data ();
+    s.position                 = p.position;
+    s.velocity                 = p.velocity;
+    s.angular_velocity         = p.angular_velocity;
+    s.force                    = p.force;
+    s.torque                   = p.torque;
+    s.id                       = p.id;
+    last_run ()                = {prm,
+                                  s.summary["time_step"].get<double> (),
+                                  s.summary["wall_time"].get<double> (),
+                                  ""};
+    return s;
+  }
+
   /// Whether two arrays hold the same bytes (doubles bit for bit).
   template <typename T>
   bool

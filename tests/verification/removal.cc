@@ -21,38 +21,16 @@ using namespace demfe;
 
 namespace
 {
-  struct State
-  {
-    std::vector<dealii::Point<3>>      position;
-    std::vector<dealii::Tensor<1, 3>>  velocity;
-    std::vector<dem::AngularVector<3>> angular_velocity;
-    std::vector<dealii::Tensor<1, 3>>  force;
-    std::vector<dem::AngularVector<3>> torque;
-    std::vector<std::uint64_t>         id;
-    nlohmann::json                     summary;
-  };
+  using State = testing::FinalState;
 
   State
   run (const std::string &prm, const std::string &out, testing::Overrides o)
   {
     o.emplace_back ("Output/Directory", out);
     o.emplace_back ("Output/Progress interval", "0");
-    dem::Simulation<3> simulation (dem::read_scene_parameters<3> (prm, o));
-    State              s;
-    s.summary                  = simulation.run ();
-    const dem::Particles<3> &p = simulation.particle_data ();
-    s.position                 = p.position;
-    s.velocity                 = p.velocity;
-    s.angular_velocity         = p.angular_velocity;
-    s.force                    = p.force;
-    s.torque                   = p.torque;
-    s.id                       = p.id;
-    testing::last_run ()       = {prm,
-                                  s.summary["time_step"].get<double> (),
-                                  s.summary["wall_time"].get<double> (),
-                                  ""};
+    const State s = testing::run_to_final_state (prm, o);
     std::cout << "  " << prm << ": " << s.summary["steps"] << " steps, "
-              << p.size () << " particles left, "
+              << s.id.size () << " particles left, "
               << s.summary.value ("removed_particles", 0) << " removed"
               << std::endl;
     return s;

@@ -19,15 +19,7 @@ using namespace demfe;
 
 namespace
 {
-  struct State
-  {
-    std::vector<dealii::Point<3>>      position;
-    std::vector<dealii::Tensor<1, 3>>  velocity;
-    std::vector<dealii::Tensor<1, 3>>  force;
-    std::vector<dem::AngularVector<3>> angular_velocity;
-    std::vector<dem::AngularVector<3>> torque;
-    nlohmann::json                     summary;
-  };
+  using State = testing::FinalState;
 
   State
   run (const std::string &prm,
@@ -42,19 +34,7 @@ namespace
        {"Output/Energy balance", energy ? "true" : "false"},
        {"Output/Directory", out + "/threads_" + std::to_string (threads)},
        {"Output/Progress interval", "0"}});
-    dem::Simulation<3> simulation (dem::read_scene_parameters<3> (prm, o));
-    State              s;
-    s.summary                  = simulation.run ();
-    const dem::Particles<3> &p = simulation.particle_data ();
-    s.position                 = p.position;
-    s.velocity                 = p.velocity;
-    s.force                    = p.force;
-    s.angular_velocity         = p.angular_velocity;
-    s.torque                   = p.torque;
-    testing::last_run ()       = {prm,
-                                  s.summary["time_step"].get<double> (),
-                                  s.summary["wall_time"].get<double> (),
-                                  ""};
+    const State s = testing::run_to_final_state (prm, o);
     std::cout << "  " << threads << " thread(s), energy balance "
               << (energy ? "on" : "off") << ": " << s.summary["steps"]
               << " steps, " << s.summary["threaded_pair_steps"]
