@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 
 namespace demfe::dem
 {
@@ -115,8 +114,8 @@ namespace demfe::dem
     list.clear ();
     if (n == 0)
     {
-      if (with_incoming)
-        build_incoming ();
+      if (with_first_rows)
+        build_first_rows ();
       return;
     }
 
@@ -272,39 +271,30 @@ namespace demfe::dem
                     list.end ());
       offsets[i + 1] = list.size ();
     }
-    if (with_incoming)
-      build_incoming ();
+    if (with_first_rows)
+      build_first_rows ();
   }
 
   template <int dim>
   void
-  NeighbourList<dim>::keep_incoming (const bool on)
+  NeighbourList<dim>::keep_first_rows (const bool on)
   {
-    with_incoming = on;
-    builds        = 0; // rebuild at the next update
+    with_first_rows = on;
+    builds          = 0; // rebuild at the next update
   }
 
   template <int dim>
   void
-  NeighbourList<dim>::build_incoming ()
+  NeighbourList<dim>::build_first_rows ()
   {
-    // A counting sort by j; rows are scanned in increasing i.
-    AssertThrow (list.size () < std::numeric_limits<unsigned int>::max (),
-                 dealii::ExcMessage ("the neighbour list has more than 2^32 "
-                                     "candidate pairs: too many for the "
-                                     "threaded contact loop"));
     const unsigned int n = n_rows ();
-    incoming_offsets.assign (n + 1, 0);
-    for (const unsigned int j : list)
-      ++incoming_offsets[j + 1];
+    first_rows.resize (n);
     for (unsigned int k = 0; k < n; ++k)
-      incoming_offsets[k + 1] += incoming_offsets[k];
-    incoming_positions.resize (list.size ());
-    std::vector<std::size_t> cursor (incoming_offsets.begin (),
-                                     incoming_offsets.end () - 1);
-    for (unsigned int i = 0; i < n; ++i)
+      first_rows[k] = k;
+    // Rows in increasing i: the first to list k sets it.
+    for (unsigned int i = n; i-- > 0;)
       for (std::size_t c = offsets[i]; c < offsets[i + 1]; ++c)
-        incoming_positions[c] = cursor[list[c]]++;
+        first_rows[list[c]] = i;
   }
 
   template class NeighbourList<2>;

@@ -112,6 +112,24 @@ namespace
   /// The faces of the box [0, side]^dim, an oblique plane through its
   /// centre, a cylinder (a circle in 2D) holding the particles, and a post
   /// that the caller translates, last.
+  /// Whether first_row (k) is the lowest row listing k, or k: the first
+  /// row that lists k in a scan from row 0 up.
+  template <int dim>
+  bool
+  first_rows_match (const NeighbourList<dim> &list)
+  {
+    const unsigned int        unseen = dealii::numbers::invalid_unsigned_int;
+    std::vector<unsigned int> lowest (list.n_rows (), unseen);
+    for (unsigned int i = 0; i < list.n_rows (); ++i)
+      for (std::size_t c = list.row_begin (i); c < list.row_end (i); ++c)
+        if (lowest[list.neighbours ()[c]] == unseen)
+          lowest[list.neighbours ()[c]] = i;
+    for (unsigned int k = 0; k < list.n_rows (); ++k)
+      if (list.first_row (k) != (lowest[k] == unseen ? k : lowest[k]))
+        return false;
+    return true;
+  }
+
   template <int dim>
   std::vector<Wall<dim>>
   test_walls (const double side)
@@ -207,10 +225,12 @@ namespace
 
     NeighbourList<dim> list (skin);
     list.set_periodic (periodic);
+    list.keep_first_rows (true);
     std::vector<Wall<dim>> walls = test_walls<dim> (side);
     WallReach<dim>         reach;
     WallTally              wall_tally;
     unsigned int           mismatched_steps = 0;
+    unsigned int           wrong_first_rows = 0;
     bool                   well_formed      = true;
     std::size_t            contacts         = 0;
     std::size_t            across           = 0;
@@ -223,6 +243,8 @@ namespace
       const Pairs reference = brute_force_contacts (p, periodic);
       if (listed_contacts (p, list, well_formed, periodic) != reference)
         ++mismatched_steps;
+      if (rebuilt && !first_rows_match (list))
+        ++wrong_first_rows;
       contacts += reference.size ();
       for (const auto &[i, j] : reference)
         if ((p.position[j] - p.position[i]).norm () > 0.5 * side)
@@ -260,6 +282,12 @@ namespace
                     0.);
     check.is_true (name.str () + ": rows strictly increasing, j > i",
                    well_formed);
+    check.absolute (name.str () + ": builds with a first row (threaded "
+                                  "loop) other than the lowest row listing "
+                                  "the particle",
+                    wrong_first_rows,
+                    0.,
+                    0.);
     check.is_true (name.str () + ": contacts were found", contacts > 0);
     std::cout << "    walls: " << wall_tally.touching << " touching of "
               << wall_tally.tests << " particle-wall tests, "

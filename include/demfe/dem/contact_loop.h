@@ -57,11 +57,13 @@ namespace demfe::dem
    * With more than one thread (set_threads) the pairs and walls of a purely
    * mechanical step (no bonds, heat, temperature-dependent laws, probes or
    * recorded contacts) are evaluated in parallel over chunks of rows. A
-   * second parallel pass adds the forces per particle in the order of the
-   * serial loop: its contacts with lower rows (the neighbour list's
-   * transpose), the sum of its own row (which the serial loop, too, forms
-   * before adding it), its walls. Every sum is that of one thread, so the
-   * result is bitwise the same for any number of threads.
+   * chunk adds a contact's force at once to a particle whose first
+   * contributing row (NeighbourList::first_row) is its own, in the serial
+   * loop's order; what it owes a particle first reached by a lower chunk
+   * it keeps, and a second parallel pass adds it after the lower chunks'
+   * sums, in chunk order, before the walls. Each particle's forces are thus
+   * summed in the order of the serial loop, so the result is bitwise the
+   * same for any number of threads.
    *
    * Analytic walls (planes and cylinders) are evaluated at their closest
    * point (closest_point, wall_kinematics) with the wall's velocity there;
@@ -260,7 +262,7 @@ namespace demfe::dem
     {
       neighbours = NeighbourList<dim> (skin);
       neighbours.set_periodic (periodic);
-      neighbours.keep_incoming (n_threads > 1);
+      neighbours.keep_first_rows (n_threads > 1);
     }
 
     void
@@ -329,7 +331,7 @@ namespace demfe::dem
     set_threads (const unsigned int n) override
     {
       n_threads = std::max (1u, n);
-      neighbours.keep_incoming (n_threads > 1);
+      neighbours.keep_first_rows (n_threads > 1);
     }
 
     std::size_t
@@ -996,12 +998,20 @@ namespace demfe::dem
     }
 
     /// What a pair contact adds to the particle j of its row (eq. 7, with
-    /// the opposite sign), written by the thread of the row where the force
-    /// pass of j reads it in order.
+    /// the opposite sign).
     struct PairContribution
     {
       dealii::Tensor<1, dim> force_on_i;
       AngularVector<dim>     moment_on_j;
+    };
+
+    /// A force and moment a chunk owes particle k, added in the second
+    /// pass (x + (-y) is x - y, bit for bit).
+    struct Owed
+    {
+      unsigned int           k;
+      dealii::Tensor<1, dim> force;
+      AngularVector<dim>     torque;
     };
 
     /// What a thread found for a range of rows, in (i, j) and (i, w) order.
@@ -1009,8 +1019,10 @@ namespace demfe::dem
     {
       unsigned int first_row;
       unsigned int end_row;
-      /// Each row's sum, first_row first.
-      std::vector<RowSum>       rows;
+      /// What the chunk owes the particles of its rows and of later rows,
+      /// in the order it found them.
+      std::vector<Owed>         owed;
+      std::vector<Owed>         owed_later;
       std::vector<Contact>      contacts;
       std::vector<EnergyRecord> energy;
       std::vector<StoredEnergy> stored;
@@ -1027,19 +1039,20 @@ namespace demfe::dem
     };
 
     /// A threaded step (see the class documentation) in three parallel
-    /// passes over chunks of rows: the pair laws; the forces added per
-    /// particle in the serial order, then its walls; the contact lists
-    /// copied into place. Each particle's sums are those of one thread.
+    /// passes over chunks of rows: the pair laws; the owed forces, then the
+    /// walls; the contact lists copied into place.
     void
     compute_threaded (Particles<dim>               &p,
                       const std::vector<Wall<dim>> &walls,
                       const double                  dt)
     {
-      // Chunks of about equal candidate counts, a few per thread so that
-      // uneven rows balance.
+      // Chunks of about equal candidate counts, two per thread: more chunks
+      // balance uneven rows, but each owes more forces to the next one's
+      // particles (10k bed on two threads: 9.6e6 particle-steps/s with two
+      // per thread, 9.2e6 with four, 9.1e6 with eight).
       const unsigned int n_rows = p.size ();
       const unsigned int n_chunks =
-        std::max (1u, std::min (4 * n_threads, n_rows));
+        std::max (1u, std::min (2 * n_threads, n_rows));
       const std::size_t total = neighbours.row_begin (n_rows);
       chunks.resize (n_chunks);
       unsigned int row = 0;
@@ -1053,7 +1066,6 @@ namespace demfe::dem
         chunks[c].end_row = c + 1 == n_chunks ? n_rows : row;
         row               = chunks[c].end_row;
       }
-      received.resize (total);
       const auto each_chunk = [this, n_chunks] (const auto &work)
       {
         dealii::parallel::apply_to_subranges (
@@ -1068,7 +1080,7 @@ namespace demfe::dem
       };
       each_chunk ([&] (Chunk &chunk) { evaluate_pairs (chunk, p, dt); });
       each_chunk ([&] (Chunk &chunk)
-                  { add_forces_and_walls (chunk, p, walls, dt); });
+                  { add_owed_and_walls (chunk, p, walls, dt); });
 
       std::size_t n_pairs = 0, n_walls = 0;
       for (Chunk &chunk : chunks)
@@ -1119,11 +1131,14 @@ namespace demfe::dem
     }
 
     /// First pass of a threaded step: the pair contacts of the chunk's rows,
-    /// with the same arithmetic as compute_pairs().
+    /// with the same arithmetic as compute_pairs(). A particle first reached
+    /// by this chunk's rows receives its forces at once, as in the serial
+    /// loop; the others are owed them.
     DEMFE_FLATTEN void
-    evaluate_pairs (Chunk &chunk, const Particles<dim> &p, const double dt)
+    evaluate_pairs (Chunk &chunk, Particles<dim> &p, const double dt)
     {
-      chunk.rows.clear ();
+      chunk.owed.clear ();
+      chunk.owed_later.clear ();
       chunk.contacts.clear ();
       chunk.energy.clear ();
       chunk.stored.clear ();
@@ -1141,16 +1156,21 @@ namespace demfe::dem
           const dealii::Point<dim> x_j =
             partner_position (p, i, j, periodic_any);
           if (!overlap (p, i, j, x_j))
-          {
-            received[neighbours.incoming_position (c)] = PairContribution ();
             continue;
-          }
           const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
           History                      h = carried_history (pairs, old, i, j);
           const Parameters   &law = parameters (p.material[i], p.material[j]);
           NormalElasticResult elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-          received[neighbours.incoming_position (c)] = add_to_row (row, k, f);
+          const PairContribution  to_j = add_to_row (row, k, f);
+          if (neighbours.first_row (j) >= chunk.first_row)
+          {
+            p.force[j] -= to_j.force_on_i;
+            p.torque[j] -= to_j.moment_on_j;
+          }
+          else
+            (j < chunk.end_row ? chunk.owed : chunk.owed_later)
+              .push_back ({j, -to_j.force_on_i, -to_j.moment_on_j});
           if (tracking_energy)
           {
             chunk.energy.push_back (
@@ -1160,20 +1180,34 @@ namespace demfe::dem
           chunk.contacts.push_back ({i, j, h});
           chunk.extremes.note (k, i, j, false, elastic);
         }
-        chunk.rows.push_back (row);
+        if (neighbours.first_row (i) >= chunk.first_row)
+          add (p, i, row);
+        else
+          chunk.owed.push_back ({i, row.force, row.torque});
       }
     }
 
-    /// Second pass: the forces on each particle of the chunk's rows in the
-    /// order of one thread, that is its contacts (i, k) with lower rows i,
-    /// its own row's sum, then its walls, evaluated here as in
+    /// Second pass: what the lower chunks and this one owe the particles of
+    /// the chunk's rows, in chunk order (so each particle's sum is in the
+    /// serial loop's order), then their walls, evaluated as in
     /// compute_walls().
     DEMFE_FLATTEN void
-    add_forces_and_walls (Chunk                        &chunk,
-                          Particles<dim>               &p,
-                          const std::vector<Wall<dim>> &walls,
-                          const double                  dt)
+    add_owed_and_walls (Chunk                        &chunk,
+                        Particles<dim>               &p,
+                        const std::vector<Wall<dim>> &walls,
+                        const double                  dt)
     {
+      const auto pay = [&p] (const Owed &o)
+      {
+        p.force[o.k] += o.force;
+        p.torque[o.k] += o.torque;
+      };
+      for (const Chunk *lower = chunks.data (); lower != &chunk; ++lower)
+        for (const Owed &o : lower->owed_later)
+          if (o.k >= chunk.first_row && o.k < chunk.end_row)
+            pay (o);
+      for (const Owed &o : chunk.owed)
+        pay (o);
       chunk.wall_contacts.clear ();
       chunk.wall_forces.clear ();
       chunk.wall_energy.clear ();
@@ -1182,15 +1216,6 @@ namespace demfe::dem
       std::size_t old     = first_of_row (wall_contacts, chunk.first_row);
       for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
       {
-        for (std::size_t e = neighbours.incoming_begin (i);
-             e < neighbours.incoming_end (i);
-             ++e)
-        {
-          // Zero for a candidate out of contact; x - 0 is x, bit for bit.
-          p.force[i] -= received[e].force_on_i;
-          p.torque[i] -= received[e].moment_on_j;
-        }
-        add (p, i, chunk.rows[i - chunk.first_row]);
         const std::uint64_t reach = wall_reach.of (i);
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
@@ -1428,27 +1453,24 @@ namespace demfe::dem
       }
     }
 
-    std::vector<Material>                      materials;
-    ContactLawInput                            input;
-    const std::vector<double>                 *temperature = nullptr;
-    std::unique_ptr<core::TimeFunction>        modulus_factor;
-    std::unique_ptr<core::TimeFunction>        mu_factor;
-    Parameters                                 scaled;
-    std::size_t                                n_materials;
-    std::vector<Parameters>                    table;
-    double                                     bond_gap;
-    std::vector<laws::BrittleBond::Parameters> bond_table;
-    std::vector<laws::BrittleBond::State<dim>> bonds;
-    std::vector<laws::BrittleBond::State<dim>> wall_bonds;
-    std::size_t                                n_broken = 0;
-    NeighbourList<dim>                         neighbours;
-    WallReach<dim>                             wall_reach;
-    unsigned int                               n_threads      = 1;
-    std::size_t                                threaded_steps = 0;
-    std::vector<Chunk>                         chunks;
-    /// What each candidate pair gives its j, in the order of the
-    /// neighbour list's transpose.
-    std::vector<PairContribution>                      received;
+    std::vector<Material>                              materials;
+    ContactLawInput                                    input;
+    const std::vector<double>                         *temperature = nullptr;
+    std::unique_ptr<core::TimeFunction>                modulus_factor;
+    std::unique_ptr<core::TimeFunction>                mu_factor;
+    Parameters                                         scaled;
+    std::size_t                                        n_materials;
+    std::vector<Parameters>                            table;
+    double                                             bond_gap;
+    std::vector<laws::BrittleBond::Parameters>         bond_table;
+    std::vector<laws::BrittleBond::State<dim>>         bonds;
+    std::vector<laws::BrittleBond::State<dim>>         wall_bonds;
+    std::size_t                                        n_broken = 0;
+    NeighbourList<dim>                                 neighbours;
+    WallReach<dim>                                     wall_reach;
+    unsigned int                                       n_threads      = 1;
+    std::size_t                                        threaded_steps = 0;
+    std::vector<Chunk>                                 chunks;
     PeriodicBoundaries<dim>                            periodic;
     bool                                               periodic_any = false;
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;

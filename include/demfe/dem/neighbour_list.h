@@ -32,12 +32,10 @@ namespace demfe::dem
    * (periodic.h); an axis of fewer than three cells is searched whole, so
    * no pair is listed twice.
    *
-   * On request (keep_incoming) the build also keeps the transpose: for
-   * each particle k the candidates (i, k) with i < k, in increasing i, so
-   * that a threaded contact loop can add the forces of a particle's
-   * contacts in the serial order. The transpose is given as the position of
-   * each candidate in it: a loop over the rows writes what k receives
-   * where k will read it in order.
+   * On request (keep_first_rows) the build also keeps, for each particle
+   * k, the first row whose candidates include k (or k itself when no lower
+   * row does): the first row whose contacts can act on k, which a threaded
+   * contact loop needs to add a particle's forces in the serial order.
    */
   template <int dim> class NeighbourList
   {
@@ -97,9 +95,9 @@ namespace demfe::dem
       return builds;
     }
 
-    /// Keep the transpose of the list from the next build on.
+    /// Keep first_row () from the next build on.
     void
-    keep_incoming (const bool on);
+    keep_first_rows (const bool on);
 
     /// Rebuild at the next update: the particles were renumbered.
     void
@@ -108,26 +106,11 @@ namespace demfe::dem
       stale = true;
     }
 
-    /// Candidates (i, k) of particle k as the j of a lower row, in
-    /// increasing i: the positions [incoming_begin (k), incoming_end (k)) of
-    /// the transpose.
-    std::size_t
-    incoming_begin (const unsigned int k) const
-    {
-      return incoming_offsets[k];
-    }
-
-    std::size_t
-    incoming_end (const unsigned int k) const
-    {
-      return incoming_offsets[k + 1];
-    }
-
-    /// Position in the transpose of candidate @p c of neighbours ().
+    /// The lowest i whose row lists k, or k when no row below k lists it.
     unsigned int
-    incoming_position (const std::size_t c) const
+    first_row (const unsigned int k) const
     {
-      return incoming_positions[c];
+      return first_rows[k];
     }
 
   private:
@@ -135,7 +118,7 @@ namespace demfe::dem
     needs_rebuild (const Particles<dim> &p) const;
 
     void
-    build_incoming ();
+    build_first_rows ();
 
     double                  skin_distance;
     PeriodicBoundaries<dim> periodic;
@@ -154,9 +137,8 @@ namespace demfe::dem
     std::vector<unsigned int> cell_start;
     std::vector<unsigned int> by_cell;
 
-    bool                      with_incoming = false;
-    std::vector<std::size_t>  incoming_offsets;
-    std::vector<unsigned int> incoming_positions;
+    bool                      with_first_rows = false;
+    std::vector<unsigned int> first_rows;
 
     std::size_t builds = 0;
     bool        stale  = false;
