@@ -15,19 +15,30 @@ namespace demfe::dem
     /**
      * Cells of edge >= twice the largest radius over the region grown by
      * that radius: a sphere that can touch one inside the region has its
-     * centre there, and any overlapping pair sits in adjacent cells.
+     * centre there, and any overlapping pair sits in adjacent cells. Along
+     * a periodic axis the region is grown by twice the largest radius (a
+     * centre may lie on the face) and a particle within that distance of a
+     * periodic face is also added at its images across the faces, so that
+     * the test sees every pair at its minimum image.
      */
     template <int dim> class OverlapGrid
     {
     public:
-      OverlapGrid (const InsertionRegion<dim> &region,
-                   const double                largest_radius,
-                   const std::size_t           expected)
+      OverlapGrid (const InsertionRegion<dim>    &region,
+                   const PeriodicBoundaries<dim> &periodic,
+                   const double                   largest_radius,
+                   const std::size_t              expected)
           : lower (region.lower)
           , edge (2. * largest_radius)
+          , reach (2. * largest_radius)
+          , periodic (periodic)
       {
+        std::array<double, dim> grown;
         for (unsigned int d = 0; d < dim; ++d)
-          lower[d] -= largest_radius;
+        {
+          grown[d] = (periodic.axis[d] ? 2. : 1.) * largest_radius;
+          lower[d] -= grown[d];
+        }
         const double max_cells = std::max (8. * expected, 4096.);
         for (;;)
         {
@@ -35,7 +46,7 @@ namespace demfe::dem
           for (unsigned int d = 0; d < dim; ++d)
           {
             const double extent =
-              region.upper[d] - region.lower[d] + 2. * largest_radius;
+              region.upper[d] - region.lower[d] + 2. * grown[d];
             n[d] = static_cast<unsigned int> (
                      std::min (std::floor (extent / edge), 1e6)) +
                    1;
@@ -54,12 +65,31 @@ namespace demfe::dem
       void
       add (const dealii::Point<dim> &x, const double r)
       {
-        std::array<int, dim> c;
-        if (!coordinates (x, c))
-          return; // too far away to touch anything inside the region
-        cells[index (c)].push_back (points.size ());
-        points.push_back (x);
-        radii.push_back (r);
+        add_one (x, r);
+        if (!periodic.any ())
+          return;
+        // The images shifted by -1, 0 or +1 period along each periodic
+        // axis, where x is near the face that shift crosses.
+        unsigned int n_images = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+          n_images *= 3;
+        for (unsigned int m = 1; m < n_images; ++m)
+        {
+          dealii::Point<dim> image = x;
+          bool               near  = true;
+          for (unsigned int d = 0, code = m; d < dim; ++d, code /= 3)
+          {
+            const int shift = static_cast<int> (code % 3) - 1;
+            if (shift == 0)
+              continue;
+            const double face =
+              periodic.lower[d] + (shift > 0 ? periodic.length[d] : 0.);
+            near = near && periodic.axis[d] && std::abs (x[d] - face) < reach;
+            image[d] -= shift * periodic.length[d];
+          }
+          if (near)
+            add_one (image, r);
+        }
       }
 
       bool
@@ -92,6 +122,17 @@ namespace demfe::dem
       }
 
     private:
+      void
+      add_one (const dealii::Point<dim> &x, const double r)
+      {
+        std::array<int, dim> c;
+        if (!coordinates (x, c))
+          return; // too far away to touch anything inside the region
+        cells[index (c)].push_back (points.size ());
+        points.push_back (x);
+        radii.push_back (r);
+      }
+
       /// Cell of @p x, clamped; false when @p x is outside the grid.
       bool
       coordinates (const dealii::Point<dim> &x, std::array<int, dim> &c) const
@@ -116,8 +157,11 @@ namespace demfe::dem
         return k;
       }
 
-      dealii::Point<dim>                     lower;
-      double                                 edge;
+      dealii::Point<dim> lower;
+      double             edge;
+      /// The largest distance at which two centres can overlap.
+      double                                 reach;
+      PeriodicBoundaries<dim>                periodic;
       std::array<unsigned int, dim>          n;
       std::vector<std::vector<unsigned int>> cells;
       std::vector<dealii::Point<dim>>        points;
@@ -133,10 +177,27 @@ namespace demfe::dem
   } // namespace
 
   template <int dim>
-  Insertion<dim>::Insertion (const InsertionInput<dim> &input)
+  Insertion<dim>::Insertion (const InsertionInput<dim>     &input,
+                             const PeriodicBoundaries<dim> &periodic)
       : input (input)
+      , periodic (periodic)
       , rng (input.seed)
   {
+    InsertionRegion<dim> &region = this->input.region;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      const double period_end = periodic.lower[d] + periodic.length[d];
+      const double slack      = 1e-12 * periodic.length[d];
+      region.whole_period[d] =
+        !region.cylinder && periodic.axis[d] &&
+        std::abs (region.lower[d] - periodic.lower[d]) <= slack &&
+        std::abs (region.upper[d] - period_end) <= slack;
+      if (region.whole_period[d])
+      {
+        region.lower[d] = periodic.lower[d];
+        region.upper[d] = period_end;
+      }
+    }
   }
 
   template <int dim>
@@ -224,7 +285,7 @@ namespace demfe::dem
     double       existing_largest = largest;
     for (const double q : r)
       existing_largest = std::max (existing_largest, q);
-    OverlapGrid<dim> grid (region, existing_largest, x.size ());
+    OverlapGrid<dim> grid (region, periodic, existing_largest, x.size ());
     for (unsigned int i = 0; i < x.size (); ++i)
       grid.add (x[i], r[i]);
 
@@ -297,7 +358,7 @@ namespace demfe::dem
     double                      largest = input.radius.largest ();
     for (const double q : r)
       largest = std::max (largest, q);
-    OverlapGrid<dim> grid (region, largest, x.size () + count);
+    OverlapGrid<dim> grid (region, periodic, largest, x.size () + count);
     for (unsigned int i = 0; i < x.size (); ++i)
       grid.add (x[i], r[i]);
 

@@ -134,7 +134,8 @@ namespace demfe::dem
     if (!cylinder)
     {
       for (unsigned int d = 0; d < dim; ++d)
-        if (x[d] - r < lower[d] || x[d] + r > upper[d])
+        if (whole_period[d] ? x[d] < lower[d] || x[d] >= upper[d]
+                            : x[d] - r < lower[d] || x[d] + r > upper[d])
           return false;
       return true;
     }
@@ -157,7 +158,11 @@ namespace demfe::dem
     {
       dealii::Point<dim> x;
       for (unsigned int d = 0; d < dim; ++d)
-        x[d] = lower[d] + r + (upper[d] - lower[d] - 2. * r) * uniform_01 (rng);
+      {
+        const double margin = whole_period[d] ? 0. : r;
+        x[d]                = lower[d] + margin +
+               (upper[d] - lower[d] - 2. * margin) * uniform_01 (rng);
+      }
       if (contains (x, r))
         return x;
     }
@@ -240,7 +245,9 @@ namespace demfe::dem
                          (dimension == 2 ? "1, 1" : "1, 1, 1"),
                        Anything (),
                        "Region box: 'xmin, ymin[, zmin]; xmax, ymax[, zmax]' "
-                       "[m].");
+                       "[m]. Along a periodic axis of Walls/Box it must lie "
+                       "within the periodic extent; spanning all of it, "
+                       "spheres may cross the periodic faces.");
     prm.declare_entry ("Cylinder base centre",
                        zero_vector,
                        Anything (),

@@ -241,6 +241,37 @@ namespace demfe::dem
             " m (a particle must not reach two images of another)"));
     }
 
+    /// Refuse an insertion region that reaches beyond the periodic extent
+    /// along a periodic axis: its particles would be wrapped onto others.
+    template <int dim>
+    void
+    check_insertion_in_period (const SceneParameters<dim> &s)
+    {
+      const InsertionRegion<dim> &region = s.insertion.region;
+      if (s.insertion.method == InsertionMethod::none || !s.periodic.any ())
+        return;
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        const double lower = s.periodic.lower[d];
+        const double upper = lower + s.periodic.length[d];
+        const double slack = 1e-12 * s.periodic.length[d];
+        AssertThrow (
+          !s.periodic.axis[d] || (region.lower[d] >= lower - slack &&
+                                  region.upper[d] <= upper + slack),
+          dealii::ExcMessage (
+            "parameter 'Insertion/" +
+            std::string (region.cylinder ? "Cylinder base centre" : "Box") +
+            "': the insertion region spans [" +
+            core::format_number (region.lower[d]) + ", " +
+            core::format_number (region.upper[d]) + "] m along the periodic " +
+            std::string (1, "xyz"[d]) +
+            " axis; allowed: within the periodic "
+            "extent [" +
+            core::format_number (lower) + ", " + core::format_number (upper) +
+            "] m of 'Walls/Box'"));
+      }
+    }
+
     /// The wall of a 'Cylinder k' subsection, its thermal boundary and its
     /// motion.
     template <int dim, typename MaterialCheck>
@@ -1420,9 +1451,10 @@ namespace demfe::dem
         refuse (!s.probe_contacts.empty (), "'Output/Probe contacts'");
       }
     }
+    check_insertion_in_period (s);
     if (s.insertion.method != InsertionMethod::none && !s.insertion.pouring ())
       for (const ParticleInput<dim> &in :
-           Insertion<dim> (s.insertion).fill (s.particles))
+           Insertion<dim> (s.insertion, s.periodic).fill (s.particles))
         s.particles.push_back (in);
     check_particles_against_cylinders (counts, s);
     check_periodic_extent (s);

@@ -315,7 +315,7 @@ namespace demfe::dem
 
     if (p.insertion.pouring ())
     {
-      pouring = std::make_unique<Insertion<dim>> (p.insertion);
+      pouring = std::make_unique<Insertion<dim>> (p.insertion, p.periodic);
       if (p.impact_velocity == 0.)
         impact_velocity =
           std::max (impact_velocity,

@@ -9,6 +9,10 @@
 //    particle inside the region, no two overlap (all pairs tested here),
 //    the same seed gives the same particles; too many particles are refused
 //    with the count reached.
+//  - Periodic boxes: a fill of a fully periodic 3D box and of a 2D box
+//    periodic along x, then a poured batch into the 3D one: no two
+//    particles overlap at their minimum image, and spheres cross every
+//    periodic face (none the walled one).
 //  - Lattices: cubic 10 x 10 x 10 sites, hexagonal 2D rows of 10 and 9.
 //  - Walls/Box with an open top equals the five explicit planes.
 #include "../test_tools.h"
@@ -77,6 +81,112 @@ namespace
                       : 0;
     }
     return {overlaps, outside};
+  }
+
+  template <int dim>
+  dealii::Point<dim>
+  unit_corner ()
+  {
+    dealii::Point<dim> x;
+    for (unsigned int d = 0; d < dim; ++d)
+      x[d] = 1.;
+    return x;
+  }
+
+  /// Pairs overlapping at their minimum image (all pairs tested), and the
+  /// particles whose sphere crosses the lower or upper face along each
+  /// axis of the box from the origin to @p upper.
+  template <int dim>
+  std::pair<unsigned int, std::array<unsigned int, dim>>
+  periodic_defects (const std::vector<dem::ParticleInput<dim>> &p,
+                    const dem::PeriodicBoundaries<dim>         &periodic,
+                    const dealii::Point<dim> &upper = unit_corner<dim> ())
+  {
+    unsigned int                  overlaps = 0;
+    std::array<unsigned int, dim> crossing{};
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        if (p[i].position[d] < p[i].radius ||
+            p[i].position[d] > upper[d] - p[i].radius)
+          ++crossing[d];
+      for (unsigned int j = i + 1; j < p.size (); ++j)
+        overlaps +=
+          periodic.minimum_image (p[j].position - p[i].position).norm () <
+              (p[i].radius + p[j].radius) * (1. - 1e-12)
+            ? 1
+            : 0;
+    }
+    return {overlaps, crossing};
+  }
+
+  template <int dim>
+  dem::PeriodicBoundaries<dim>
+  unit_periodic_box (const unsigned int n_axes)
+  {
+    dem::PeriodicBoundaries<dim> periodic;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      periodic.axis[d]   = d < n_axes;
+      periodic.length[d] = 1.;
+    }
+    return periodic;
+  }
+
+  /// Fill (and for a fully periodic box pour into) the unit box with
+  /// @p n_axes periodic axes at a solid fraction where random spheres
+  /// often cross the faces.
+  template <int dim>
+  void
+  check_periodic_fill (testing::Checker  &check,
+                       const unsigned int n_axes,
+                       const unsigned int n)
+  {
+    const dem::PeriodicBoundaries<dim> periodic =
+      unit_periodic_box<dim> (n_axes);
+    dem::InsertionInput<dim> in =
+      random_input<dim> (n, 0.01 * (dim - 1), 0.02 * (dim - 1));
+    auto              p    = dem::Insertion<dim> (in, periodic).fill ({});
+    const std::string name = std::to_string (dim) + "D box periodic along " +
+                             (n_axes == dim ? "all axes" : "x");
+    const auto check_defects = [&] (const std::string &what)
+    {
+      const auto [overlaps, crossing] = periodic_defects<dim> (p, periodic);
+      check.absolute (
+        what + ": pairs overlapping at their minimum image", overlaps, 0., 0.);
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        const std::string axis (1, "xyz"[d]);
+        if (periodic.axis[d])
+          check.is_true (what + ": spheres cross the periodic faces along " +
+                           axis + " (" + std::to_string (crossing[d]) + ")",
+                         crossing[d] > 0);
+        else
+          check.absolute (what + ": spheres crossing the walled faces along " +
+                            axis,
+                          crossing[d],
+                          0.,
+                          0.);
+      }
+    };
+    check.absolute (name + ": particles placed", p.size (), n, 0.);
+    check_defects (name);
+    if (n_axes < dim)
+      return;
+    in.interval            = 0.01;
+    in.particles_per_batch = n / 4;
+    in.n_particles         = n / 4;
+    std::vector<dealii::Point<dim>> x;
+    std::vector<double>             r;
+    for (const auto &q : p)
+    {
+      x.push_back (q.position);
+      r.push_back (q.radius);
+    }
+    const auto batch = dem::Insertion<dim> (in, periodic).pour (0., 1e-3, x, r);
+    check.absolute (name + ": poured particles", batch.size (), n / 4, 0.);
+    p.insert (p.end (), batch.begin (), batch.end ());
+    check_defects (name + ", with a poured batch");
   }
 
   template <int dim>
@@ -216,6 +326,32 @@ main (int argc, char **argv)
             (start == std::string::npos ? message : message.substr (start)),
           message.find ("could be placed") != std::string::npos &&
             message.find ("packing fraction") != std::string::npos);
+      }
+
+      check_periodic_fill<3> (check, 3, 1200);
+      check_periodic_fill<2> (check, 1, 500);
+      {
+        // The same through the prm: Walls/Box periodic along x and y.
+        const auto s =
+          dem::read_scene_parameters<3> (scenes + "/periodic_fill.prm");
+        const std::string name          = "periodic_fill.prm";
+        const auto [overlaps, crossing] = periodic_defects<3> (
+          s.particles, s.periodic, dealii::Point<3> (0.04, 0.04, 0.02));
+        check.absolute (name + ": particles", s.particles.size (), 300., 0.);
+        check.absolute (name + ": pairs overlapping at their minimum image",
+                        overlaps,
+                        0.,
+                        0.);
+        check.is_true (name +
+                         ": spheres cross the periodic faces along x "
+                         "and y (" +
+                         std::to_string (crossing[0]) + ", " +
+                         std::to_string (crossing[1]) + ")",
+                       crossing[0] > 0 && crossing[1] > 0);
+        check.absolute (name + ": spheres crossing the walled faces along z",
+                        crossing[2],
+                        0.,
+                        0.);
       }
 
       // Lattices: R = 0.05, spacing 0.1 in the unit box: cubic 10^3 sites;

@@ -3,6 +3,7 @@
 
 #include <demfe/dem/checkpoint.h>
 #include <demfe/dem/insertion_input.h>
+#include <demfe/dem/periodic.h>
 #include <demfe/dem/scene_parameters.h>
 
 #include <random>
@@ -18,11 +19,17 @@ namespace demfe::dem
    * 3^dim cells around it), not by testing all pairs. All random numbers
    * come from one std::mt19937_64 seeded by the prm, so a seed gives the
    * same particles; save() and load() carry its state across a restart.
+   *
+   * With periodic boundaries the overlap test sees the particles across
+   * the periodic faces, and a box that spans a whole period along a
+   * periodic axis (InsertionRegion::whole_period) places centres anywhere
+   * in it, so that the fill has no seam at the faces.
    */
   template <int dim> class Insertion
   {
   public:
-    explicit Insertion (const InsertionInput<dim> &input);
+    explicit Insertion (const InsertionInput<dim>     &input,
+                        const PeriodicBoundaries<dim> &periodic = {});
 
     /// The lattice or random fill, avoiding @p existing; refuses (naming
     /// the count reached and the packing fraction) when it cannot place
@@ -62,10 +69,11 @@ namespace demfe::dem
     ParticleInput<dim>
     make_particle (const dealii::Point<dim> &x, const double radius);
 
-    InsertionInput<dim> input;
-    std::mt19937_64     rng;
-    unsigned int        inserted = 0;
-    unsigned long       batches  = 0;
+    InsertionInput<dim>     input;
+    PeriodicBoundaries<dim> periodic;
+    std::mt19937_64         rng;
+    unsigned int            inserted = 0;
+    unsigned long           batches  = 0;
   };
 } // namespace demfe::dem
 

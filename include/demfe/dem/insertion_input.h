@@ -6,6 +6,7 @@
 
 #include <demfe/core/prm_scope.h>
 
+#include <array>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -60,13 +61,18 @@ namespace demfe::dem
   /**
    * @brief Where particles are inserted: an axis-aligned box, or a cylinder
    * whose axis is the last coordinate (z in 3D; in 2D a rectangle
-   * |x - x_c| <= R). A particle is inside when its whole sphere is.
+   * |x - x_c| <= R). A particle is inside when its whole sphere is, except
+   * along an axis where a box spans a whole period of periodic boundaries
+   * (whole_period): there any centre in [lower, upper) is inside, and the
+   * sphere may cross the periodic face.
    */
   template <int dim> struct InsertionRegion
   {
     bool               cylinder = false;
     dealii::Point<dim> lower;
     dealii::Point<dim> upper;
+    /// Box only: the axes along which [lower, upper) is one period.
+    std::array<bool, dim> whole_period{};
     /// Cylinder: centre of the base, radius, height.
     dealii::Point<dim> base;
     double             radius = 0.;
