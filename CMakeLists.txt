@@ -39,6 +39,15 @@ endfunction()
 demfe_add_library(core)
 target_link_libraries(demfe_core nlohmann_json::nlohmann_json)
 demfe_add_library(dem)
+# The contact loops are instantiated in contact_model_<normal slot>.cc. GCC's
+# -O2 vectorizes only with its "very cheap" cost model; with the dynamic one
+# it pairs the Tensor arithmetic of the contact kinematics and laws into SSE2
+# instructions (IEEE results unchanged; doc/benchmarks.md, "Vectorized
+# contact arithmetic").
+file(GLOB demfe_contact_models CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/dem/contact_model_*.cc)
+set_source_files_properties(${demfe_contact_models}
+  PROPERTIES COMPILE_OPTIONS -fvect-cost-model=dynamic)
 # Assimp reads the STL files of surface walls (it comes with deal.II).
 target_link_libraries(demfe_dem demfe_core assimp)
 demfe_add_library(fem)
@@ -49,6 +58,7 @@ demfe_add_library(coupling)
 target_link_libraries(demfe_coupling demfe_dem demfe_fem)
 
 add_subdirectory(applications)
+add_subdirectory(benchmarks)
 
 enable_testing()
 add_subdirectory(tests)

@@ -15,8 +15,8 @@ namespace demfe::dem
     constexpr char magic[8] = {'D', 'E', 'M', 'F', 'E', 'C', 'K', '1'};
     // 2: surface motion and contacts, the thermal surface terms and the
     // stability monitor's counters joined the payload. 4: the particles'
-    // global ids.
-    constexpr std::uint32_t version = 4;
+    // global ids. 5: contact histories without the empty slots' padding.
+    constexpr std::uint32_t version = 5;
 
     struct Header
     {

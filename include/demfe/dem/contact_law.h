@@ -60,9 +60,13 @@ namespace demfe::dem
     /// Per contact, carried from step to step while the contact lasts.
     struct History
     {
-      typename Normal::template History<dim>     normal;
-      typename Tangential::template History<dim> tangential;
-      typename Rolling::template History<dim>    rolling;
+      // An empty slot history takes no room (and leaves no padding, which
+      // the contact lists and checkpoints would carry): 24 B, not 40, for
+      // Hertz-Mindlin.
+      [[no_unique_address]] typename Normal::template History<dim> normal;
+      [[no_unique_address]] typename Tangential::template History<dim>
+        tangential;
+      [[no_unique_address]] typename Rolling::template History<dim> rolling;
     };
 
     static Parameters

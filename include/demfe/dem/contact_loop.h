@@ -16,6 +16,7 @@
 #include <demfe/dem/walls.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -562,6 +563,14 @@ namespace demfe::dem
       History      history;
     };
 
+    /// Candidates of one row that touch it, found before any is evaluated.
+    struct TouchingBlock
+    {
+      static constexpr unsigned int  size = 64;
+      std::array<unsigned int, size> j;
+      unsigned int                   n;
+    };
+
     /// The forces and moments of particle i's own row (its contacts (i, j),
     /// j > i), summed before they are added to it: the serial and the
     /// threaded loop then form the same sums.
@@ -698,57 +707,63 @@ namespace demfe::dem
       const bool thermal_law = !plain && temperature != nullptr;
       const bool images      = !plain && periodic_any;
       next_pairs.clear ();
-      std::size_t                      old          = 0;
-      std::size_t                      bond_cursor  = 0;
-      unsigned int                     probe_cursor = 0;
-      const std::vector<unsigned int> &candidates   = neighbours.neighbours ();
+      std::size_t   old          = 0;
+      std::size_t   bond_cursor  = 0;
+      unsigned int  probe_cursor = 0;
+      TouchingBlock touching;
       for (unsigned int i = 0; i < p.size (); ++i)
       {
         RowSum row;
-        for (std::size_t c = neighbours.row_begin (i);
-             c < neighbours.row_end (i);
-             ++c)
+        for (std::size_t b = neighbours.row_begin (i);
+             b < neighbours.row_end (i);
+             b += TouchingBlock::size)
         {
-          const unsigned int       j   = candidates[c];
-          const dealii::Point<dim> x_j = partner_position (p, i, j, images);
-          const bool               overlapping = overlap (p, i, j, x_j);
-          laws::BrittleBond::State<dim> *bond =
-            with_bonds ? intact_bond (bonds, bond_cursor, i, j) : nullptr;
-          if (!overlapping && bond == nullptr)
-            continue;
-          const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
-          if (bond != nullptr)
+          // With bonds every candidate goes on: a bond holds apart pairs.
+          find_touching (p, i, b, images, with_bonds, touching);
+          for (unsigned int t = 0; t < touching.n; ++t)
           {
-            const unsigned int m = p.material[i] * n_materials + p.material[j];
-            const ContactForce<dim> f = bond_force (k, m, *bond, dt);
-            if (bond->intact)
+            const unsigned int       j   = touching.j[t];
+            const dealii::Point<dim> x_j = partner_position (p, i, j, images);
+            const bool               overlapping = overlap (p, i, j, x_j);
+            laws::BrittleBond::State<dim> *bond =
+              with_bonds ? intact_bond (bonds, bond_cursor, i, j) : nullptr;
+            if (!overlapping && bond == nullptr)
+              continue;
+            const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
+            if (bond != nullptr)
             {
-              apply (p, k, j, f, row);
-              if (observed)
-                probe_cursor = observe_bond (
-                  k, false, i, j, x_j, f, m, *bond, {}, probe_cursor);
-              continue;
+              const unsigned int m =
+                p.material[i] * n_materials + p.material[j];
+              const ContactForce<dim> f = bond_force (k, m, *bond, dt);
+              if (bond->intact)
+              {
+                apply (p, k, j, f, row);
+                if (observed)
+                  probe_cursor = observe_bond (
+                    k, false, i, j, x_j, f, m, *bond, {}, probe_cursor);
+                continue;
+              }
+              ++n_broken; // the cohesionless law takes over from this step
+              if (!overlapping)
+                continue;
             }
-            ++n_broken; // the cohesionless law takes over from this step
-            if (!overlapping)
-              continue;
+            History           h = carried_history (pairs, old, i, j);
+            const Parameters &law =
+              thermal_law
+                ? at_temperature (p.material[i],
+                                  p.material[j],
+                                  0.5 * ((*temperature)[i] + (*temperature)[j]),
+                                  scaled)
+                : parameters (p.material[i], p.material[j]);
+            NormalElasticResult     elastic;
+            const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
+            apply (p, k, j, f, row);
+            if (observed)
+              probe_cursor = observe (
+                k, false, i, j, x_j, f, law, h, elastic, {}, probe_cursor);
+            next_pairs.push_back ({i, j, h});
+            note_overlap (k, i, j, false, elastic);
           }
-          History           h = carried_history (pairs, old, i, j);
-          const Parameters &law =
-            thermal_law
-              ? at_temperature (p.material[i],
-                                p.material[j],
-                                0.5 * ((*temperature)[i] + (*temperature)[j]),
-                                scaled)
-              : parameters (p.material[i], p.material[j]);
-          NormalElasticResult     elastic;
-          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-          apply (p, k, j, f, row);
-          if (observed)
-            probe_cursor = observe (
-              k, false, i, j, x_j, f, law, h, elastic, {}, probe_cursor);
-          next_pairs.push_back ({i, j, h});
-          note_overlap (k, i, j, false, elastic);
         }
         add (p, i, row);
       }
@@ -940,6 +955,30 @@ namespace demfe::dem
                       const bool            images) const
     {
       return images ? image_of (p.position[i], p.position[j]) : p.position[j];
+    }
+
+    /// The candidates of row i from @p begin on (at most a block) that
+    /// overlap i, or all of them when @p all. Without a branch per
+    /// candidate: about half the candidates of a packed bed touch, so the
+    /// branch was a coin toss (doc/benchmarks.md, "Contact arithmetic").
+    void
+    find_touching (const Particles<dim> &p,
+                   const unsigned int    i,
+                   const std::size_t     begin,
+                   const bool            images,
+                   const bool            all,
+                   TouchingBlock        &block) const
+    {
+      const std::size_t end =
+        std::min (begin + TouchingBlock::size, neighbours.row_end (i));
+      const std::vector<unsigned int> &candidates = neighbours.neighbours ();
+      block.n                                     = 0;
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        const unsigned int j = candidates[c];
+        block.j[block.n]     = j;
+        block.n += all || overlap (p, i, j, partner_position (p, i, j, images));
+      }
     }
 
     static bool
@@ -1142,43 +1181,45 @@ namespace demfe::dem
       chunk.contacts.clear ();
       chunk.energy.clear ();
       chunk.stored.clear ();
-      chunk.extremes  = Extremes ();
-      std::size_t old = first_of_row (pairs, chunk.first_row);
-      const std::vector<unsigned int> &candidates = neighbours.neighbours ();
+      chunk.extremes    = Extremes ();
+      std::size_t   old = first_of_row (pairs, chunk.first_row);
+      TouchingBlock touching;
       for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
       {
         RowSum row;
-        for (std::size_t c = neighbours.row_begin (i);
-             c < neighbours.row_end (i);
-             ++c)
+        for (std::size_t b = neighbours.row_begin (i);
+             b < neighbours.row_end (i);
+             b += TouchingBlock::size)
         {
-          const unsigned int       j = candidates[c];
-          const dealii::Point<dim> x_j =
-            partner_position (p, i, j, periodic_any);
-          if (!overlap (p, i, j, x_j))
-            continue;
-          const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
-          History                      h = carried_history (pairs, old, i, j);
-          const Parameters   &law = parameters (p.material[i], p.material[j]);
-          NormalElasticResult elastic;
-          const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
-          const PairContribution  to_j = add_to_row (row, k, f);
-          if (neighbours.first_row (j) >= chunk.first_row)
+          find_touching (p, i, b, periodic_any, false, touching);
+          for (unsigned int t = 0; t < touching.n; ++t)
           {
-            p.force[j] -= to_j.force_on_i;
-            p.torque[j] -= to_j.moment_on_j;
+            const unsigned int       j = touching.j[t];
+            const dealii::Point<dim> x_j =
+              partner_position (p, i, j, periodic_any);
+            const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
+            History                      h = carried_history (pairs, old, i, j);
+            const Parameters   &law = parameters (p.material[i], p.material[j]);
+            NormalElasticResult elastic;
+            const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
+            const PairContribution  to_j = add_to_row (row, k, f);
+            if (neighbours.first_row (j) >= chunk.first_row)
+            {
+              p.force[j] -= to_j.force_on_i;
+              p.torque[j] -= to_j.moment_on_j;
+            }
+            else
+              (j < chunk.end_row ? chunk.owed : chunk.owed_later)
+                .push_back ({j, -to_j.force_on_i, -to_j.moment_on_j});
+            if (tracking_energy)
+            {
+              chunk.energy.push_back (
+                {i, j, false, false, k.normal, k.arm_i, k.arm_j, f, {}});
+              chunk.stored.push_back (Law::stored_energy (k, law, h, elastic));
+            }
+            chunk.contacts.push_back ({i, j, h});
+            chunk.extremes.note (k, i, j, false, elastic);
           }
-          else
-            (j < chunk.end_row ? chunk.owed : chunk.owed_later)
-              .push_back ({j, -to_j.force_on_i, -to_j.moment_on_j});
-          if (tracking_energy)
-          {
-            chunk.energy.push_back (
-              {i, j, false, false, k.normal, k.arm_i, k.arm_j, f, {}});
-            chunk.stored.push_back (Law::stored_energy (k, law, h, elastic));
-          }
-          chunk.contacts.push_back ({i, j, h});
-          chunk.extremes.note (k, i, j, false, elastic);
         }
         if (neighbours.first_row (i) >= chunk.first_row)
           add (p, i, row);

@@ -1,0 +1,140 @@
+// The cost of one contact pass per law composition: the real ContactLoop on a
+// frozen bed (positions fixed, so the contact set does not change), timed
+// over many steps on one and on two threads. What it reports is the engine's
+// cost per contact, without integration, walls, output or the list builds
+// (one build, at the first pass).
+//
+//   demfe-bench-contact <particle file> [steps]
+
+#include <deal.II/base/timer.h>
+
+#include <demfe/dem/contact_model.h>
+#include <demfe/dem/particle_file.h>
+#include <demfe/dem/particles.h>
+#include <demfe/dem/scene_parameters.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+  using namespace demfe::dem;
+
+  struct Composition
+  {
+    const char     *name;
+    ContactLawInput input;
+  };
+
+  std::vector<Composition>
+  compositions ()
+  {
+    ContactLawInput base;
+    base.restitution = 0.5;
+    base.friction    = 0.5;
+    std::vector<Composition> list;
+    const auto add = [&] (const char *name, const ContactLawChoice choice)
+    {
+      ContactLawInput input = base;
+      input.choice          = choice;
+      if (choice.rolling == RollingResistanceModel::elastic_plastic)
+      {
+        input.rolling_resistance_length  = 1e-4;
+        input.twisting_resistance_length = 1e-4;
+      }
+      list.push_back ({name, input});
+    };
+    add ("linear + linear dashpot + coulomb",
+         {NormalForceModel::linear,
+          NormalDampingModel::linear,
+          TangentialForceModel::coulomb,
+          RollingResistanceModel::none});
+    add ("hertz + hunt_crossley + mindlin (packing bench)",
+         {NormalForceModel::hertz,
+          NormalDampingModel::hunt_crossley,
+          TangentialForceModel::mindlin,
+          RollingResistanceModel::none});
+    add ("hertz + hunt_crossley + mindlin + rolling",
+         {NormalForceModel::hertz,
+          NormalDampingModel::hunt_crossley,
+          TangentialForceModel::mindlin,
+          RollingResistanceModel::elastic_plastic});
+    add ("thornton + mindlin",
+         {NormalForceModel::thornton,
+          NormalDampingModel::none,
+          TangentialForceModel::mindlin,
+          RollingResistanceModel::none});
+    return list;
+  }
+} // namespace
+
+int
+main (int argc, char **argv)
+{
+  if (argc < 2)
+  {
+    std::fprintf (stderr,
+                  "usage: demfe-bench-contact <particle file> [steps]\n");
+    return 1;
+  }
+  const int steps = argc > 2 ? std::atoi (argv[2]) : 1000;
+  if (steps < 1)
+  {
+    std::fprintf (stderr, "steps = %s: must be at least 1\n", argv[2]);
+    return 1;
+  }
+  const std::vector<Material>         materials = {{2500., 5e6, 0.3, 1.}};
+  const std::vector<ParticleInput<3>> file =
+    read_particle_file<3> (argv[1], "particle file", 1, 0.);
+  // Random velocities: at 1 um/s the tangential springs stay below the
+  // Coulomb limit over the run (a bed at rest); at 1 mm/s most contacts slip
+  // (a flowing bed), which adds the radial return.
+  const auto bed_moving_at = [&] (const double speed)
+  {
+    std::mt19937                     rng (1);
+    std::normal_distribution<double> velocity (0., speed);
+    Particles<3>                     bed;
+    for (const ParticleInput<3> &q : file)
+    {
+      dealii::Tensor<1, 3> v, omega;
+      for (unsigned int d = 0; d < 3; ++d)
+      {
+        v[d]     = velocity (rng);
+        omega[d] = velocity (rng) / q.radius;
+      }
+      bed.add (q.position, q.radius, materials[0].density, 1., 0, v, omega);
+    }
+    return bed;
+  };
+  std::printf ("%zu particles, %d steps per run\n", file.size (), steps);
+  std::printf ("| composition | speed [m/s] | threads | pair contacts | "
+               "ns per contact | particle-steps/s |\n"
+               "|---|---|---|---|---|---|\n");
+  for (const Composition &c : compositions ())
+    for (const double speed : {1e-6, 1e-3})
+      for (const unsigned int threads : {1u, 2u})
+      {
+        Particles<3>                     p = bed_moving_at (speed);
+        std::unique_ptr<ContactModel<3>> model =
+          make_contact_model<3> (materials, c.input);
+        model->set_neighbour_skin (0.5e-3);
+        model->set_threads (threads);
+        model->compute (p, {}, 1e-5); // builds the list
+        dealii::Timer timer;
+        for (int s = 0; s < steps; ++s)
+          model->compute (p, {}, 1e-5);
+        timer.stop ();
+        const double      seconds  = timer.wall_time ();
+        const std::size_t contacts = model->n_pair_contacts ();
+        std::printf ("| %s | %g | %u | %zu | %.1f | %.3e |\n",
+                     c.name,
+                     speed,
+                     threads,
+                     contacts,
+                     1e9 * seconds / steps / contacts,
+                     p.size () * double (steps) / seconds);
+      }
+}
