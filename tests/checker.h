@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -190,7 +192,8 @@ namespace demfe::testing
     std::chrono::steady_clock::time_point previous_check;
   };
 
-  /// The columns of a history.csv by name.
+  /// The columns of a history.csv by name; an empty cell (a probed particle
+  /// that was removed) reads as a quiet NaN.
   inline std::map<std::string, std::vector<double>>
   read_history (const std::string &filename)
   {
@@ -205,10 +208,15 @@ namespace demfe::testing
     std::map<std::string, std::vector<double>> columns;
     while (std::getline (in, line))
     {
-      std::stringstream row (line);
-      std::string       x;
-      for (unsigned int c = 0; std::getline (row, x, ','); ++c)
-        columns[names[c]].push_back (std::stod (x));
+      std::size_t begin = 0;
+      for (const std::string &name : names)
+      {
+        const std::size_t end = std::min (line.find (',', begin), line.size ());
+        columns[name].push_back (
+          end > begin ? std::stod (line.substr (begin, end - begin))
+                      : std::numeric_limits<double>::quiet_NaN ());
+        begin = end + 1;
+      }
     }
     return columns;
   }

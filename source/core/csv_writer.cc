@@ -24,6 +24,28 @@ namespace demfe::core
             dealii::ExcDimensionMismatch (values.size (), columns));
     for (std::size_t c = 0; c < values.size (); ++c)
       out << (c == 0 ? "" : ",") << values[c];
+    end_row ();
+  }
+
+  void
+  CsvWriter::write_row_with_gaps (
+    const std::vector<std::optional<double>> &values)
+  {
+    Assert (values.size () == columns,
+            dealii::ExcDimensionMismatch (values.size (), columns));
+    for (std::size_t c = 0; c < values.size (); ++c)
+    {
+      if (c > 0)
+        out << ',';
+      if (values[c])
+        out << *values[c];
+    }
+    end_row ();
+  }
+
+  void
+  CsvWriter::end_row ()
+  {
     out << '\n';
     if (++rows_since_flush == 1000)
     {

@@ -567,7 +567,10 @@ namespace demfe::dem
       "",
       Anything (),
       "Particles whose position, velocity, angular velocity, force and "
-      "external force go to history.csv, e.g. '0, 1'.");
+      "external force go to history.csv, e.g. '0, 1': indices of the "
+      "particles present at t = 0 (prm, then file, then fill). A probe "
+      "follows its particle through removals; its cells are empty once it "
+      "is removed.");
     prm.declare_entry (
       "Probe contacts",
       "",
@@ -1166,9 +1169,7 @@ namespace demfe::dem
       s.contact_network   = o.get_bool ("Contact network");
       s.progress_interval = o.get_double ("Progress interval");
       s.energy_balance    = o.get_bool ("Energy balance");
-      s.probe_particles =
-        parse_indices (o, "Probe particles", counts.n_particles);
-      s.probe_contacts = parse_contact_probes (o, "Probe contacts", counts);
+      s.probe_contacts    = parse_contact_probes (o, "Probe contacts", counts);
       s.checkpoint_interval = o.get_integer ("Checkpoint interval");
     }
     {
@@ -1447,7 +1448,6 @@ namespace demfe::dem
         };
         refuse (s.thermal.enabled, "'Thermal/Enabled' = true");
         refuse (s.energy_balance, "'Output/Energy balance' = true");
-        refuse (!s.probe_particles.empty (), "'Output/Probe particles'");
         refuse (!s.probe_contacts.empty (), "'Output/Probe contacts'");
       }
     }
@@ -1456,6 +1456,12 @@ namespace demfe::dem
       for (const ParticleInput<dim> &in :
            Insertion<dim> (s.insertion, s.periodic).fill (s.particles))
         s.particles.push_back (in);
+    {
+      // Any particle present at t = 0: the prm's, the file's and a fill's.
+      PrmScope o (prm, "Output");
+      s.probe_particles =
+        parse_indices (o, "Probe particles", s.particles.size ());
+    }
     check_particles_against_cylinders (counts, s);
     check_periodic_extent (s);
     return s;

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace demfe::dem
@@ -590,6 +591,18 @@ namespace demfe::dem
                                      0.5 * dt * particles.inverse_mass[i] *
                                        particles.force[i]);
     };
+    // A probed particle by its global id: its index in the prm is its id,
+    // and removal keeps the ids in increasing order while it renumbers.
+    // None once it was removed.
+    const auto probed_index = [&] (const unsigned int probe)
+    {
+      const std::uint64_t id = s.probe_particles[probe];
+      const auto          found =
+        std::lower_bound (particles.id.begin (), particles.id.end (), id);
+      return found != particles.id.end () && *found == id
+               ? std::optional<unsigned int> (found - particles.id.begin ())
+               : std::nullopt;
+    };
     const auto synchronized_angular_velocity = [&] (const unsigned int i)
     {
       if (first_step)
@@ -728,11 +741,19 @@ namespace demfe::dem
       }
       if (step % s.history_interval == 0 || step == steps)
       {
-        std::vector<double> row = {t};
-        for (const unsigned int i : s.probe_particles)
+        std::vector<std::optional<double>> row = {t};
+        for (unsigned int probe = 0; probe < s.probe_particles.size (); ++probe)
         {
-          const auto v    = synchronized_velocity (i);
-          const auto fext = loads.force (i, t, particles);
+          const std::optional<unsigned int> index = probed_index (probe);
+          if (!index)
+          {
+            row.resize (row.size () + 4 * dim + rotation_dim<dim> +
+                        (thermal ? 1 : 0));
+            continue;
+          }
+          const unsigned int i    = *index;
+          const auto         v    = synchronized_velocity (i);
+          const auto         fext = loads.force (i, t, particles);
           for (unsigned int d = 0; d < dim; ++d)
             row.push_back (particles.position[i][d]);
           for (unsigned int d = 0; d < dim; ++d)
@@ -769,7 +790,7 @@ namespace demfe::dem
         if (thermal)
           for (const double e : thermal->row ())
             row.push_back (e);
-        history.write_row (row);
+        history.write_row_with_gaps (row);
       }
       if (snapshots && (step % s.snapshot_interval == 0 || step == steps))
       {
@@ -1155,17 +1176,25 @@ namespace demfe::dem
     summary["contacts"] = probes;
 
     nlohmann::json final_state;
-    for (const unsigned int i : s.probe_particles)
-      final_state[std::to_string (i)] = {
-        {"position", to_json<dim> (particles.position[i])},
-        {"velocity", to_json<dim> (synchronized_velocity (i))},
-        {"angular_velocity",
-         to_json<rotation_dim<dim>> (synchronized_angular_velocity (i))},
-        {"radius", particles.radius[i]}};
-    if (thermal)
-      for (const unsigned int i : s.probe_particles)
-        final_state[std::to_string (i)]["temperature"] =
-          thermal->temperature (i);
+    for (unsigned int probe = 0; probe < s.probe_particles.size (); ++probe)
+    {
+      nlohmann::json &j =
+        final_state[std::to_string (s.probe_particles[probe])];
+      const std::optional<unsigned int> index = probed_index (probe);
+      if (!index)
+      {
+        j = {{"removed", true}};
+        continue;
+      }
+      const unsigned int i = *index;
+      j = {{"position", to_json<dim> (particles.position[i])},
+           {"velocity", to_json<dim> (synchronized_velocity (i))},
+           {"angular_velocity",
+            to_json<rotation_dim<dim>> (synchronized_angular_velocity (i))},
+           {"radius", particles.radius[i]}};
+      if (thermal)
+        j["temperature"] = thermal->temperature (i);
+    }
     summary["particles"]        = final_state;
     nlohmann::json wall_summary = nlohmann::json::object ();
     for (unsigned int w = 0; w < walls.size (); ++w)

@@ -8,11 +8,13 @@
 // B, so the bed must end identical bit for bit to the run without A:
 // positions, half-step velocities, angular velocities, forces and
 // torques, on one thread and on two; the survivors must be B's global ids
-// in order; a run of A + B to the middle, checkpointed and restarted, must
-// end identical to the uninterrupted one (one A leaves after the restart);
-// a scene that starts with particles outside the box removes them before
-// the first step; and in a shortened run of hopper_outlet.prm the inserted
-// spheres are those left plus those removed, none below the outlet.
+// in order; a probe of a bed sphere must record the same rows as in B
+// while removals renumber it, and a probe of a launched sphere empty cells
+// from its removal on; a run of A + B to the middle, checkpointed and
+// restarted, must end identical to the uninterrupted one (one A leaves after
+// the restart); a scene that starts with particles outside the box removes them
+// before the first step; and in a shortened run of hopper_outlet.prm the
+// inserted spheres are those left plus those removed, none below the outlet.
 #include "../test_tools.h"
 
 #include <filesystem>
@@ -106,14 +108,23 @@ main (int argc, char **argv)
         write_prm (out + "/ab.prm", base, bed, launched);
       // The bed alone at the automatic step; every run then takes that
       // step, printed exactly.
-      const State b = run (prm_b, out + "/b", {{"Time/End time", "0.06"}});
+      // Probes: bed sphere 40 (48 with the launched spheres numbered
+      // before it, 40 again once they are gone) and launched sphere 0.
+      const State        b = run (prm_b,
+                           out + "/b",
+                           {{"Time/End time", "0.06"},
+                                   {"Output/History interval", "50"},
+                                   {"Output/Probe particles", "40"}});
       std::ostringstream dt;
       dt << std::setprecision (17) << b.summary["time_step"].get<double> ();
-      const std::string        step  = dt.str ();
-      const testing::Overrides end   = {{"Time/End time", "0.06"},
-                                        {"Time/Time step", step}};
-      const State              ab    = run (prm_ab, out + "/ab", end);
-      const std::size_t        n_bed = b.position.size ();
+      const std::string        step   = dt.str ();
+      const testing::Overrides end    = {{"Time/End time", "0.06"},
+                                         {"Time/Time step", step}};
+      testing::Overrides       probed = end;
+      probed.emplace_back ("Output/History interval", "50");
+      probed.emplace_back ("Output/Probe particles", "0, 48");
+      const State       ab    = run (prm_ab, out + "/ab", probed);
+      const std::size_t n_bed = b.position.size ();
       check.is_true ("the bed alone loses no particle",
                      b.summary["removed_particles"].get<std::size_t> () == 0 &&
                        n_bed == 150);
@@ -134,6 +145,59 @@ main (int argc, char **argv)
                        " pair contacts (> 100), whose tangential and rolling "
                        "histories crossed the removals",
                      bed_contacts > 100);
+
+      // A probe follows its particle's global id through the removals.
+      const auto history_b  = testing::read_history (out + "/b/history.csv");
+      const auto history_ab = testing::read_history (out + "/ab/history.csv");
+      bool       same_rows  = history_b.at ("time") == history_ab.at ("time");
+      for (const std::string q : {"x",
+                                  "y",
+                                  "z",
+                                  "vx",
+                                  "vy",
+                                  "vz",
+                                  "fx",
+                                  "fy",
+                                  "fz",
+                                  "wx",
+                                  "wy",
+                                  "wz"})
+        same_rows =
+          same_rows && history_b.at ("p40_" + q) == history_ab.at ("p48_" + q);
+      check.is_true ("probe 48 records bed sphere 40 in each of the " +
+                       std::to_string (history_b.at ("time").size ()) +
+                       " rows, as probe 40 of the bed alone does, across "
+                       "the removals that renumber it to 40",
+                     same_rows);
+      const std::vector<double> &z0 = history_ab.at ("p0_z");
+      const std::size_t          gone =
+        std::find_if (z0.begin (),
+                      z0.end (),
+                      [] (const double z) { return std::isnan (z); }) -
+        z0.begin ();
+      bool empty_after = gone > 0 && gone < z0.size ();
+      for (const std::string q : {"x",
+                                  "y",
+                                  "z",
+                                  "vx",
+                                  "vy",
+                                  "vz",
+                                  "fx",
+                                  "fy",
+                                  "fz",
+                                  "wx",
+                                  "wy",
+                                  "wz"})
+        for (std::size_t r = 0; r < z0.size (); ++r)
+          empty_after =
+            empty_after &&
+            std::isnan (history_ab.at ("p0_" + q)[r]) == (r >= gone);
+      check.is_true ("probe 0 (a launched sphere) has values up to row " +
+                       std::to_string (gone) +
+                       " and empty cells from its removal on; summary says "
+                       "removed",
+                     empty_after &&
+                       ab.summary["particles"]["0"].value ("removed", false));
 
       testing::Overrides two = end;
       two.emplace_back ("Parallel/Threads", "2");

@@ -2,6 +2,7 @@
 #define demfe_core_csv_writer_h
 
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,18 @@ namespace demfe::core
     void
     write_row (const std::vector<double> &values);
 
+    /// The same with missing values (a probed particle that was removed),
+    /// written as empty cells.
+    void
+    write_row_with_gaps (const std::vector<std::optional<double>> &values);
+
     std::size_t
     n_columns () const;
 
   private:
+    void
+    end_row ();
+
     std::ofstream out;
     std::size_t   columns;
     std::size_t   rows_since_flush = 0;
