@@ -149,19 +149,10 @@ main (int argc, char **argv)
       // A probe follows its particle's global id through the removals.
       const auto history_b  = testing::read_history (out + "/b/history.csv");
       const auto history_ab = testing::read_history (out + "/ab/history.csv");
-      bool       same_rows  = history_b.at ("time") == history_ab.at ("time");
-      for (const std::string q : {"x",
-                                  "y",
-                                  "z",
-                                  "vx",
-                                  "vy",
-                                  "vz",
-                                  "fx",
-                                  "fy",
-                                  "fz",
-                                  "wx",
-                                  "wy",
-                                  "wz"})
+      const std::vector<std::string> quantities = {
+        "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz", "wx", "wy", "wz"};
+      bool same_rows = history_b.at ("time") == history_ab.at ("time");
+      for (const std::string &q : quantities)
         same_rows =
           same_rows && history_b.at ("p40_" + q) == history_ab.at ("p48_" + q);
       check.is_true ("probe 48 records bed sphere 40 in each of the " +
@@ -176,18 +167,7 @@ main (int argc, char **argv)
                       [] (const double z) { return std::isnan (z); }) -
         z0.begin ();
       bool empty_after = gone > 0 && gone < z0.size ();
-      for (const std::string q : {"x",
-                                  "y",
-                                  "z",
-                                  "vx",
-                                  "vy",
-                                  "vz",
-                                  "fx",
-                                  "fy",
-                                  "fz",
-                                  "wx",
-                                  "wy",
-                                  "wz"})
+      for (const std::string &q : quantities)
         for (std::size_t r = 0; r < z0.size (); ++r)
           empty_after =
             empty_after &&

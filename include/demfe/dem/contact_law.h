@@ -63,10 +63,12 @@ namespace demfe::dem
       // An empty slot history takes no room (and leaves no padding, which
       // the contact lists and checkpoints would carry): 24 B, not 40, for
       // Hertz-Mindlin.
-      [[no_unique_address]] typename Normal::template History<dim> normal;
-      [[no_unique_address]] typename Tangential::template History<dim>
-        tangential;
-      [[no_unique_address]] typename Rolling::template History<dim> rolling;
+      using NormalHistory     = typename Normal::template History<dim>;
+      using TangentialHistory = typename Tangential::template History<dim>;
+      using RollingHistory    = typename Rolling::template History<dim>;
+      [[no_unique_address]] NormalHistory     normal;
+      [[no_unique_address]] TangentialHistory tangential;
+      [[no_unique_address]] RollingHistory    rolling;
     };
 
     static Parameters
