@@ -724,7 +724,9 @@ namespace demfe::dem
           {
             const unsigned int       j   = touching.j[t];
             const dealii::Point<dim> x_j = partner_position (p, i, j, images);
-            const bool               overlapping = overlap (p, i, j, x_j);
+            // find_touching() passed only overlapping pairs unless bonds
+            // made it pass them all.
+            const bool overlapping = !with_bonds || overlap (p, i, j, x_j);
             laws::BrittleBond::State<dim> *bond =
               with_bonds ? intact_bond (bonds, bond_cursor, i, j) : nullptr;
             if (!overlapping && bond == nullptr)
