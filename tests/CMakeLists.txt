@@ -29,6 +29,10 @@ demfe_add_test_program(surface_detection unit/surface_detection.cc)
 add_test(NAME unit.surface_detection COMMAND test_surface_detection)
 set_tests_properties(unit.surface_detection PROPERTIES LABELS unit)
 
+demfe_add_test_program(checkpoint_records unit/checkpoint_records.cc)
+add_test(NAME unit.checkpoint_records COMMAND test_checkpoint_records)
+set_tests_properties(unit.checkpoint_records PROPERTIES LABELS unit)
+
 demfe_add_test_program(impact_overlap unit/impact_overlap.cc)
 add_test(NAME unit.impact_overlap COMMAND test_impact_overlap)
 set_tests_properties(unit.impact_overlap PROPERTIES LABELS "unit;stability")

@@ -16,7 +16,9 @@ namespace demfe::dem
     // 2: surface motion and contacts, the thermal surface terms and the
     // stability monitor's counters joined the payload. 4: the particles'
     // global ids. 5: contact histories without the empty slots' padding.
-    constexpr std::uint32_t version = 5;
+    // 6: records with padding (bonds, heat and surface contacts) written
+    // member by member.
+    constexpr std::uint32_t version = 6;
 
     struct Header
     {

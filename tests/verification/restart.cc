@@ -176,17 +176,11 @@ main (int argc, char **argv)
         const Run            full_run = run (file, dir + "/full", full);
         const nlohmann::json s_full   = full_run.summary;
         // Nothing undefined is written (no padding bytes, no addresses).
-        // Not yet with thermal physics: the padding after HeatRecord::wall
-        // goes into the checkpoint as it is.
-        if (!s_full.contains ("thermal"))
-        {
-          run (file, dir + "/full_again", full);
-          const std::string whole = bytes_of (dir + "/full/checkpoint.bin");
-          check.is_true (c.name + ": a second run writes the same " +
-                           std::to_string (whole.size ()) + " checkpoint bytes",
-                         whole ==
-                           bytes_of (dir + "/full_again/checkpoint.bin"));
-        }
+        run (file, dir + "/full_again", full);
+        const std::string whole = bytes_of (dir + "/full/checkpoint.bin");
+        check.is_true (c.name + ": a second run writes the same " +
+                         std::to_string (whole.size ()) + " checkpoint bytes",
+                       whole == bytes_of (dir + "/full_again/checkpoint.bin"));
 
         const unsigned long steps = s_full["steps"].get<unsigned long> ();
         testing::Overrides  half  = c.overrides;

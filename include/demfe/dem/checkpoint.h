@@ -13,10 +13,32 @@
 
 namespace demfe::dem
 {
+  class CheckpointWriter;
+
+  /// Whether a record lists its members for checkpoints, as
+  /// `template <typename Archive, typename Record> static void
+  /// checkpoint_fields (Archive &a, Record &r) { a.fields (r.x, ...); }`.
+  /// A record with padding bytes must: they are undefined, and written as
+  /// bytes they would make two runs' checkpoints differ.
+  template <typename T, typename = void>
+  struct lists_checkpoint_fields : std::false_type
+  {
+  };
+
+  template <typename T>
+  struct lists_checkpoint_fields<
+    T,
+    std::void_t<decltype (T::checkpoint_fields (
+      std::declval<CheckpointWriter &> (), std::declval<const T &> ()))>>
+      : std::true_type
+  {
+  };
+
   /**
    * @brief The payload of a checkpoint: values appended as their bytes, so
    * that a restart reads back bit-identical doubles. Only trivially
-   * copyable types (the laws' History structs are small PODs).
+   * copyable types (the laws' History structs are small PODs); a record
+   * with padding is written member by member (lists_checkpoint_fields).
    */
   class CheckpointWriter
   {
@@ -27,8 +49,10 @@ namespace demfe::dem
     {
       static_assert (std::is_trivially_copyable_v<T>,
                      "checkpoints store trivially copyable values only");
-      const char *bytes = reinterpret_cast<const char *> (&value);
-      data.append (bytes, sizeof (T));
+      if constexpr (lists_checkpoint_fields<T>::value)
+        T::checkpoint_fields (*this, value);
+      else
+        data.append (reinterpret_cast<const char *> (&value), sizeof (T));
     }
 
     template <typename T>
@@ -38,8 +62,20 @@ namespace demfe::dem
       static_assert (std::is_trivially_copyable_v<T>,
                      "checkpoints store trivially copyable values only");
       put<std::uint64_t> (values.size ());
-      data.append (reinterpret_cast<const char *> (values.data ()),
-                   values.size () * sizeof (T));
+      if constexpr (lists_checkpoint_fields<T>::value)
+        for (const T &value : values)
+          T::checkpoint_fields (*this, value);
+      else
+        data.append (reinterpret_cast<const char *> (values.data ()),
+                     values.size () * sizeof (T));
+    }
+
+    /// The members of a record, in order (see lists_checkpoint_fields).
+    template <typename... T>
+    void
+    fields (const T &...values)
+    {
+      (put (values), ...);
     }
 
     void
@@ -75,7 +111,10 @@ namespace demfe::dem
     {
       static_assert (std::is_trivially_copyable_v<T>,
                      "checkpoints store trivially copyable values only");
-      take (&value, sizeof (T));
+      if constexpr (lists_checkpoint_fields<T>::value)
+        T::checkpoint_fields (*this, value);
+      else
+        take (&value, sizeof (T));
     }
 
     template <typename T>
@@ -86,12 +125,27 @@ namespace demfe::dem
                      "checkpoints store trivially copyable values only");
       std::uint64_t n = 0;
       get (n);
-      AssertThrow (n <= (data.size () - cursor) /
-                          std::max<std::size_t> (sizeof (T), 1),
+      // A record written member by member takes at least one byte.
+      const std::size_t least_bytes = lists_checkpoint_fields<T>::value
+                                        ? 1
+                                        : std::max<std::size_t> (sizeof (T), 1);
+      AssertThrow (n <= (data.size () - cursor) / least_bytes,
                    dealii::ExcMessage ("the checkpoint is inconsistent: a "
                                        "list runs past its end"));
       values.resize (n);
-      take (values.data (), n * sizeof (T));
+      if constexpr (lists_checkpoint_fields<T>::value)
+        for (T &value : values)
+          T::checkpoint_fields (*this, value);
+      else
+        take (values.data (), n * sizeof (T));
+    }
+
+    /// The members of a record, in the order they were written.
+    template <typename... T>
+    void
+    fields (T &...values)
+    {
+      (get (values), ...);
     }
 
     void

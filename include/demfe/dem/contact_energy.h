@@ -56,6 +56,14 @@ namespace demfe::dem
     double effective_radius;
     /// Slip work of this step (eqs. 41-43), the source of eq. 134.
     double slip_work;
+
+    /// The members for a checkpoint, without the padding after wall.
+    template <typename Archive, typename Record>
+    static void
+    checkpoint_fields (Archive &a, Record &r)
+    {
+      a.fields (r.i, r.j, r.wall, r.effective_radius, r.slip_work);
+    }
   };
 
   struct ContactPower

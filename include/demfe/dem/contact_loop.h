@@ -23,6 +23,7 @@
 #include <memory>
 #include <set>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 // A hot loop is one function with everything it calls inlined, except
@@ -561,6 +562,17 @@ namespace demfe::dem
       unsigned int i;
       unsigned int j;
       History      history;
+
+      /// The members for a checkpoint: a law without history has an empty
+      /// History, one undefined byte.
+      template <typename Archive, typename Record>
+      static void
+      checkpoint_fields (Archive &a, Record &c)
+      {
+        a.fields (c.i, c.j);
+        if constexpr (!std::is_empty_v<History>)
+          a.fields (c.history);
+      }
     };
 
     /// Candidates of one row that touch it, found before any is evaluated.
@@ -1346,6 +1358,16 @@ namespace demfe::dem
       unsigned int           surface;
       dealii::Tensor<1, dim> normal;
       History                history;
+
+      /// The members for a checkpoint, as Contact's.
+      template <typename Archive, typename Record>
+      static void
+      checkpoint_fields (Archive &a, Record &c)
+      {
+        a.fields (c.i, c.surface, c.normal);
+        if constexpr (!std::is_empty_v<History>)
+          a.fields (c.history);
+      }
     };
 
     /// The contacts of the particles with the surfaces (see the class

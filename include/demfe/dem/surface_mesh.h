@@ -46,6 +46,22 @@ namespace demfe::dem
     /// The fraction of a full contact it counts for (FacetProximity::share);
     /// force and slip work include it, the thermal conductance takes it.
     double share = 1.;
+
+    /// The members for a checkpoint, without the padding after facet.
+    template <typename Archive, typename Record>
+    static void
+    checkpoint_fields (Archive &a, Record &r)
+    {
+      a.fields (r.particle,
+                r.surface,
+                r.facet,
+                r.weights,
+                r.point,
+                r.force,
+                r.moment,
+                r.slip_work,
+                r.share);
+    }
   };
 
   /// Heat a surface contact delivered to the surface over a thermal update

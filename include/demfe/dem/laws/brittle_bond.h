@@ -34,6 +34,14 @@ namespace demfe::dem::laws
       unsigned int           j;
       bool                   intact;
       dealii::Tensor<1, dim> displacement;
+
+      /// The members for a checkpoint, without the padding after intact.
+      template <typename Archive, typename Record>
+      static void
+      checkpoint_fields (Archive &a, Record &r)
+      {
+        a.fields (r.i, r.j, r.intact, r.displacement);
+      }
     };
 
     static Parameters
