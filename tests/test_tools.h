@@ -83,7 +83,9 @@ namespace demfe::testing
     std::vector<dealii::Tensor<1, 3>>  force;
     std::vector<dem::AngularVector<3>> torque;
     std::vector<std::uint64_t>         id;
-    nlohmann::json                     summary;
+    /// Empty without thermal physics.
+    std::vector<double> temperature;
+    nlohmann::json      summary;
   };
 
   /// Run @p prm with @p overrides and keep what the run ends with.
@@ -101,10 +103,12 @@ namespace demfe::testing
     s.force                    = p.force;
     s.torque                   = p.torque;
     s.id                       = p.id;
-    last_run ()                = {prm,
-                                  s.summary["time_step"].get<double> (),
-                                  s.summary["wall_time"].get<double> (),
-                                  ""};
+    if (const dem::ThermalModel<3> *thermal = simulation.thermal_model ())
+      s.temperature = thermal->temperatures ();
+    last_run () = {prm,
+                   s.summary["time_step"].get<double> (),
+                   s.summary["wall_time"].get<double> (),
+                   ""};
     return s;
   }
 

@@ -1159,17 +1159,19 @@ namespace demfe::dem
       PrmScope parallel (prm, "Parallel");
       s.threads = parallel.get_integer ("Threads");
     }
+    // Parsed once the particles present at t = 0 are known (below).
+    std::string contact_probes;
     {
       PrmScope o (prm, "Output");
       s.output_directory = o.get ("Directory");
       if (s.output_directory.empty ())
         s.output_directory = core::default_output_directory (prm_file);
-      s.history_interval  = o.get_integer ("History interval");
-      s.snapshot_interval = o.get_integer ("Snapshot interval");
-      s.contact_network   = o.get_bool ("Contact network");
-      s.progress_interval = o.get_double ("Progress interval");
-      s.energy_balance    = o.get_bool ("Energy balance");
-      s.probe_contacts    = parse_contact_probes (o, "Probe contacts", counts);
+      s.history_interval    = o.get_integer ("History interval");
+      s.snapshot_interval   = o.get_integer ("Snapshot interval");
+      s.contact_network     = o.get_bool ("Contact network");
+      s.progress_interval   = o.get_double ("Progress interval");
+      s.energy_balance      = o.get_bool ("Energy balance");
+      contact_probes        = o.get ("Probe contacts");
       s.checkpoint_interval = o.get_integer ("Checkpoint interval");
     }
     {
@@ -1446,9 +1448,8 @@ namespace demfe::dem
                          " (they refer to particles by index); allowed: an "
                          "empty 'Removal/Box', or switch that off"));
         };
-        refuse (s.thermal.enabled, "'Thermal/Enabled' = true");
         refuse (s.energy_balance, "'Output/Energy balance' = true");
-        refuse (!s.probe_contacts.empty (), "'Output/Probe contacts'");
+        refuse (!contact_probes.empty (), "'Output/Probe contacts'");
       }
     }
     check_insertion_in_period (s);
@@ -1461,6 +1462,9 @@ namespace demfe::dem
       PrmScope o (prm, "Output");
       s.probe_particles =
         parse_indices (o, "Probe particles", s.particles.size ());
+      SceneCounts present = counts;
+      present.n_particles = s.particles.size ();
+      s.probe_contacts    = parse_contact_probes (o, "Probe contacts", present);
     }
     check_particles_against_cylinders (counts, s);
     check_periodic_extent (s);

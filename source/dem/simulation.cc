@@ -43,22 +43,32 @@ namespace demfe::dem
       return j;
     }
 
+    /// The history columns of probed particle @p i.
+    template <int dim>
+    std::vector<std::string>
+    particle_probe_columns (const std::uint64_t i, const bool thermal)
+    {
+      std::vector<std::string> c;
+      const std::string        p = "p" + std::to_string (i) + "_";
+      for (const std::string q : {"", "v", "f", "fext_"})
+        for (unsigned int d = 0; d < dim; ++d)
+          c.push_back (p + q + axis[d]);
+      for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+        c.push_back (p + "w" + (dim == 2 ? "z" : axis[d]));
+      if (thermal)
+        c.push_back (p + "T");
+      return c;
+    }
+
     template <int dim>
     std::vector<std::string>
     history_columns (const SceneParameters<dim> &s)
     {
       std::vector<std::string> c = {"time"};
       for (const unsigned int i : s.probe_particles)
-      {
-        const std::string p = "p" + std::to_string (i) + "_";
-        for (const std::string q : {"", "v", "f", "fext_"})
-          for (unsigned int d = 0; d < dim; ++d)
-            c.push_back (p + q + axis[d]);
-        for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
-          c.push_back (p + "w" + (dim == 2 ? "z" : axis[d]));
-        if (s.thermal.enabled)
-          c.push_back (p + "T");
-      }
+        for (const std::string &column :
+             particle_probe_columns<dim> (i, s.thermal.enabled))
+          c.push_back (column);
       for (const ContactProbeInput &probe : s.probe_contacts)
       {
         const std::string p = probe.label () + "_";
@@ -747,8 +757,10 @@ namespace demfe::dem
           const std::optional<unsigned int> index = probed_index (probe);
           if (!index)
           {
-            row.resize (row.size () + 4 * dim + rotation_dim<dim> +
-                        (thermal ? 1 : 0));
+            row.resize (row.size () +
+                        particle_probe_columns<dim> (s.probe_particles[probe],
+                                                     thermal != nullptr)
+                          .size ());
             continue;
           }
           const unsigned int i    = *index;
@@ -922,8 +934,11 @@ namespace demfe::dem
           }
       if (!any)
         return;
-      const std::size_t before = particles.size ();
-      contacts.renumber (particles.remove (outside));
+      const std::size_t               before    = particles.size ();
+      const std::vector<unsigned int> new_index = particles.remove (outside);
+      contacts.renumber (new_index);
+      if (thermal)
+        thermal->remove (new_index);
       n_removed += before - particles.size ();
     };
 

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/types.h>
 
 #include <demfe/core/parameter_checks.h>
 #include <demfe/dem/surface_detection.h>
@@ -6,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace demfe::dem
 {
@@ -69,7 +71,10 @@ namespace demfe::dem
       "Particles/Particle " + std::to_string (i) + "/Heat source",
       in.heat_source,
       1);
-    source.push_back (f->is_zero () ? nullptr : std::move (f));
+    source_of.push_back (f->is_zero () ? dealii::numbers::invalid_unsigned_int
+                                       : source.size ());
+    if (!f->is_zero ())
+      source.push_back (std::move (f));
   }
 
   template <int dim>
@@ -134,6 +139,47 @@ namespace demfe::dem
     std::vector<SurfaceHeat> taken;
     taken.swap (surface_heat);
     return taken;
+  }
+
+  template <int dim>
+  void
+  ThermalModel<dim>::remove (const std::vector<unsigned int> &new_index)
+  {
+    AssertThrow (new_index.size () == theta.size (),
+                 dealii::ExcMessage ("internal: removal of " +
+                                     std::to_string (new_index.size ()) +
+                                     " particles from " +
+                                     std::to_string (theta.size ())));
+    const unsigned int gone = dealii::numbers::invalid_unsigned_int;
+    for (unsigned int i = 0; i < theta.size (); ++i)
+      if (new_index[i] == gone)
+      {
+        // Collected friction counts as given to the particle that left.
+        friction_particles += friction_heat[i];
+        heat_removed +=
+          capacity[i] * (theta[i] - theta_0[i]) + friction_heat[i];
+      }
+    const auto compact = [&] (auto &v)
+    {
+      unsigned int k = 0;
+      for (unsigned int i = 0; i < v.size (); ++i)
+        if (new_index[i] != gone)
+          v[k++] = std::move (v[i]);
+      v.resize (k);
+    };
+    for (std::vector<double> *v : {&theta,
+                                   &theta_0,
+                                   &capacity,
+                                   &radius_0,
+                                   &expansion,
+                                   &effusivity,
+                                   &diffusivity,
+                                   &generation,
+                                   &friction_heat,
+                                   &last_change})
+      compact (*v);
+    compact (growing_oscillations);
+    compact (source_of);
   }
 
   template <int dim>
@@ -321,8 +367,8 @@ namespace demfe::dem
     for (unsigned int i = 0; i < n; ++i)
     {
       double s = generation[i];
-      if (source[i])
-        s += source[i]->value (time, 0);
+      if (source_of[i] != dealii::numbers::invalid_unsigned_int)
+        s += source[source_of[i]]->value (time, 0);
       q[i] += s;
       heat_sources += s * dt;
       const double a = surface_area (p.radius[i]);
@@ -442,6 +488,7 @@ namespace demfe::dem
             "heat_friction_particles",
             "heat_friction_walls",
             "heat_friction_surfaces",
+            "heat_removed",
             "heat_balance_error"};
   }
 
@@ -461,8 +508,10 @@ namespace demfe::dem
             friction_particles,
             friction_walls,
             friction_surfaces,
-            stored - (heat_sources + heat_from_walls + heat_from_surfaces -
-                      heat_convected - heat_radiated + friction_particles)};
+            heat_removed,
+            stored + heat_removed -
+              (heat_sources + heat_from_walls + heat_from_surfaces -
+               heat_convected - heat_radiated + friction_particles)};
   }
 
   template <int dim>
@@ -496,6 +545,7 @@ namespace demfe::dem
                                          &last_change})
       out.put (*v);
     out.put (growing_oscillations);
+    out.put (source_of);
     for (const double x : {heat_sources,
                            heat_from_walls,
                            heat_convected,
@@ -505,6 +555,7 @@ namespace demfe::dem
                            friction_heat_walls,
                            heat_from_surfaces,
                            friction_surfaces,
+                           heat_removed,
                            smallest_critical,
                            time_step_used})
       out.put (x);
@@ -534,6 +585,7 @@ namespace demfe::dem
                                        "thermal arrays of different sizes"));
     }
     in.get (growing_oscillations);
+    in.get (source_of);
     for (double *x : {&heat_sources,
                       &heat_from_walls,
                       &heat_convected,
@@ -543,16 +595,21 @@ namespace demfe::dem
                       &friction_heat_walls,
                       &heat_from_surfaces,
                       &friction_surfaces,
+                      &heat_removed,
                       &smallest_critical,
                       &time_step_used})
       in.get (*x);
     in.get (n_updates);
     in.get (surface_heat);
     AssertThrow (growing_oscillations.size () == theta.size () &&
-                   source.size () <= theta.size (),
+                   source_of.size () == theta.size (),
                  dealii::ExcMessage ("the checkpoint is inconsistent: "
                                      "thermal arrays of different sizes"));
-    source.resize (theta.size ());
+    for (const unsigned int k : source_of)
+      AssertThrow (k == dealii::numbers::invalid_unsigned_int ||
+                     k < source.size (),
+                   dealii::ExcMessage ("the checkpoint is inconsistent: a "
+                                       "heat source this scene does not have"));
   }
 
   template class ThermalModel<2>;

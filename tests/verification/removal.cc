@@ -12,9 +12,13 @@
 // while removals renumber it, and a probe of a launched sphere empty cells
 // from its removal on; a run of A + B to the middle, checkpointed and
 // restarted, must end identical to the uninterrupted one (one A leaves after
-// the restart); a scene that starts with particles outside the box removes them
-// before the first step; and in a shortened run of hopper_outlet.prm the
-// inserted spheres are those left plus those removed, none below the outlet.
+// the restart); with thermal physics the bed's temperatures end as without A,
+// the heat balance closes with the removed heat booked, a restart across a
+// removal continues bit for bit, and the removed heat equals what the heat
+// sources gave the launched spheres until they left (ballistic exit times);
+// a scene that starts with particles outside the box removes them before
+// the first step; and in a shortened run of hopper_outlet.prm the inserted
+// spheres are those left plus those removed, none below the outlet.
 #include "../test_tools.h"
 
 #include <filesystem>
@@ -106,6 +110,35 @@ main (int argc, char **argv)
       const std::string prm_b = write_prm (out + "/b.prm", base, bed, {});
       const std::string prm_ab =
         write_prm (out + "/ab.prm", base, bed, launched);
+      // Contact probes may name any particle present at t = 0, as probe
+      // particles do, here two of the particle file's (no removal: a contact
+      // probe names its particles by index).
+      {
+        const auto probes_of = [&] (const std::string &list)
+        {
+          return dem::read_scene_parameters<3> (
+                   prm_b,
+                   {{"Removal/Box", ""}, {"Output/Probe contacts", list}})
+            .probe_contacts;
+        };
+        const auto probes = probes_of ("148-149");
+        check.is_true ("a contact probe of particle-file spheres 148-149 is "
+                       "accepted",
+                       probes.size () == 1 && probes[0].first == 148 &&
+                         probes[0].second == 149);
+        std::string message;
+        try
+        {
+          probes_of ("149-150");
+        }
+        catch (const std::exception &e)
+        {
+          message = e.what ();
+        }
+        check.is_true ("contact probe 149-150 is refused, naming the bound "
+                       "150",
+                       message.find ("below 150") != std::string::npos);
+      }
       // The bed alone at the automatic step; every run then takes that
       // step, printed exactly.
       // Probes: bed sphere 40 (48 with the launched spheres numbered
@@ -230,6 +263,90 @@ main (int argc, char **argv)
                      "centre at z = " +
                        core::format_number (lowest) + " m)",
                      lowest >= 0.);
+
+      // Thermal physics through removals. The launched pairs start at 500 /
+      // 400 K and 450 / 350 K and conduct within each pair, sphere 4 heats
+      // by sliding on the wall, spheres 5 and 7 carry heat sources of 2 W and
+      // 0.5 W; the bed at 293.15 K conducts within itself. Since A never
+      // touches B, the bed's temperatures end as without A, bit for bit.
+      const unsigned int thermal_interval = 10;
+      testing::Overrides hot              = end;
+      for (const auto &[key, value] :
+           std::vector<std::pair<std::string, std::string>>{
+             {"Thermal/Enabled", "true"},
+             {"Thermal/Contact conductance", "1e-3"},
+             {"Thermal/Update interval", std::to_string (thermal_interval)},
+             {"Particles/Particle 0/Temperature", "500"},
+             {"Particles/Particle 1/Temperature", "400"},
+             {"Particles/Particle 2/Temperature", "450"},
+             {"Particles/Particle 3/Temperature", "350"},
+             {"Particles/Particle 5/Heat source", "2"},
+             {"Particles/Particle 7/Heat source", "0.5"}})
+        hot.emplace_back (key, value);
+      testing::Overrides rubbing = hot;
+      rubbing.emplace_back ("Thermal/Friction heat fraction", "1");
+      const State b_hot =
+        run (prm_b,
+             out + "/b_thermal",
+             {{"Time/End time", "0.06"},
+              {"Time/Time step", step},
+              {"Thermal/Enabled", "true"},
+              {"Thermal/Contact conductance", "1e-3"},
+              {"Thermal/Update interval", std::to_string (thermal_interval)},
+              {"Thermal/Friction heat fraction", "1"}});
+      const State ab_hot = run (prm_ab, out + "/ab_thermal", rubbing);
+      const auto  heat   = [] (const State &s, const std::string &what)
+      { return s.summary["thermal"][what].get<double> (); };
+      check.is_true ("thermal: the bed's temperatures end bit for bit as "
+                     "without the removed spheres",
+                     ab_hot.id == bed_ids && !ab_hot.temperature.empty () &&
+                       ab_hot.temperature == b_hot.temperature);
+      check.is_true ("thermal: the removed spheres carried heat (> 0 J)",
+                     heat (ab_hot, "heat_removed") > 0.);
+      // Round-off: each of the ~500 updates rounds 158 temperatures near
+      // 300 K (C theta eps ~ 2e-16 J each), at most ~1e-11 J in all, against
+      // ~0.04 J of sources and friction; unbooked, the error is the heat
+      // removed, of the order of the sources.
+      check.absolute ("thermal: heat balance with the removed heat booked [J]",
+                      heat (ab_hot, "heat_balance_error"),
+                      0.,
+                      1e-9 * (heat (ab_hot, "heat_sources") +
+                              heat (ab_hot, "heat_friction_particles")));
+      testing::Overrides hot_half = rubbing;
+      hot_half.emplace_back ("Time/End time", "0.03");
+      hot_half.emplace_back ("Output/Checkpoint interval", "1000000");
+      run (prm_ab, out + "/half_thermal", hot_half);
+      testing::Overrides hot_restart = rubbing;
+      hot_restart.emplace_back ("Restart/File",
+                                out + "/half_thermal/checkpoint.bin");
+      const State hot_restarted =
+        run (prm_ab, out + "/restarted_thermal", hot_restart);
+      check.is_true (
+        "thermal: restarted before sphere 7 (heat source, renumbered by the "
+        "removals) leaves, the run ends bit for bit as the uninterrupted one "
+        "(temperatures, removed heat, balance)",
+        hot_restarted.temperature == ab_hot.temperature &&
+          heat (hot_restarted, "heat_removed") ==
+            heat (ab_hot, "heat_removed") &&
+          heat (hot_restarted, "heat_balance_error") ==
+            heat (ab_hot, "heat_balance_error"));
+      // Without frictional heat the removed heat is what the sources gave
+      // spheres 5 and 7 until they left (conduction within a pair moves
+      // heat, it does not make any): Q t_exit, with the ballistic exit
+      // through z = 0.07 m, z0 + v t - g t^2 / 2 = 0.07, and forward Euler
+      // over whole thermal intervals (up to one interval and step late).
+      const State ab_cool   = run (prm_ab, out + "/ab_thermal_sources", hot);
+      const auto  exit_time = [] (const Launched &l)
+      {
+        const double g = 9.81, rise = 0.07 - l.z;
+        return (l.speed - std::sqrt (l.speed * l.speed - 2. * g * rise)) / g;
+      };
+      const double dt_value = b.summary["time_step"].get<double> ();
+      check.absolute ("thermal: heat removed = 2 W t_5 + 0.5 W t_7 [J]",
+                      heat (ab_cool, "heat_removed"),
+                      2. * exit_time (launched[5]) +
+                        0.5 * exit_time (launched[7]),
+                      2.5 * (thermal_interval + 1) * dt_value);
 
       // Particles outside the box at t = 0 never take a step.
       const State early = run (prm_ab,

@@ -74,6 +74,13 @@ namespace demfe::dem
          const ParticleInput<dim> &in,
          const Material           &material);
 
+    /// Follow a removal of particles (Particles::remove, whose @p new_index
+    /// it takes): the removed ones take their heat with them, m c (theta -
+    /// theta_0) and the frictional heat collected for them since the last
+    /// update, which the balance books as heat_removed.
+    void
+    remove (const std::vector<unsigned int> &new_index);
+
     /// The surface contacts at the initial positions.
     std::vector<SurfaceContact<dim>>
     initial_surface_contacts (const Particles<dim> &p) const;
@@ -156,20 +163,24 @@ namespace demfe::dem
     double
     wall_temperature (const unsigned int w, const double time) const;
 
-    ThermalInput                                     input;
-    double                                           cylinder_length;
-    std::vector<double>                              theta;
-    std::vector<double>                              theta_0;
-    std::vector<double>                              capacity;
-    std::vector<double>                              radius_0;
-    std::vector<double>                              expansion;
-    std::vector<double>                              effusivity;
-    std::vector<double>                              diffusivity;
-    std::vector<double>                              generation;
-    std::vector<double>                              friction_heat;
-    std::vector<double>                              last_change;
-    std::vector<unsigned int>                        growing_oscillations;
+    ThermalInput              input;
+    double                    cylinder_length;
+    std::vector<double>       theta;
+    std::vector<double>       theta_0;
+    std::vector<double>       capacity;
+    std::vector<double>       radius_0;
+    std::vector<double>       expansion;
+    std::vector<double>       effusivity;
+    std::vector<double>       diffusivity;
+    std::vector<double>       generation;
+    std::vector<double>       friction_heat;
+    std::vector<double>       last_change;
+    std::vector<unsigned int> growing_oscillations;
+    /// The prm particles' heat sources that are not zero, and for each
+    /// particle the index of its source (invalid_unsigned_int: none); a
+    /// restart makes the functions again and reads the indices.
     std::vector<std::unique_ptr<core::TimeFunction>> source;
+    std::vector<unsigned int>                        source_of;
     std::vector<std::unique_ptr<core::TimeFunction>> wall_theta;
     std::vector<double>                              wall_effusivity;
     std::vector<Wall<dim>>                           walls;
@@ -189,6 +200,7 @@ namespace demfe::dem
     double        friction_heat_walls = 0.;
     double        heat_from_surfaces  = 0.;
     double        friction_surfaces   = 0.;
+    double        heat_removed        = 0.;
     double        smallest_critical = std::numeric_limits<double>::infinity ();
     double        time_step_used    = 0.;
     unsigned long n_updates         = 0;
