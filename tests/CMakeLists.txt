@@ -94,7 +94,6 @@ demfe_bad_prm(periodic_without_box "Walls/Box periodic axes' = 'x, y, z' needs '
 demfe_bad_prm(cylinder_probe "Probe contacts' entry '0-w1'" "k below 1")
 demfe_bad_prm(removal_energy "Removal/Box' = '-1, -1, -1; 1, 1, 1' is not supported with 'Output/Energy balance' = true" "allowed: an empty 'Removal/Box'")
 demfe_bad_prm(removal_box "Removal/Box' = '1, 1, 1; -1, -1, -1'" "lower < upper")
-demfe_bad_prm(removal_load "Removal/Box' is not supported with point loads" "Particles/Particle k/Force")
 add_test(NAME unit.bad_prm.missing_file
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
           /nonexistent/scene.prm "/nonexistent/scene.prm' does not exist")

@@ -16,6 +16,33 @@ namespace demfe::dem
       return "Particles/Particle " + std::to_string (i) + "/" + key;
     }
 
+    /// Point @p entries (made for global ids) at the current indices of
+    /// @p ids, dropping those whose particle is gone, and rebuild
+    /// @p of_particle for the current particles.
+    template <typename Entry>
+    void
+    follow_ids (std::vector<Entry>               &entries,
+                std::vector<int>                 &of_particle,
+                const std::vector<std::uint64_t> &ids)
+    {
+      std::size_t kept = 0;
+      for (std::size_t k = 0; k < entries.size (); ++k)
+      {
+        const auto at =
+          std::lower_bound (ids.begin (), ids.end (), entries[k].id);
+        if (at == ids.end () || *at != entries[k].id)
+          continue;
+        entries[k].particle = at - ids.begin ();
+        if (kept != k)
+          entries[kept] = std::move (entries[k]);
+        ++kept;
+      }
+      entries.erase (entries.begin () + kept, entries.end ());
+      of_particle.assign (ids.size (), -1);
+      for (std::size_t k = 0; k < entries.size (); ++k)
+        of_particle[entries[k].particle] = k;
+    }
+
     /// sign(v) with sign(0) = 0: a particle at rest feels no local damping.
     double
     sign (const double v)
@@ -59,6 +86,7 @@ namespace demfe::dem
         continue;
       load_of_particle[i] = loads.size ();
       loads.push_back ({i,
+                        i,
                         force->is_zero () ? nullptr : std::move (force),
                         moment->is_zero () ? nullptr : std::move (moment)});
     }
@@ -89,10 +117,19 @@ namespace demfe::dem
                              const Particles<dim> &p) const
   {
     dealii::Tensor<1, dim> f = p.mass[i] * gravity;
-    if (load_of_particle[i] >= 0 && loads[load_of_particle[i]].force)
+    // Particles inserted during the run carry no load.
+    if (i < load_of_particle.size () && load_of_particle[i] >= 0 &&
+        loads[load_of_particle[i]].force)
       for (unsigned int d = 0; d < dim; ++d)
         f[d] += load_factor * loads[load_of_particle[i]].force->value (time, d);
     return f;
+  }
+
+  template <int dim>
+  void
+  ExternalLoads<dim>::follow (const std::vector<std::uint64_t> &ids)
+  {
+    follow_ids (loads, load_of_particle, ids);
   }
 
   template <int dim>
@@ -142,6 +179,7 @@ namespace demfe::dem
       motion_of_particle[i] = motions.size ();
       motions.push_back (
         {i,
+         i,
          in.motion == PrescribedMotion::displacement,
          in.position,
          std::make_unique<core::TimeFunction> (
@@ -195,6 +233,13 @@ namespace demfe::dem
                                 (2. * dt)
                             : m.function->value (time, d);
     return v;
+  }
+
+  template <int dim>
+  void
+  PrescribedMotions<dim>::follow (const std::vector<std::uint64_t> &ids)
+  {
+    follow_ids (motions, motion_of_particle, ids);
   }
 
   template <int dim>

@@ -448,15 +448,6 @@ namespace demfe::dem
                             core::format_number (saved_step * dt) +
                             " s; allowed 'Time/End time': beyond that"));
     }
-    // Removal renumbers the particles; point loads and prescribed motions
-    // name them by index.
-    AssertThrow (!p.removal ||
-                   (!loads.has_point_loads () && !prescribed.any ()),
-                 dealii::ExcMessage (
-                   "parameter 'Removal/Box' is not supported with point "
-                   "loads or prescribed motions ('Particles/Particle k/Force', "
-                   "'Moment' or 'Motion'), which refer to particles by index; "
-                   "allowed: an empty 'Removal/Box', or no such particle"));
     // From here on the particles live in `particles`: the input list (a
     // few hundred bytes per particle) is not read again.
     parameters.particles.clear ();
@@ -939,6 +930,8 @@ namespace demfe::dem
       contacts.renumber (new_index);
       if (thermal)
         thermal->remove (new_index);
+      loads.follow (particles.id);
+      prescribed.follow (particles.id);
       n_removed += before - particles.size ();
     };
 
@@ -1021,6 +1014,9 @@ namespace demfe::dem
                                        s.restart_file +
                                        "': the checkpoint holds more than "
                                        "this scene reads"));
+      // The loads and motions were made for the prm's indices.
+      loads.follow (particles.id);
+      prescribed.follow (particles.id);
       if (thermal_update_due)
         update_temperatures (saved_step,
                              t_base + (saved_step - step_base) * dt);

@@ -16,6 +16,9 @@
 // the heat balance closes with the removed heat booked, a restart across a
 // removal continues bit for bit, and the removed heat equals what the heat
 // sources gave the launched spheres until they left (ballistic exit times);
+// a driven and a point-loaded sphere numbered after the launched ones keep
+// their motion and load through the removals and a restart (analytic
+// heights);
 // a scene that starts with particles outside the box removes them before
 // the first step; and in a shortened run of hopper_outlet.prm the inserted
 // spheres are those left plus those removed, none below the outlet.
@@ -347,6 +350,56 @@ main (int argc, char **argv)
                       2. * exit_time (launched[5]) +
                         0.5 * exit_time (launched[7]),
                       2.5 * (thermal_interval + 1) * dt_value);
+
+      // Point loads and prescribed motions follow their particle's global
+      // id through the removals (and a restart): two more spheres above the
+      // bed, numbered after the launched ones, sphere 8 driven up at
+      // 0.1 m/s and sphere 9 pushed up by a point force of twice its
+      // weight, so that both move as in free space while the 8 spheres
+      // before them leave.
+      std::vector<Launched> with_driven = launched;
+      with_driven.push_back ({0.0105, 0.0105, 0.04, 0.});
+      with_driven.push_back ({0.0015, 0.0015, 0.033, 0.});
+      const std::string prm_driven =
+        write_prm (out + "/driven.prm", base, bed, with_driven);
+      const double       mass_9 = 2500. * 4. / 3. * M_PI * 1e-9;
+      std::ostringstream push;
+      push << std::setprecision (17) << "0; 0; " << 2. * mass_9 * 9.81;
+      testing::Overrides driving = end;
+      driving.emplace_back ("Particles/Particle 8/Motion", "velocity");
+      driving.emplace_back ("Particles/Particle 8/Prescribed motion",
+                            "0; 0; 0.1");
+      driving.emplace_back ("Particles/Particle 9/Force", push.str ());
+      const State  driven = run (prm_driven, out + "/driven", driving);
+      const double t_end  = driven.summary["steps"].get<double> () *
+                           b.summary["time_step"].get<double> ();
+      check.is_true ("driven and loaded spheres survive as the first two, "
+                     "ids 8 and 9",
+                     driven.id.size () == n_bed + 2 && driven.id[0] == 8 &&
+                       driven.id[1] == 9);
+      check.absolute ("driven sphere (index 8, then 0): z = 0.04 m + 0.1 m/s t",
+                      driven.position[0][2],
+                      0.04 + 0.1 * t_end,
+                      1e-12);
+      check.absolute (
+        "loaded sphere (index 9, then 1): z = 0.033 m + g t^2 / 2 "
+        "(force 2 m g)",
+        driven.position[1][2],
+        0.033 + 0.5 * 9.81 * t_end * t_end,
+        1e-12);
+      testing::Overrides driving_half = driving;
+      driving_half.emplace_back ("Time/End time", "0.03");
+      driving_half.emplace_back ("Output/Checkpoint interval", "1000000");
+      run (prm_driven, out + "/driven_half", driving_half);
+      testing::Overrides driving_restart = driving;
+      driving_restart.emplace_back ("Restart/File",
+                                    out + "/driven_half/checkpoint.bin");
+      const State driven_restarted =
+        run (prm_driven, out + "/driven_restarted", driving_restart);
+      check.is_true ("driven and loaded: restarted with one launched sphere "
+                     "left, the run ends bit for bit as the uninterrupted one",
+                     testing::same_motion (driven_restarted, driven) &&
+                       driven_restarted.id == driven.id);
 
       // Particles outside the box at t = 0 never take a step.
       const State early = run (prm_ab,

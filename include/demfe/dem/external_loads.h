@@ -5,6 +5,7 @@
 #include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -47,9 +48,17 @@ namespace demfe::dem
       return !loads.empty ();
     }
 
+    /// Find the loaded particles again among the current ones, whose global
+    /// ids are @p ids (increasing), after a removal or a restart; a removed
+    /// particle's load goes with it.
+    void
+    follow (const std::vector<std::uint64_t> &ids);
+
   private:
     struct Load
     {
+      /// The global id (the prm index), and the current index.
+      std::uint64_t                       id;
       unsigned int                        particle;
       std::unique_ptr<core::TimeFunction> force;
       std::unique_ptr<core::TimeFunction> moment;
@@ -100,9 +109,15 @@ namespace demfe::dem
       return !motions.empty ();
     }
 
+    /// As ExternalLoads::follow: a removed particle's motion goes with it.
+    void
+    follow (const std::vector<std::uint64_t> &ids);
+
   private:
     struct Motion
     {
+      /// The global id (the prm index), and the current index.
+      std::uint64_t                       id;
       unsigned int                        particle;
       bool                                displacement;
       dealii::Point<dim>                  reference;
