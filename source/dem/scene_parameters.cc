@@ -1159,8 +1159,6 @@ namespace demfe::dem
       PrmScope parallel (prm, "Parallel");
       s.threads = parallel.get_integer ("Threads");
     }
-    // Parsed once the particles present at t = 0 are known (below).
-    std::string contact_probes;
     {
       PrmScope o (prm, "Output");
       s.output_directory = o.get ("Directory");
@@ -1171,7 +1169,6 @@ namespace demfe::dem
       s.contact_network     = o.get_bool ("Contact network");
       s.progress_interval   = o.get_double ("Progress interval");
       s.energy_balance      = o.get_bool ("Energy balance");
-      contact_probes        = o.get ("Probe contacts");
       s.checkpoint_interval = o.get_integer ("Checkpoint interval");
     }
     {
@@ -1449,7 +1446,6 @@ namespace demfe::dem
                          "empty 'Removal/Box', or switch that off"));
         };
         refuse (s.energy_balance, "'Output/Energy balance' = true");
-        refuse (!contact_probes.empty (), "'Output/Probe contacts'");
       }
     }
     check_insertion_in_period (s);

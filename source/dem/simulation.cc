@@ -60,6 +60,23 @@ namespace demfe::dem
       return c;
     }
 
+    /// The history columns of contact probe @p probe.
+    template <int dim>
+    std::vector<std::string>
+    contact_probe_columns (const ContactProbeInput &probe)
+    {
+      std::vector<std::string> c;
+      const std::string        p = probe.label () + "_";
+      for (const std::string q :
+           {"gap", "vrn", "fn_elastic", "fn_damping", "fn"})
+        c.push_back (p + q);
+      for (unsigned int d = 0; d < dim; ++d)
+        c.push_back (p + "ft_" + axis[d]);
+      c.push_back (p + "ft");
+      c.push_back (p + "slip");
+      return c;
+    }
+
     template <int dim>
     std::vector<std::string>
     history_columns (const SceneParameters<dim> &s)
@@ -70,16 +87,8 @@ namespace demfe::dem
              particle_probe_columns<dim> (i, s.thermal.enabled))
           c.push_back (column);
       for (const ContactProbeInput &probe : s.probe_contacts)
-      {
-        const std::string p = probe.label () + "_";
-        for (const std::string q :
-             {"gap", "vrn", "fn_elastic", "fn_damping", "fn"})
-          c.push_back (p + q);
-        for (unsigned int d = 0; d < dim; ++d)
-          c.push_back (p + "ft_" + axis[d]);
-        c.push_back (p + "ft");
-        c.push_back (p + "slip");
-      }
+        for (const std::string &column : contact_probe_columns<dim> (probe))
+          c.push_back (column);
       if (s.energy_balance)
         for (const std::string &e : EnergyBalance<dim>::columns ())
           c.push_back (e);
@@ -595,15 +604,16 @@ namespace demfe::dem
     // A probed particle by its global id: its index in the prm is its id,
     // and removal keeps the ids in increasing order while it renumbers.
     // None once it was removed.
-    const auto probed_index = [&] (const unsigned int probe)
+    const auto index_of_id = [&] (const std::uint64_t id)
     {
-      const std::uint64_t id = s.probe_particles[probe];
-      const auto          found =
+      const auto found =
         std::lower_bound (particles.id.begin (), particles.id.end (), id);
       return found != particles.id.end () && *found == id
                ? std::optional<unsigned int> (found - particles.id.begin ())
                : std::nullopt;
     };
+    const auto probed_index = [&] (const unsigned int probe)
+    { return index_of_id (s.probe_particles[probe]); };
     const auto synchronized_angular_velocity = [&] (const unsigned int i)
     {
       if (first_step)
@@ -707,11 +717,14 @@ namespace demfe::dem
       }
       for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
       {
-        const ContactProbeInput &c = s.probe_contacts[k];
-        const unsigned int       i = c.first;
-        const unsigned int       j = c.second;
+        // The probe's particles as they are numbered now (removals).
+        const auto        &probe = contacts.probe (probe_ids[k]);
+        const unsigned int i     = probe.first;
+        const unsigned int j     = probe.second;
+        if (i == dealii::numbers::invalid_unsigned_int)
+          continue;
         probe_kinematics[k] =
-          c.with_wall
+          probe.with_wall
             ? wall_kinematics (particles.position[i],
                                synchronized_velocity (i),
                                synchronized_angular_velocity (i),
@@ -732,7 +745,6 @@ namespace demfe::dem
                 synchronized_angular_velocity (j),
                 particles.radius[j],
                 particles.mass[j]);
-        const auto &probe = contacts.probe (probe_ids[k]);
         monitors[k].update (
           {t,
            probe_kinematics[k].gap,
@@ -773,7 +785,14 @@ namespace demfe::dem
         }
         for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
         {
-          const auto             &probe = contacts.probe (probe_ids[k]);
+          const auto &probe = contacts.probe (probe_ids[k]);
+          if (probe.first == dealii::numbers::invalid_unsigned_int)
+          {
+            row.resize (
+              row.size () +
+              contact_probe_columns<dim> (s.probe_contacts[k]).size ());
+            continue;
+          }
           const ContactForce<dim> f =
             probe.in_contact ? probe.force : ContactForce<dim>{};
           row.insert (row.end (),
@@ -1017,6 +1036,18 @@ namespace demfe::dem
       // The loads and motions were made for the prm's indices.
       loads.follow (particles.id);
       prescribed.follow (particles.id);
+      for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
+      {
+        const ContactProbeInput          &c = s.probe_contacts[k];
+        const std::optional<unsigned int> i = index_of_id (c.first);
+        const std::optional<unsigned int> j =
+          c.with_wall ? std::optional<unsigned int> (c.second)
+                      : index_of_id (c.second);
+        contacts.move_probe (probe_ids[k],
+                             i && j ? *i
+                                    : dealii::numbers::invalid_unsigned_int,
+                             j ? *j : dealii::numbers::invalid_unsigned_int);
+      }
       if (thermal_update_due)
         update_temperatures (saved_step,
                              t_base + (saved_step - step_base) * dt);
@@ -1158,9 +1189,17 @@ namespace demfe::dem
     {
       const ContactProbeInput &c = s.probe_contacts[k];
       nlohmann::json           j = monitors[k].summary ();
-      const unsigned int       i = c.first;
-      const unsigned int       mat_j =
-        c.with_wall ? walls[c.second].material : particles.material[c.second];
+      // Its particles as numbered now.
+      const unsigned int i      = contacts.probe (probe_ids[k]).first;
+      const unsigned int second = contacts.probe (probe_ids[k]).second;
+      if (i == dealii::numbers::invalid_unsigned_int)
+      {
+        j["removed"]       = true;
+        probes[c.label ()] = j;
+        continue;
+      }
+      const unsigned int mat_j =
+        c.with_wall ? walls[second].material : particles.material[second];
       const auto side = [&] (const unsigned int q)
       {
         return ContactSide{particles.radius[q],
@@ -1170,7 +1209,7 @@ namespace demfe::dem
       const ContactSide wall{std::numeric_limits<double>::infinity (), 0., 0.};
       const ContactExtreme extreme =
         contacts.extreme (side (i),
-                          c.with_wall ? wall : side (c.second),
+                          c.with_wall ? wall : side (second),
                           particles.material[i],
                           mat_j,
                           impact_velocity);
@@ -1178,11 +1217,11 @@ namespace demfe::dem
       j["critical_overlap"] = extreme.overlap;
       j["damping_ratio"] =
         contacts.damping_ratio (particles.material[i], mat_j);
-      j["effective_mass"] =
-        c.with_wall ? particles.mass[i]
-                    : particles.mass[i] * particles.mass[c.second] /
-                        (particles.mass[i] + particles.mass[c.second]);
-      probes[c.label ()] = j;
+      j["effective_mass"] = c.with_wall
+                              ? particles.mass[i]
+                              : particles.mass[i] * particles.mass[second] /
+                                  (particles.mass[i] + particles.mass[second]);
+      probes[c.label ()]  = j;
     }
     summary["contacts"] = probes;
 

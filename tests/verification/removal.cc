@@ -10,7 +10,8 @@
 // torques, on one thread and on two; the survivors must be B's global ids
 // in order; a probe of a bed sphere must record the same rows as in B
 // while removals renumber it, and a probe of a launched sphere empty cells
-// from its removal on; a run of A + B to the middle, checkpointed and
+// from its removal on, and so must contact probes of a bed pair and of a
+// launched pair; a run of A + B to the middle, checkpointed and
 // restarted, must end identical to the uninterrupted one (one A leaves after
 // the restart); with thermal physics the bed's temperatures end as without A,
 // the heat balance closes with the removed heat booked, a restart across a
@@ -114,8 +115,7 @@ main (int argc, char **argv)
       const std::string prm_ab =
         write_prm (out + "/ab.prm", base, bed, launched);
       // Contact probes may name any particle present at t = 0, as probe
-      // particles do, here two of the particle file's (no removal: a contact
-      // probe names its particles by index).
+      // particles do, here two of the particle file's.
       {
         const auto probes_of = [&] (const std::string &list)
         {
@@ -150,7 +150,8 @@ main (int argc, char **argv)
                            out + "/b",
                            {{"Time/End time", "0.06"},
                                    {"Output/History interval", "50"},
-                                   {"Output/Probe particles", "40"}});
+                                   {"Output/Probe particles", "40"},
+                                   {"Output/Probe contacts", "40-41"}});
       std::ostringstream dt;
       dt << std::setprecision (17) << b.summary["time_step"].get<double> ();
       const std::string        step   = dt.str ();
@@ -159,6 +160,7 @@ main (int argc, char **argv)
       testing::Overrides       probed = end;
       probed.emplace_back ("Output/History interval", "50");
       probed.emplace_back ("Output/Probe particles", "0, 48");
+      probed.emplace_back ("Output/Probe contacts", "0-1, 48-49");
       const State       ab    = run (prm_ab, out + "/ab", probed);
       const std::size_t n_bed = b.position.size ();
       check.is_true ("the bed alone loses no particle",
@@ -215,6 +217,34 @@ main (int argc, char **argv)
                      empty_after &&
                        ab.summary["particles"]["0"].value ("removed", false));
 
+      // So does a contact probe: 48-49 is bed pair 40-41, 0-1 a launched pair.
+      bool same_contact_rows = true;
+      for (const std::string q : {"gap", "vrn", "fn", "ft"})
+        same_contact_rows =
+          same_contact_rows &&
+          history_b.at ("c40_41_" + q) == history_ab.at ("c48_49_" + q);
+      check.is_true ("contact probe 48-49 records bed pair 40-41 in every row, "
+                     "as probe 40-41 of the bed alone does",
+                     same_contact_rows);
+      const std::vector<double> &gap01 = history_ab.at ("c0_1_gap");
+      const std::size_t          pair_gone =
+        std::find_if (gap01.begin (),
+                      gap01.end (),
+                      [] (const double g) { return std::isnan (g); }) -
+        gap01.begin ();
+      bool pair_empty_after = pair_gone > 0 && pair_gone < gap01.size ();
+      for (std::size_t r = 0; r < gap01.size (); ++r)
+        pair_empty_after =
+          pair_empty_after && std::isnan (gap01[r]) == (r >= pair_gone) &&
+          std::isnan (history_ab.at ("c0_1_fn")[r]) == (r >= pair_gone);
+      check.is_true (
+        "contact probe 0-1 (a launched pair) has values up to row " +
+          std::to_string (pair_gone) +
+          " and empty cells from its removal on; summary says "
+          "removed",
+        pair_empty_after &&
+          ab.summary["contacts"]["c0_1"].value ("removed", false));
+
       testing::Overrides two = end;
       two.emplace_back ("Parallel/Threads", "2");
       const State ab2 = run (prm_ab, out + "/ab_threads", two);
@@ -226,12 +256,14 @@ main (int argc, char **argv)
                               out + "/half",
                               {{"Time/End time", "0.03"},
                                {"Time/Time step", step},
+                               {"Output/Probe contacts", "0-1, 48-49"},
                                {"Output/Checkpoint interval", "1000000"}});
       const State restarted =
         run (prm_ab,
              out + "/restarted",
              {{"Time/End time", "0.06"},
               {"Time/Time step", step},
+              {"Output/Probe contacts", "0-1, 48-49"},
               {"Restart/File", out + "/half/checkpoint.bin"}});
       check.is_true ("one launched sphere is still there at the checkpoint",
                      half.summary["removed_particles"].get<std::size_t> () ==
@@ -242,6 +274,17 @@ main (int argc, char **argv)
                        restarted.id == ab.id &&
                        restarted.summary["removed_particles"] ==
                          ab.summary["removed_particles"]);
+      const auto history_restarted =
+        testing::read_history (out + "/restarted/history.csv");
+      bool same_last_row = true;
+      for (const std::string q : {"gap", "vrn", "fn", "ft"})
+        same_last_row =
+          same_last_row && history_restarted.at ("c48_49_" + q).back () ==
+                             history_ab.at ("c48_49_" + q).back ();
+      check.is_true ("after the restart contact probe 48-49 (bed pair 41-42 at "
+                     "the checkpoint) ends as in the uninterrupted run",
+                     same_last_row &&
+                       std::isnan (history_restarted.at ("c0_1_gap").back ()));
 
       // The outlet example, shortened: spheres that fell out of the funnel
       // are gone, the rest are above the outlet plane z = 0.

@@ -119,14 +119,19 @@ namespace demfe::dem
       probes.push_back ({first, second, with_wall, false, {}});
       (with_wall ? wall_probe_order : pair_probe_order)
         .push_back (probes.size () - 1);
-      const auto by_key = [this] (const unsigned int a, const unsigned int b)
-      {
-        return std::tie (probes[a].first, probes[a].second) <
-               std::tie (probes[b].first, probes[b].second);
-      };
-      std::sort (pair_probe_order.begin (), pair_probe_order.end (), by_key);
-      std::sort (wall_probe_order.begin (), wall_probe_order.end (), by_key);
+      sort_probes ();
       return probes.size () - 1;
+    }
+
+    void
+    move_probe (const unsigned int index,
+                const unsigned int first,
+                const unsigned int second) override
+    {
+      const unsigned int gone = dealii::numbers::invalid_unsigned_int;
+      probes[index].first     = first;
+      probes[index].second    = first == gone ? gone : second;
+      sort_probes ();
     }
 
     const Probe &
@@ -270,10 +275,20 @@ namespace demfe::dem
     void
     renumber (const std::vector<unsigned int> &new_index) override
     {
-      AssertThrow (probes.empty (),
-                   dealii::ExcMessage ("internal: probed contacts cannot "
-                                       "follow a removal of particles"));
       const unsigned int gone = dealii::numbers::invalid_unsigned_int;
+      // A probe of a removed particle is gone: (gone, gone) sorts last and
+      // matches no contact.
+      for (Probe &pr : probes)
+        if (pr.first != gone)
+        {
+          const unsigned int second =
+            pr.with_wall ? pr.second : new_index[pr.second];
+          pr.first  = new_index[pr.first];
+          pr.second = pr.first == gone || second == gone ? gone : second;
+          if (pr.second == gone)
+            pr.first = gone;
+        }
+      sort_probes ();
       // Renumbering keeps the order of the survivors, so the lists stay
       // sorted by (i, j) as the history merge needs.
       const auto follow = [&] (auto &list, auto &&i_of, auto &&j_of)
@@ -1036,6 +1051,20 @@ namespace demfe::dem
                               p.mass[i],
                               wall,
                               c);
+    }
+
+    /// Both probe orders sorted by (first, second), as record_if_probed()
+    /// walks them.
+    void
+    sort_probes ()
+    {
+      const auto by_key = [this] (const unsigned int a, const unsigned int b)
+      {
+        return std::tie (probes[a].first, probes[a].second) <
+               std::tie (probes[b].first, probes[b].second);
+      };
+      std::sort (pair_probe_order.begin (), pair_probe_order.end (), by_key);
+      std::sort (wall_probe_order.begin (), wall_probe_order.end (), by_key);
     }
 
     /// The first contact of row @p i or later in the sorted @p contacts.

@@ -87,6 +87,16 @@ namespace demfe::dem
     virtual const ContactProbe<dim> &
     probe (const unsigned int index) const = 0;
 
+    /// Point probe @p index at particle @p first and particle (or wall)
+    /// @p second again, as after a restart that renumbered them;
+    /// numbers::invalid_unsigned_int as @p first: a particle of it is gone
+    /// (removal), and it records nothing more. renumber() moves the probes
+    /// itself.
+    virtual void
+    move_probe (const unsigned int index,
+                const unsigned int first,
+                const unsigned int second) = 0;
+
     /// Find the contacts of the current positions, evaluate the law and add
     /// contact forces and moments to p.force and p.torque.
     virtual void
