@@ -167,16 +167,7 @@ namespace demfe::dem
           v[k++] = std::move (v[i]);
       v.resize (k);
     };
-    for (std::vector<double> *v : {&theta,
-                                   &theta_0,
-                                   &capacity,
-                                   &radius_0,
-                                   &expansion,
-                                   &effusivity,
-                                   &diffusivity,
-                                   &generation,
-                                   &friction_heat,
-                                   &last_change})
+    for (std::vector<double> *v : per_particle (*this))
       compact (*v);
     compact (growing_oscillations);
     compact (source_of);
@@ -533,16 +524,7 @@ namespace demfe::dem
   void
   ThermalModel<dim>::save (CheckpointWriter &out) const
   {
-    for (const std::vector<double> *v : {&theta,
-                                         &theta_0,
-                                         &capacity,
-                                         &radius_0,
-                                         &expansion,
-                                         &effusivity,
-                                         &diffusivity,
-                                         &generation,
-                                         &friction_heat,
-                                         &last_change})
+    for (const std::vector<double> *v : per_particle (*this))
       out.put (*v);
     out.put (growing_oscillations);
     out.put (source_of);
@@ -568,16 +550,7 @@ namespace demfe::dem
   void
   ThermalModel<dim>::load (CheckpointReader &in)
   {
-    for (std::vector<double> *v : {&theta,
-                                   &theta_0,
-                                   &capacity,
-                                   &radius_0,
-                                   &expansion,
-                                   &effusivity,
-                                   &diffusivity,
-                                   &generation,
-                                   &friction_heat,
-                                   &last_change})
+    for (std::vector<double> *v : per_particle (*this))
     {
       in.get (*v);
       AssertThrow (v->size () == theta.size (),

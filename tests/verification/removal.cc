@@ -198,18 +198,29 @@ main (int argc, char **argv)
                        " rows, as probe 40 of the bed alone does, across "
                        "the removals that renumber it to 40",
                      same_rows);
-      const std::vector<double> &z0 = history_ab.at ("p0_z");
-      const std::size_t          gone =
-        std::find_if (z0.begin (),
-                      z0.end (),
-                      [] (const double z) { return std::isnan (z); }) -
-        z0.begin ();
-      bool empty_after = gone > 0 && gone < z0.size ();
+      // Whether the cells of @p columns hold values up to a row, @p gone,
+      // and are empty from it on.
+      const auto empty_from_removal =
+        [&] (const std::vector<std::string> &columns, std::size_t &gone)
+      {
+        const std::vector<double> &first = history_ab.at (columns[0]);
+        gone                             = std::find_if (first.begin (),
+                             first.end (),
+                             [] (const double x) { return std::isnan (x); }) -
+               first.begin ();
+        bool filled_then_empty = gone > 0 && gone < first.size ();
+        for (const std::string &c : columns)
+          for (std::size_t r = 0; r < first.size (); ++r)
+            filled_then_empty =
+              filled_then_empty &&
+              std::isnan (history_ab.at (c)[r]) == (r >= gone);
+        return filled_then_empty;
+      };
+      std::vector<std::string> probe_0;
       for (const std::string &q : quantities)
-        for (std::size_t r = 0; r < z0.size (); ++r)
-          empty_after =
-            empty_after &&
-            std::isnan (history_ab.at ("p0_" + q)[r]) == (r >= gone);
+        probe_0.push_back ("p0_" + q);
+      std::size_t gone        = 0;
+      const bool  empty_after = empty_from_removal (probe_0, gone);
       check.is_true ("probe 0 (a launched sphere) has values up to row " +
                        std::to_string (gone) +
                        " and empty cells from its removal on; summary says "
@@ -226,17 +237,9 @@ main (int argc, char **argv)
       check.is_true ("contact probe 48-49 records bed pair 40-41 in every row, "
                      "as probe 40-41 of the bed alone does",
                      same_contact_rows);
-      const std::vector<double> &gap01 = history_ab.at ("c0_1_gap");
-      const std::size_t          pair_gone =
-        std::find_if (gap01.begin (),
-                      gap01.end (),
-                      [] (const double g) { return std::isnan (g); }) -
-        gap01.begin ();
-      bool pair_empty_after = pair_gone > 0 && pair_gone < gap01.size ();
-      for (std::size_t r = 0; r < gap01.size (); ++r)
-        pair_empty_after =
-          pair_empty_after && std::isnan (gap01[r]) == (r >= pair_gone) &&
-          std::isnan (history_ab.at ("c0_1_fn")[r]) == (r >= pair_gone);
+      std::size_t pair_gone = 0;
+      const bool  pair_empty_after =
+        empty_from_removal ({"c0_1_gap", "c0_1_fn"}, pair_gone);
       check.is_true (
         "contact probe 0-1 (a launched pair) has values up to row " +
           std::to_string (pair_gone) +

@@ -10,9 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace demfe::dem
@@ -141,6 +143,24 @@ namespace demfe::dem
     load (CheckpointReader &in);
 
   private:
+    /// The per-particle arrays of doubles, in checkpoint order (a const or
+    /// a non-const model).
+    template <typename Model>
+    static std::array<decltype (&std::declval<Model &> ().theta), 10>
+    per_particle (Model &m)
+    {
+      return {{&m.theta,
+               &m.theta_0,
+               &m.capacity,
+               &m.radius_0,
+               &m.expansion,
+               &m.effusivity,
+               &m.diffusivity,
+               &m.generation,
+               &m.friction_heat,
+               &m.last_change}};
+    }
+
     double
     conductance (const HeatRecord &c) const;
 
