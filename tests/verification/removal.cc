@@ -313,6 +313,22 @@ main (int argc, char **argv)
                        core::format_number (lowest) + " m)",
                      lowest >= 0.);
 
+      // @p prm_file with @p o to 0.03 s, checkpointed there, and restarted
+      // from it to the end.
+      const auto run_restarted = [&] (const std::string        &prm_file,
+                                      const std::string        &name,
+                                      const testing::Overrides &o)
+      {
+        testing::Overrides half = o;
+        half.emplace_back ("Time/End time", "0.03");
+        half.emplace_back ("Output/Checkpoint interval", "1000000");
+        run (prm_file, out + "/" + name + "_half", half);
+        testing::Overrides again = o;
+        again.emplace_back ("Restart/File",
+                            out + "/" + name + "_half/checkpoint.bin");
+        return run (prm_file, out + "/" + name + "_restarted", again);
+      };
+
       // Thermal physics through removals. The launched pairs start at 500 /
       // 400 K and 450 / 350 K and conduct within each pair, sphere 4 heats
       // by sliding on the wall, spheres 5 and 7 carry heat sources of 2 W and
@@ -361,15 +377,7 @@ main (int argc, char **argv)
                       0.,
                       1e-9 * (heat (ab_hot, "heat_sources") +
                               heat (ab_hot, "heat_friction_particles")));
-      testing::Overrides hot_half = rubbing;
-      hot_half.emplace_back ("Time/End time", "0.03");
-      hot_half.emplace_back ("Output/Checkpoint interval", "1000000");
-      run (prm_ab, out + "/half_thermal", hot_half);
-      testing::Overrides hot_restart = rubbing;
-      hot_restart.emplace_back ("Restart/File",
-                                out + "/half_thermal/checkpoint.bin");
-      const State hot_restarted =
-        run (prm_ab, out + "/restarted_thermal", hot_restart);
+      const State hot_restarted = run_restarted (prm_ab, "thermal", rubbing);
       check.is_true (
         "thermal: restarted before sphere 7 (heat source, renumbered by the "
         "removals) leaves, the run ends bit for bit as the uninterrupted one "
@@ -433,15 +441,8 @@ main (int argc, char **argv)
         driven.position[1][2],
         0.033 + 0.5 * 9.81 * t_end * t_end,
         1e-12);
-      testing::Overrides driving_half = driving;
-      driving_half.emplace_back ("Time/End time", "0.03");
-      driving_half.emplace_back ("Output/Checkpoint interval", "1000000");
-      run (prm_driven, out + "/driven_half", driving_half);
-      testing::Overrides driving_restart = driving;
-      driving_restart.emplace_back ("Restart/File",
-                                    out + "/driven_half/checkpoint.bin");
       const State driven_restarted =
-        run (prm_driven, out + "/driven_restarted", driving_restart);
+        run_restarted (prm_driven, "driven", driving);
       check.is_true ("driven and loaded: restarted with one launched sphere "
                      "left, the run ends bit for bit as the uninterrupted one",
                      testing::same_motion (driven_restarted, driven) &&
