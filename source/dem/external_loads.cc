@@ -17,28 +17,27 @@ namespace demfe::dem
     }
 
     /// Point @p entries (made for global ids) at the current indices of
-    /// @p ids, dropping those whose particle is gone, and rebuild
-    /// @p of_particle for the current particles.
-    template <typename Entry>
+    /// the particles @p p, dropping those whose particle is gone, and
+    /// rebuild @p of_particle for them.
+    template <typename Entry, int dim>
     void
-    follow_ids (std::vector<Entry>               &entries,
-                std::vector<int>                 &of_particle,
-                const std::vector<std::uint64_t> &ids)
+    follow_ids (std::vector<Entry>   &entries,
+                std::vector<int>     &of_particle,
+                const Particles<dim> &p)
     {
       std::size_t kept = 0;
       for (std::size_t k = 0; k < entries.size (); ++k)
       {
-        const auto at =
-          std::lower_bound (ids.begin (), ids.end (), entries[k].id);
-        if (at == ids.end () || *at != entries[k].id)
+        const std::optional<unsigned int> index = p.index_of (entries[k].id);
+        if (!index)
           continue;
-        entries[k].particle = at - ids.begin ();
+        entries[k].particle = *index;
         if (kept != k)
           entries[kept] = std::move (entries[k]);
         ++kept;
       }
       entries.erase (entries.begin () + kept, entries.end ());
-      of_particle.assign (ids.size (), -1);
+      of_particle.assign (p.size (), -1);
       for (std::size_t k = 0; k < entries.size (); ++k)
         of_particle[entries[k].particle] = k;
     }
@@ -127,9 +126,9 @@ namespace demfe::dem
 
   template <int dim>
   void
-  ExternalLoads<dim>::follow (const std::vector<std::uint64_t> &ids)
+  ExternalLoads<dim>::follow (const Particles<dim> &p)
   {
-    follow_ids (loads, load_of_particle, ids);
+    follow_ids (loads, load_of_particle, p);
   }
 
   template <int dim>
@@ -237,9 +236,9 @@ namespace demfe::dem
 
   template <int dim>
   void
-  PrescribedMotions<dim>::follow (const std::vector<std::uint64_t> &ids)
+  PrescribedMotions<dim>::follow (const Particles<dim> &p)
   {
-    follow_ids (motions, motion_of_particle, ids);
+    follow_ids (motions, motion_of_particle, p);
   }
 
   template <int dim>

@@ -601,19 +601,10 @@ namespace demfe::dem
                                      0.5 * dt * particles.inverse_mass[i] *
                                        particles.force[i]);
     };
-    // A probed particle by its global id: its index in the prm is its id,
-    // and removal keeps the ids in increasing order while it renumbers.
-    // None once it was removed.
-    const auto index_of_id = [&] (const std::uint64_t id)
-    {
-      const auto found =
-        std::lower_bound (particles.id.begin (), particles.id.end (), id);
-      return found != particles.id.end () && *found == id
-               ? std::optional<unsigned int> (found - particles.id.begin ())
-               : std::nullopt;
-    };
+    // A probed particle by its global id, its index in the prm; none once
+    // it was removed.
     const auto probed_index = [&] (const unsigned int probe)
-    { return index_of_id (s.probe_particles[probe]); };
+    { return particles.index_of (s.probe_particles[probe]); };
     const auto synchronized_angular_velocity = [&] (const unsigned int i)
     {
       if (first_step)
@@ -949,8 +940,8 @@ namespace demfe::dem
       contacts.renumber (new_index);
       if (thermal)
         thermal->remove (new_index);
-      loads.follow (particles.id);
-      prescribed.follow (particles.id);
+      loads.follow (particles);
+      prescribed.follow (particles);
       n_removed += before - particles.size ();
     };
 
@@ -1034,15 +1025,15 @@ namespace demfe::dem
                                        "': the checkpoint holds more than "
                                        "this scene reads"));
       // The loads and motions were made for the prm's indices.
-      loads.follow (particles.id);
-      prescribed.follow (particles.id);
+      loads.follow (particles);
+      prescribed.follow (particles);
       for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)
       {
         const ContactProbeInput          &c = s.probe_contacts[k];
-        const std::optional<unsigned int> i = index_of_id (c.first);
+        const std::optional<unsigned int> i = particles.index_of (c.first);
         const std::optional<unsigned int> j =
           c.with_wall ? std::optional<unsigned int> (c.second)
-                      : index_of_id (c.second);
+                      : particles.index_of (c.second);
         contacts.move_probe (probe_ids[k],
                              i && j ? *i
                                     : dealii::numbers::invalid_unsigned_int,

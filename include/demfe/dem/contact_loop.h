@@ -281,12 +281,12 @@ namespace demfe::dem
       for (Probe &pr : probes)
         if (pr.first != gone)
         {
+          const unsigned int first = new_index[pr.first];
           const unsigned int second =
             pr.with_wall ? pr.second : new_index[pr.second];
-          pr.first  = new_index[pr.first];
-          pr.second = pr.first == gone || second == gone ? gone : second;
-          if (pr.second == gone)
-            pr.first = gone;
+          const bool lost = first == gone || second == gone;
+          pr.first        = lost ? gone : first;
+          pr.second       = lost ? gone : second;
         }
       sort_probes ();
       // Renumbering keeps the order of the survivors, so the lists stay

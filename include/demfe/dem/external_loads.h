@@ -48,11 +48,11 @@ namespace demfe::dem
       return !loads.empty ();
     }
 
-    /// Find the loaded particles again among the current ones, whose global
-    /// ids are @p ids (increasing), after a removal or a restart; a removed
-    /// particle's load goes with it.
+    /// Find the loaded particles again among the current ones of @p p by
+    /// their global ids, after a removal or a restart; a removed particle's
+    /// load goes with it.
     void
-    follow (const std::vector<std::uint64_t> &ids);
+    follow (const Particles<dim> &p);
 
   private:
     struct Load
@@ -111,7 +111,7 @@ namespace demfe::dem
 
     /// As ExternalLoads::follow: a removed particle's motion goes with it.
     void
-    follow (const std::vector<std::uint64_t> &ids);
+    follow (const Particles<dim> &p);
 
   private:
     struct Motion

@@ -5,7 +5,9 @@
 
 #include <demfe/dem/vector_ops.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace demfe::dem
@@ -57,6 +59,17 @@ namespace demfe::dem
     /// numbers::invalid_unsigned_int for a removed one.
     std::vector<unsigned int>
     remove (const std::vector<bool> &removed);
+
+    /// The index of the particle with global id @p global_id, none once it
+    /// was removed (binary search: removal keeps the ids increasing).
+    std::optional<unsigned int>
+    index_of (const std::uint64_t global_id) const
+    {
+      const auto found = std::lower_bound (id.begin (), id.end (), global_id);
+      return found != id.end () && *found == global_id
+               ? std::optional<unsigned int> (found - id.begin ())
+               : std::nullopt;
+    }
   };
 
   /// Moment of inertia factor J / (m R^2): 1/2 for a cylinder (eq. 4), 2/5
