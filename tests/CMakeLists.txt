@@ -92,7 +92,6 @@ demfe_bad_prm(insertion_beyond_period "Insertion/Box': the insertion region span
 demfe_bad_prm(periodic_extent "Walls/Box periodic axes': the periodic extent 0.03 m along x" "allowed: extent >= 0.04")
 demfe_bad_prm(periodic_without_box "Walls/Box periodic axes' = 'x, y, z' needs 'Walls/Box'")
 demfe_bad_prm(cylinder_probe "Probe contacts' entry '0-w1'" "k below 1")
-demfe_bad_prm(removal_energy "Removal/Box' = '-1, -1, -1; 1, 1, 1' is not supported with 'Output/Energy balance' = true" "allowed: an empty 'Removal/Box'")
 demfe_bad_prm(removal_box "Removal/Box' = '1, 1, 1; -1, -1, -1'" "lower < upper")
 add_test(NAME unit.bad_prm.missing_file
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
@@ -122,7 +121,7 @@ add_test(NAME stability.step_above_critical
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm
           "at t = .* (the contact of particle 0 with particle 1 overlaps by|the energy created)")
 set_tests_properties(stability.step_above_critical PROPERTIES LABELS stability)
-foreach(name law_walls_and_2d cylinders periodic)
+foreach(name law_walls_and_2d cylinders periodic removal)
   target_compile_definitions(test_${name} PRIVATE
     DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
 endforeach()

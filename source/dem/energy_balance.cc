@@ -102,21 +102,54 @@ namespace demfe::dem
   }
 
   template <int dim>
+  void
+  EnergyBalance<dim>::remove (const Particles<dim>         &p,
+                              const std::vector<bool>      &removed,
+                              const PrescribedMotions<dim> &prescribed,
+                              const StoredEnergy           &stored_leaving)
+  {
+    unsigned int kept_before_inserted = 0;
+    for (unsigned int i = 0; i < p.size (); ++i)
+    {
+      if (!removed[i])
+      {
+        kept_before_inserted += i < first_inserted;
+        continue;
+      }
+      // Before the first update, and for particles inserted since the last
+      // one, nothing was booked.
+      if (!started || i >= first_inserted)
+        continue;
+      if (p.inverse_inertia[i] > 0.)
+        removed_kinetic +=
+          0.5 * p.angular_velocity[i].norm_square () / p.inverse_inertia[i];
+      if (!prescribed.is_driven (i) && p.inverse_mass[i] > 0.)
+        removed_kinetic +=
+          0.5 * p.velocity[i].norm_square () / p.inverse_mass[i];
+    }
+    if (first_inserted != std::numeric_limits<unsigned int>::max ())
+      first_inserted = kept_before_inserted;
+    if (started)
+      removed_stored += stored_leaving;
+  }
+
+  template <int dim>
   double
   EnergyBalance<dim>::dissipated () const
   {
     return work.normal_damping + work.background +
-           (work.normal_elastic - (stored.normal - stored_0.normal)) +
-           (work.tangential - (stored.tangential - stored_0.tangential)) +
-           (work.rolling - (stored.rolling - stored_0.rolling)) +
-           (work.bond - (stored.bond - stored_0.bond));
+           dissipated_by (work.normal_elastic, &StoredEnergy::normal) +
+           dissipated_by (work.tangential, &StoredEnergy::tangential) +
+           dissipated_by (work.rolling, &StoredEnergy::rolling) +
+           dissipated_by (work.bond, &StoredEnergy::bond);
   }
 
   template <int dim>
   double
   EnergyBalance<dim>::balance_error () const
   {
-    return kinetic + stored.total () + dissipated () -
+    return kinetic + stored.total () + dissipated () + removed_kinetic +
+           removed_stored.total () -
            (kinetic_0 + stored_0.total () + work.external + inserted);
   }
 
@@ -142,7 +175,8 @@ namespace demfe::dem
             "dissipated_background",
             "work_external",
             "energy_balance_error",
-            "energy_inserted"};
+            "energy_inserted",
+            "energy_removed"};
   }
 
   template <int dim>
@@ -152,14 +186,15 @@ namespace demfe::dem
     return {kinetic,
             stored.total (),
             work.normal_damping,
-            work.tangential - (stored.tangential - stored_0.tangential),
-            work.normal_elastic - (stored.normal - stored_0.normal),
-            work.rolling - (stored.rolling - stored_0.rolling),
-            work.bond - (stored.bond - stored_0.bond),
+            dissipated_by (work.tangential, &StoredEnergy::tangential),
+            dissipated_by (work.normal_elastic, &StoredEnergy::normal),
+            dissipated_by (work.rolling, &StoredEnergy::rolling),
+            dissipated_by (work.bond, &StoredEnergy::bond),
             work.background,
             work.external,
             balance_error (),
-            inserted};
+            inserted,
+            removed_kinetic + removed_stored.total ()};
   }
 
   template <int dim>
@@ -179,6 +214,8 @@ namespace demfe::dem
     j["energy_stored_bond"]            = stored.bond;
     j["slip_work_of_return_mapping"]   = slip_work;
     j["work_moving_surfaces"]          = work.surfaces;
+    j["energy_removed_kinetic"]        = removed_kinetic;
+    j["energy_removed_stored"]         = removed_stored.total ();
     j["relative_energy_balance_error"] = relative_balance_error ();
     return j;
   }
@@ -199,6 +236,8 @@ namespace demfe::dem
     out.put (largest_energy);
     out.put (inserted);
     out.put (first_inserted);
+    out.put (removed_kinetic);
+    out.put (removed_stored);
   }
 
   template <int dim>
@@ -217,6 +256,8 @@ namespace demfe::dem
     in.get (largest_energy);
     in.get (inserted);
     in.get (first_inserted);
+    in.get (removed_kinetic);
+    in.get (removed_stored);
   }
 
   template class EnergyBalance<2>;

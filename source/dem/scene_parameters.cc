@@ -606,9 +606,9 @@ namespace demfe::dem
       "Particles whose centre leaves this box, 'xmin, ymin[, zmin]; xmax, "
       "ymax[, zmax]' [m], are removed with their contacts and bonds (an "
       "outlet, the end of a domain); the others keep their global ids. "
-      "Empty: none. Not with thermal physics, the energy balance, probes, "
-      "point loads or prescribed motions, which refer to particles by "
-      "index.");
+      "Empty: none. Probes, point loads and prescribed motions follow the "
+      "survivors' global ids; the energy and heat balances book what the "
+      "removed particles and their contacts take away.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Contact detection");
@@ -1434,19 +1434,7 @@ namespace demfe::dem
       PrmScope r (prm, "Removal");
       s.removal = !r.get ("Box").empty ();
       if (s.removal)
-      {
         std::tie (s.removal_lower, s.removal_upper) = parse_box<dim> (r, "Box");
-        const auto refuse = [&] (const bool used, const std::string &what)
-        {
-          AssertThrow (!used,
-                       dealii::ExcMessage (
-                         "parameter '" + r.path ("Box") + "' = '" +
-                         r.get ("Box") + "' is not supported with " + what +
-                         " (they refer to particles by index); allowed: an "
-                         "empty 'Removal/Box', or switch that off"));
-        };
-        refuse (s.energy_balance, "'Output/Energy balance' = true");
-      }
     }
     check_insertion_in_period (s);
     if (s.insertion.method != InsertionMethod::none && !s.insertion.pouring ())

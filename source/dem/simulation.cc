@@ -53,8 +53,9 @@ namespace demfe::dem
       for (const std::string q : {"", "v", "f", "fext_"})
         for (unsigned int d = 0; d < dim; ++d)
           c.push_back (p + q + axis[d]);
-      for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
-        c.push_back (p + "w" + (dim == 2 ? "z" : axis[d]));
+      for (const std::string q : {"w", "torque_"})
+        for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+          c.push_back (p + q + (dim == 2 ? "z" : axis[d]));
       if (thermal)
         c.push_back (p + "T");
       return c;
@@ -617,7 +618,7 @@ namespace demfe::dem
     EnergyBalance<dim> energy;
     ForceSplit<dim>    split;
     if (s.energy_balance)
-      contacts.track_energy ();
+      contacts.track_energy (s.removal);
     const auto compute_forces = [&] (const unsigned long step, const double t)
     {
       surface_motions.set_state (t, surfaces);
@@ -771,6 +772,8 @@ namespace demfe::dem
           const auto w = synchronized_angular_velocity (i);
           for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
             row.push_back (w[d]);
+          for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+            row.push_back (particles.torque[i][d]);
           if (thermal)
             row.push_back (thermal->temperature (i));
         }
@@ -935,7 +938,12 @@ namespace demfe::dem
           }
       if (!any)
         return;
-      const std::size_t               before    = particles.size ();
+      const std::size_t before = particles.size ();
+      if (s.energy_balance)
+        energy.remove (particles,
+                       outside,
+                       prescribed,
+                       contacts.stored_energy_leaving (outside));
       const std::vector<unsigned int> new_index = particles.remove (outside);
       contacts.renumber (new_index);
       if (thermal)

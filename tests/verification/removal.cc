@@ -20,12 +20,17 @@
 // a driven and a point-loaded sphere numbered after the launched ones keep
 // their motion and load through the removals and a restart (analytic
 // heights);
+// the energy balance books the removed spheres' kinetic energy and their
+// contacts' stored energy, so that its error is exactly the trapezoidal
+// remainders the spheres kept (with and without contacts to survivors at
+// the removal, and across a restart just before it);
 // a scene that starts with particles outside the box removes them before
 // the first step; and in a shortened run of hopper_outlet.prm the inserted
 // spheres are those left plus those removed, none below the outlet.
 #include "../test_tools.h"
 
 #include <filesystem>
+#include <limits>
 
 using namespace demfe;
 
@@ -64,7 +69,6 @@ namespace
     std::ofstream f (file);
     f << "include " << base << "\n"
       << "subsection Insertion\n  set Method = none\nend\n"
-      << "subsection Output\n  set Energy balance = false\nend\n"
       << "subsection Removal\n  set Box = -1, -1, -1; 1, 1, 0.07\nend\n"
       << "subsection Particles\n"
       << "  set Number of particles = " << launched.size () << "\n"
@@ -78,6 +82,30 @@ namespace
         << "  end\n";
     f << "end\n";
     return file;
+  }
+
+  /// dt^2 (|F|^2 / m + |T|^2 / I) / 8 of probed sphere @p p (radius 1 mm,
+  /// rho 2500) in row @p row of @p history: what the trapezoidal rule of
+  /// the energy balance lacks against the kinetic energy of the half-step
+  /// velocities (the remainder of energy_balance's test).
+  double
+  trapezoidal_remainder (
+    const std::map<std::string, std::vector<double>> &history,
+    const std::string                                &p,
+    const std::size_t                                 row,
+    const double                                      dt)
+  {
+    const double mass    = 2500. * 4. / 3. * M_PI * 1e-9;
+    const double inertia = 0.4 * mass * 1e-6;
+    const auto   squared = [&] (const std::string &q)
+    {
+      double sum = 0.;
+      for (const std::string c : {"x", "y", "z"})
+        sum += std::pow (history.at (p + q + c)[row], 2);
+      return sum;
+    };
+    return dt * dt / 8. *
+           (squared ("f") / mass + squared ("torque_") / inertia);
   }
 } // namespace
 
@@ -159,7 +187,8 @@ main (int argc, char **argv)
                                          {"Time/Time step", step}};
       testing::Overrides       probed = end;
       probed.emplace_back ("Output/History interval", "50");
-      probed.emplace_back ("Output/Probe particles", "0, 48");
+      probed.emplace_back ("Output/Probe particles",
+                           "0, 1, 2, 3, 4, 5, 6, 7, 48");
       probed.emplace_back ("Output/Probe contacts", "0-1, 48-49");
       const State       ab    = run (prm_ab, out + "/ab", probed);
       const std::size_t n_bed = b.position.size ();
@@ -248,6 +277,52 @@ main (int argc, char **argv)
         pair_empty_after &&
           ab.summary["contacts"]["c0_1"].value ("removed", false));
 
+      // The energy balance books what the launched spheres take away: A
+      // never touches B, so the balance errors differ by what A leaves in
+      // it, which is exact algebra of the central difference and the
+      // trapezoidal rule (energy_balance's remainder): each removed sphere
+      // keeps dt^2 (|F^0|^2 / m + |T^0|^2 / I) / 8 of its first step's force
+      // and moment (contacts within the pairs, sliding on the wall, gravity),
+      // none of what came after.
+      {
+        const double dt_value = b.summary["time_step"].get<double> ();
+        const double mass     = 2500. * 4. / 3. * M_PI * 1e-9;
+        double       kept     = 0.;
+        for (unsigned int k = 0; k < launched.size (); ++k)
+          kept += trapezoidal_remainder (
+            history_ab, "p" + std::to_string (k) + "_", 0, dt_value);
+        const auto energy_of = [] (const State &s, const std::string &what)
+        { return s.summary["energy"][what].get<double> (); };
+        const double launched_kinetic =
+          0.5 * mass *
+          (2. * 1.5 * 1.5 + 2. * 1.4 * 1.4 + 1.2 * 1.2 + 1.6 * 1.6 + 1.1 * 1.1 +
+           0.9 * 0.9);
+        std::cout << "  energy: balance errors " << std::setprecision (17)
+                  << energy_of (ab, "energy_balance_error") << " (A + B), "
+                  << energy_of (b, "energy_balance_error")
+                  << " (B), remainder of A " << kept << ", removed "
+                  << energy_of (ab, "energy_removed_kinetic") << " + "
+                  << energy_of (ab, "energy_removed_stored") << " J"
+                  << std::endl;
+        check.relative ("energy: the launched spheres brought their kinetic "
+                        "energy in [J]",
+                        energy_of (ab, "energy_kinetic_initial") -
+                          energy_of (b, "energy_kinetic_initial"),
+                        launched_kinetic,
+                        1e-12);
+        // Round-off: eps times the energy in play (7.6e-5 J) per step.
+        // Without the removed spheres' kinetic energy the difference would
+        // be 5.8e-5 J, without their first moments 1.4e-11 J less.
+        check.absolute (
+          "energy: balance error of A + B minus B's = the 8 removed spheres' "
+          "remainders of their first step [J]",
+          energy_of (ab, "energy_balance_error") -
+            energy_of (b, "energy_balance_error"),
+          kept,
+          ab.summary["steps"].get<double> () *
+            std::numeric_limits<double>::epsilon () * launched_kinetic);
+      }
+
       testing::Overrides two = end;
       two.emplace_back ("Parallel/Threads", "2");
       const State ab2 = run (prm_ab, out + "/ab_threads", two);
@@ -312,6 +387,19 @@ main (int argc, char **argv)
                      "centre at z = " +
                        core::format_number (lowest) + " m)",
                      lowest >= 0.);
+      // The bound of verification.pouring; the removed spheres took about a
+      // fifth of the largest energy in play, so unbooked they would make the
+      // relative error about 0.2.
+      const nlohmann::json &hopper_energy = hopper.summary["energy"];
+      std::cout << "  hopper outlet: removed kinetic energy "
+                << hopper_energy["energy_removed_kinetic"] << " J, inserted "
+                << hopper_energy["energy_inserted"] << " J, balance error "
+                << hopper_energy["energy_balance_error"] << " J" << std::endl;
+      check.at_most (
+        "hopper outlet: relative energy balance error with "
+        "pouring and removal",
+        hopper_energy["relative_energy_balance_error"].get<double> (),
+        1e-4);
 
       // @p prm_file with @p o to 0.03 s, checkpointed there, and restarted
       // from it to the end.
@@ -447,6 +535,97 @@ main (int argc, char **argv)
                      "left, the run ends bit for bit as the uninterrupted one",
                      testing::same_motion (driven_restarted, driven) &&
                        driven_restarted.id == driven.id);
+
+      // Removal with contacts (removal_push_3d.prm): sphere 1 pushes sphere 0
+      // out of the box along the floor, and sphere 0 goes with its contacts
+      // to sphere 1 (which stays) and to the floor. The balance error is
+      // then the remainder each sphere keeps (see above): that of the first
+      // step of both, minus that of the last step of sphere 1.
+      {
+        const std::string push =
+          std::string (DEMFE_TEST_SCENES) + "/removal_push_3d.prm";
+        const State pushed = run (push, out + "/push", {});
+        const auto  rows   = testing::read_history (out + "/push/history.csv");
+        const auto  energy_of = [] (const State &s, const std::string &what)
+        { return s.summary["energy"][what].get<double> (); };
+        const double dt_value = pushed.summary["time_step"].get<double> ();
+        const double kept =
+          trapezoidal_remainder (rows, "p0_", 0, dt_value) +
+          trapezoidal_remainder (rows, "p1_", 0, dt_value) -
+          trapezoidal_remainder (
+            rows, "p1_", rows.at ("time").size () - 1, dt_value);
+        // The last row before sphere 0 went: the contact to sphere 1 still
+        // compressed.
+        const std::vector<double> &gap = rows.at ("c0_1_gap");
+        const std::size_t          last =
+          std::find_if (gap.begin (),
+                        gap.end (),
+                        [] (const double x) { return std::isnan (x); }) -
+          gap.begin () - 1;
+        std::cout << "  push: sphere 0 removed after step " << last
+                  << ", gap to sphere 1 then " << gap[last] << " m, F_n "
+                  << rows.at ("c0_1_fn")[last] << " N; balance error "
+                  << std::setprecision (17)
+                  << energy_of (pushed, "energy_balance_error")
+                  << " J, remainder " << kept << " J, removed "
+                  << energy_of (pushed, "energy_removed_kinetic") << " + "
+                  << energy_of (pushed, "energy_removed_stored")
+                  << " J, plastic " << energy_of (pushed, "dissipated_plastic")
+                  << " J" << std::endl;
+        check.is_true ("push: sphere 0 is removed while it presses on sphere "
+                       "1 (overlap, F_n < 0), which stays",
+                       pushed.summary["removed_particles"] == 1 &&
+                         pushed.id == std::vector<std::uint64_t>{1} &&
+                         last > 0 && gap[last] < 0. &&
+                         rows.at ("c0_1_fn")[last] < 0.);
+        // Round-off: eps times the energy in play per step.
+        check.absolute ("push: balance error = the spheres' remainders [J]",
+                        energy_of (pushed, "energy_balance_error"),
+                        kept,
+                        pushed.summary["steps"].get<double> () *
+                          std::numeric_limits<double>::epsilon () *
+                          energy_of (pushed, "energy_removed_kinetic"));
+        // What is left is the trapezoidal rule's error of the slot's work,
+        // of the order of the balance remainder; had the removal's stored
+        // energy counted as dissipated, it would be that energy.
+        check.absolute ("push: the Hertz springs dissipate nothing, with the "
+                        "energy the removed contacts stored booked as "
+                        "removed [J]",
+                        energy_of (pushed, "dissipated_plastic"),
+                        0.,
+                        1e-3 * energy_of (pushed, "energy_removed_stored"));
+        // A restart from the step before the removal: the contacts' stored
+        // energies of that step come from the checkpoint.
+        std::ostringstream before;
+        before << std::setprecision (17) << last * dt_value;
+        for (const std::string half : {"/push_half", "/push_half_again"})
+          run (push,
+               out + half,
+               {{"Time/End time", before.str ()},
+                {"Output/Checkpoint interval", "1000000"}});
+        const auto bytes_of = [&] (const std::string &half)
+        {
+          std::ifstream in (out + half + "/checkpoint.bin", std::ios::binary);
+          return std::string ((std::istreambuf_iterator<char> (in)),
+                              std::istreambuf_iterator<char> ());
+        };
+        check.is_true (
+          "push: two runs to the step before the removal write "
+          "the same checkpoint bytes, the contacts' stored "
+          "energies included (" +
+            std::to_string (bytes_of ("/push_half").size ()) + " B)",
+          !bytes_of ("/push_half").empty () &&
+            bytes_of ("/push_half") == bytes_of ("/push_half_again"));
+        const State again =
+          run (push,
+               out + "/push_restarted",
+               {{"Restart/File", out + "/push_half/checkpoint.bin"}});
+        check.is_true ("push: restarted at the step before the removal, the "
+                       "run ends bit for bit as the uninterrupted one "
+                       "(motion and energy account)",
+                       testing::same_motion (again, pushed) &&
+                         again.summary["energy"] == pushed.summary["energy"]);
+      }
 
       // Particles outside the box at t = 0 never take a step.
       const State early = run (prm_ab,

@@ -161,6 +161,7 @@ namespace demfe::dem
       if (tracking_energy)
       {
         energy_records.clear ();
+        contact_energy.clear ();
         stored         = StoredEnergy ();
         slip_work_step = 0.;
       }
@@ -333,6 +334,7 @@ namespace demfe::dem
       heat.clear ();
       records.clear ();
       energy_records.clear ();
+      contact_energy.clear ();
       neighbours.invalidate ();
     }
 
@@ -425,9 +427,10 @@ namespace demfe::dem
     }
 
     void
-    track_energy () override
+    track_energy (const bool per_contact) override
     {
-      tracking_energy = true;
+      tracking_energy        = true;
+      keeping_contact_energy = per_contact;
     }
 
     ContactPower
@@ -493,6 +496,19 @@ namespace demfe::dem
     stored_energy () const override
     {
       return stored;
+    }
+
+    StoredEnergy
+    stored_energy_leaving (const std::vector<bool> &removed) const override
+    {
+      AssertThrow (keeping_contact_energy,
+                   dealii::ExcMessage (
+                     "internal: the contacts' stored energy is not kept"));
+      StoredEnergy leaving;
+      for (const ContactEnergy &c : contact_energy)
+        if (removed[c.i] || (!c.wall && removed[c.j]))
+          leaving += c.energy;
+      return leaving;
     }
 
     double
@@ -640,6 +656,19 @@ namespace demfe::dem
       /// Velocity of the wall at the contact point (zero on planes).
       dealii::Tensor<1, dim> wall_velocity;
     };
+
+    /// The elastic energy a contact of (i, j) stores, in the total and,
+    /// when kept, per contact.
+    void
+    add_stored (const unsigned int  i,
+                const unsigned int  j,
+                const bool          wall,
+                const StoredEnergy &e)
+    {
+      stored += e;
+      if (keeping_contact_energy)
+        contact_energy.push_back ({i, j, wall, e});
+    }
 
     void
     record_energy (const ContactKinematics<dim> &k,
@@ -906,7 +935,7 @@ namespace demfe::dem
              const unsigned int           probe_cursor)
     {
       if (tracking_energy)
-        stored += Law::stored_energy (k, law, h, elastic);
+        add_stored (i, j, wall, Law::stored_energy (k, law, h, elastic));
       return observe_contact (k,
                               wall,
                               false,
@@ -934,8 +963,11 @@ namespace demfe::dem
                   const unsigned int                   probe_cursor)
     {
       if (tracking_energy)
-        stored.bond +=
-          laws::BrittleBond::stored_energy (k, bond_table[m], bond);
+      {
+        StoredEnergy e;
+        e.bond = laws::BrittleBond::stored_energy (k, bond_table[m], bond);
+        add_stored (i, j, wall, e);
+      }
       return observe_contact (
         k, wall, true, i, j, end, f, 0., wall_velocity, probe_cursor);
     }
@@ -1195,7 +1227,7 @@ namespace demfe::dem
         {
           energy_records.push_back (records[c]);
           slip_work_step += records[c].force.slip_dissipation;
-          stored += energy[c];
+          add_stored (records[c].i, records[c].j, records[c].wall, energy[c]);
         }
       };
       for (const Chunk &chunk : chunks)
@@ -1461,7 +1493,7 @@ namespace demfe::dem
           record_energy (k, i, c.surface, true, false, f, c.velocity);
           StoredEnergy e = Law::stored_energy (k, law, h, elastic);
           e *= c.share;
-          stored += e;
+          add_stored (i, c.surface, true, e);
         }
         const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
         if (recording)
@@ -1595,6 +1627,25 @@ namespace demfe::dem
     std::vector<EnergyRecord>                    energy_records;
     StoredEnergy                                 stored;
     double                                       slip_work_step = 0.;
+    /// The stored energy of each contact of this step, for removals
+    /// (track_energy (true)); partner j is a wall or surface when @p wall.
+    struct ContactEnergy
+    {
+      unsigned int i;
+      unsigned int j;
+      bool         wall;
+      StoredEnergy energy;
+
+      /// The members for a checkpoint, without the padding after wall.
+      template <typename Archive, typename Record>
+      static void
+      checkpoint_fields (Archive &a, Record &r)
+      {
+        a.fields (r.i, r.j, r.wall, r.energy);
+      }
+    };
+    bool                       keeping_contact_energy = false;
+    std::vector<ContactEnergy> contact_energy;
 
   public:
     void
@@ -1610,6 +1661,8 @@ namespace demfe::dem
       // the thermal update owed at the checkpoint step reads.
       out.put (surface_states);
       out.put (surface_out);
+      // What a removal right after the restart takes out of the contacts.
+      out.put (contact_energy);
     }
 
     void
@@ -1625,6 +1678,7 @@ namespace demfe::dem
       in.get (heat);
       in.get (surface_states);
       in.get (surface_out);
+      in.get (contact_energy);
     }
   };
 } // namespace demfe::dem

@@ -177,9 +177,11 @@ namespace demfe::dem
                       const std::vector<Wall<dim>> &walls) const = 0;
 
     /// From now on, keep what contact_power() and stored_energy() need
-    /// (nothing is kept or computed for energy otherwise).
+    /// (nothing is kept or computed for energy otherwise), and with
+    /// @p per_contact each contact's stored energy for
+    /// stored_energy_leaving() (a scene that removes particles).
     virtual void
-    track_energy () = 0;
+    track_energy (bool per_contact) = 0;
 
     /// Power the contacts of this step absorb at the particle velocities
     /// @p v and @p omega (synchronized with the forces); needs track_energy().
@@ -206,6 +208,11 @@ namespace demfe::dem
     /// Elastic energy stored by the contacts of this step.
     virtual const StoredEnergy &
     stored_energy () const = 0;
+
+    /// Elastic energy stored by the contacts of this step that touch a
+    /// particle flagged in @p removed; needs track_energy (true).
+    virtual StoredEnergy
+    stored_energy_leaving (const std::vector<bool> &removed) const = 0;
 
     /// Slip work of this step as the tangential slots' return mapping
     /// reports it (eqs. 41-43).

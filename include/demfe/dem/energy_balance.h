@@ -41,7 +41,8 @@ namespace demfe::dem
    * (E_inserted: the kinetic energy particles poured in brought) holds to the
    * second order of the step. A component's dissipation is its work minus the
    * change of what it stores; the friction return mapping's own slip work is
-   * summed beside it as a check.
+   * summed beside it as a check. What removed particles and their contacts
+   * take away, E_removed, joins the left-hand side (remove()).
    */
   template <int dim> class EnergyBalance
   {
@@ -61,6 +62,25 @@ namespace demfe::dem
     /// powers start there (no share of the interval before).
     void
     note_inserted (const unsigned int first);
+
+    /**
+     * The particles flagged in @p removed go before the forces of this step
+     * are computed, and their contacts with them, which stored
+     * @p stored_leaving at the last update. A particle takes the kinetic
+     * energy of its half-step velocities u'^{n-1/2}, omega^{n-1/2} (for a
+     * driven particle only the rotation's). The last update's powers stay
+     * booked in full, the next one's lack it: the trapezoidal rule gave it
+     * dt/2 F^{n-1} . u'^{n-1}, which the half-step energy exceeds by
+     * dt^2 |F^{n-1}|^2 / (8 m), the remainder the balance carried for it
+     * (see test energy_balance). So a particle that started force-free
+     * leaves the balance as if it had never been there, and its surviving
+     * partners keep theirs.
+     */
+    void
+    remove (const Particles<dim>         &p,
+            const std::vector<bool>      &removed,
+            const PrescribedMotions<dim> &prescribed,
+            const StoredEnergy           &stored_leaving);
 
     /// Column names and values of the history.csv row.
     static std::vector<std::string>
@@ -133,6 +153,18 @@ namespace demfe::dem
     double       largest_energy = 0.;
     double       inserted       = 0.;
     unsigned int first_inserted = std::numeric_limits<unsigned int>::max ();
+    /// Kinetic energy removed particles took away.
+    double removed_kinetic = 0.;
+    /// Per slot, the energy removed contacts stored when they went.
+    StoredEnergy removed_stored;
+
+    /// What the slot of @p work dissipated: its work minus the change of what
+    /// it stores, and minus what removals took out of it.
+    double
+    dissipated_by (const double work, double StoredEnergy::*slot) const
+    {
+      return work - (stored.*slot - stored_0.*slot) - removed_stored.*slot;
+    }
   };
 } // namespace demfe::dem
 
