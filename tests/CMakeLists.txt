@@ -92,6 +92,8 @@ demfe_bad_prm(insertion_beyond_period "Insertion/Box': the insertion region span
 demfe_bad_prm(periodic_extent "Walls/Box periodic axes': the periodic extent 0.03 m along x" "allowed: extent >= 0.04")
 demfe_bad_prm(periodic_without_box "Walls/Box periodic axes' = 'x, y, z' needs 'Walls/Box'")
 demfe_bad_prm(cylinder_probe "Probe contacts' entry '0-w1'" "k below 1")
+demfe_bad_prm(probe_twice "Probe contacts' entry '00-w0' names contact c0_w0 twice" "allowed: each contact once")
+demfe_bad_prm(probe_particle_twice "Probe particles' names particle 0 twice" "allowed: each particle once")
 demfe_bad_prm(removal_box "Removal/Box' = '1, 1, 1; -1, -1, -1'" "lower < upper")
 add_test(NAME unit.bad_prm.missing_file
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>

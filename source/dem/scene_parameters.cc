@@ -55,6 +55,13 @@ namespace demfe::dem
                                          "' names particle " + item +
                                          "; allowed range: [0, " +
                                          std::to_string (n) + ")"));
+        // Each probe has its own history columns, named by the particle.
+        AssertThrow (std::find (result.begin (), result.end (), i) ==
+                       result.end (),
+                     dealii::ExcMessage ("parameter '" + s.path (key) +
+                                         "' names particle " + item +
+                                         " twice; allowed: each particle "
+                                         "once"));
         result.push_back (i);
       }
       return result;
@@ -99,6 +106,16 @@ namespace demfe::dem
                           ? p.second < c.n_walls + c.n_cylinders
                           : (p.second < c.n_particles && p.first < p.second)),
                      dealii::ExcMessage (message));
+        // Each probe has its own history columns, named by the contact.
+        AssertThrow (std::none_of (result.begin (),
+                                   result.end (),
+                                   [&] (const ContactProbeInput &q)
+                                   { return q.label () == p.label (); }),
+                     dealii::ExcMessage ("parameter '" + s.path (key) +
+                                         "' entry '" + item +
+                                         "' names contact " + p.label () +
+                                         " twice; allowed: each contact "
+                                         "once"));
         result.push_back (p);
       }
       return result;
