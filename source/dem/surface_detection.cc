@@ -1,8 +1,11 @@
+#include <deal.II/base/parallel.h>
+
 #include <demfe/dem/facet_geometry.h>
 #include <demfe/dem/surface_detection.h>
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace demfe::dem
 {
@@ -18,6 +21,11 @@ namespace demfe::dem
 
     /// Cells per direction stay below this, so that keys fit 64 bits.
     constexpr double max_cells = 1 << 20;
+
+    /// The bounding-box and plane tests reject a candidate only when it is
+    /// farther than R (1 + this): one computed differently from the closest
+    /// point's distance must not decide a contact at R by round-off.
+    constexpr double reject_margin = 1e-9;
 
     /// Footprint radius of a contact of a particle of radius @p r with a
     /// plane at overlap @p delta: the Hertz contact radius, a^2 = R* h
@@ -111,6 +119,18 @@ namespace demfe::dem
     }
     for (unsigned int d = 0; d < dim; ++d)
       extent = std::max (extent, upper[d] - g.lower[d]);
+    g.bounds.resize (s.facets.size ());
+    for (unsigned int f = 0; f < s.facets.size (); ++f)
+    {
+      const auto   v = corners (s, f);
+      FacetBounds &b = g.bounds[f];
+      for (unsigned int d = 0; d < dim; ++d)
+        std::tie (b.lower[d], b.upper[d]) =
+          std::minmax ({v[0][d], v[1][d], v[dim - 1][d]});
+      b.normal    = facet_normal (v);
+      b.has_plane = std::isfinite (b.normal.norm_square ());
+      b.offset    = b.has_plane ? b.normal * v[0] : 0.;
+    }
     g.cell = std::max ({mean_extent, 2. * r_max, extent / max_cells});
     if (g.cell == 0.)
       g.cell = 1.;
@@ -178,7 +198,17 @@ namespace demfe::dem
              g.entries.begin (), g.entries.end (), std::make_pair (key, 0u));
            e != g.entries.end () && e->first == key;
            ++e)
-        facets.push_back (e->second);
+      {
+        // Farther than R from the facet's box or plane: no contact.
+        const FacetBounds &b     = g.bounds[e->second];
+        const double       reach = r * (1. + reject_margin);
+        bool               near  = true;
+        for (unsigned int d = 0; d < dim; ++d)
+          near = near && x[d] > b.lower[d] - reach && x[d] < b.upper[d] + reach;
+        if (near &&
+            (!b.has_plane || std::abs (b.normal * x - b.offset) < reach))
+          facets.push_back (e->second);
+      }
       unsigned int d = 0;
       for (; d < dim && ++c[d] > hi[d]; ++d)
         c[d] = lo[d];
@@ -187,6 +217,86 @@ namespace demfe::dem
     }
     std::sort (facets.begin (), facets.end ());
     facets.erase (std::unique (facets.begin (), facets.end ()), facets.end ());
+  }
+
+  template <int dim>
+  void
+  SurfaceContactDetector<dim>::detect (
+    const unsigned int                   i,
+    const dealii::Point<dim>            &x,
+    const double                         r,
+    const std::vector<SurfaceMesh<dim>> &surfaces,
+    Block                               &b) const
+  {
+    constexpr unsigned char interior = (1u << dim) - 1;
+    for (unsigned int s = 0; s < surfaces.size (); ++s)
+    {
+      const SurfaceMesh<dim> &mesh = surfaces[s];
+      candidates (grids[s], x, r, b.scratch);
+      b.group.clear ();
+      b.feature.clear ();
+      for (const unsigned int f : b.scratch)
+      {
+        const auto             v        = corners (mesh, f);
+        const FacetPoint<dim>  fp       = closest_point (v, x);
+        dealii::Tensor<1, dim> d        = x - fp.point;
+        const double           distance = d.norm ();
+        if (distance >= r)
+          continue;
+        dealii::Tensor<1, dim> velocity;
+        if (!mesh.velocities.empty ())
+          for (unsigned int a = 0; a < dim; ++a)
+            velocity += fp.weights[a] * mesh.velocities[mesh.facets[f][a]];
+        b.group.push_back ({i,
+                            s,
+                            f,
+                            fp.weights,
+                            fp.point,
+                            distance > 0. ? d / distance : facet_normal (v),
+                            distance,
+                            velocity});
+        // The vertices whose weight is not negligible span the feature
+        // (facet, edge or vertex) the closest point lies on.
+        const auto    h    = vertex_heights (v);
+        unsigned char mask = 0;
+        for (unsigned int a = 0; a < dim; ++a)
+          if (fp.weights[a] * h[a] > feature_tolerance * r)
+            mask |= 1u << a;
+        b.feature.push_back (mask);
+      }
+      const std::size_t first = b.contacts.size ();
+      for (unsigned int c = 0; c < b.group.size (); ++c)
+      {
+        const FacetProximity<dim> &self    = b.group[c];
+        bool                       dropped = false;
+        for (unsigned int o = 0; o < b.group.size () && !dropped; ++o)
+        {
+          if (b.feature[c] == interior)
+            break;
+          const FacetProximity<dim> &other = b.group[o];
+          if (o == c)
+            continue;
+          bool shares = true;
+          for (unsigned int a = 0; a < dim; ++a)
+            if (b.feature[c] & (1u << a))
+            {
+              const auto &of = mesh.facets[other.facet];
+              shares &= std::find (of.begin (),
+                                   of.end (),
+                                   mesh.facets[self.facet][a]) != of.end ();
+            }
+          const double tolerance = distance_tolerance * r;
+          dropped                = shares &&
+                    (other.distance < self.distance - tolerance ||
+                     (std::abs (other.distance - self.distance) <= tolerance &&
+                      other.facet < self.facet));
+        }
+        if (!dropped)
+          b.contacts.push_back (self);
+      }
+      if (b.contacts.size () > first + 1)
+        share_footprints (b.contacts, first, r);
+    }
   }
 
   template <int dim>
@@ -204,77 +314,27 @@ namespace demfe::dem
     for (unsigned int s = 0; s < surfaces.size (); ++s)
       update_grid (grids[s], surfaces[s], r_max);
 
-    constexpr unsigned char interior = (1u << dim) - 1;
-    for (unsigned int i = 0; i < x.size (); ++i)
-      for (unsigned int s = 0; s < surfaces.size (); ++s)
+    // Each particle on its own: threads do not change what is found.
+    constexpr unsigned int block_size = 256;
+    blocks.resize ((x.size () + block_size - 1) / block_size);
+    dealii::parallel::apply_to_subranges (
+      0u,
+      static_cast<unsigned int> (blocks.size ()),
+      [&] (const unsigned int begin, const unsigned int end)
       {
-        const SurfaceMesh<dim> &mesh = surfaces[s];
-        candidates (grids[s], x[i], r[i], scratch);
-        group.clear ();
-        feature.clear ();
-        for (const unsigned int f : scratch)
+        for (unsigned int k = begin; k < end; ++k)
         {
-          const auto             v        = corners (mesh, f);
-          const FacetPoint<dim>  fp       = closest_point (v, x[i]);
-          dealii::Tensor<1, dim> d        = x[i] - fp.point;
-          const double           distance = d.norm ();
-          if (distance >= r[i])
-            continue;
-          dealii::Tensor<1, dim> velocity;
-          if (!mesh.velocities.empty ())
-            for (unsigned int a = 0; a < dim; ++a)
-              velocity += fp.weights[a] * mesh.velocities[mesh.facets[f][a]];
-          group.push_back ({i,
-                            s,
-                            f,
-                            fp.weights,
-                            fp.point,
-                            distance > 0. ? d / distance : facet_normal (v),
-                            distance,
-                            velocity});
-          // The vertices whose weight is not negligible span the feature
-          // (facet, edge or vertex) the closest point lies on.
-          const auto    h    = vertex_heights (v);
-          unsigned char mask = 0;
-          for (unsigned int a = 0; a < dim; ++a)
-            if (fp.weights[a] * h[a] > feature_tolerance * r[i])
-              mask |= 1u << a;
-          feature.push_back (mask);
+          Block &b = blocks[k];
+          b.contacts.clear ();
+          const unsigned int last =
+            std::min<std::size_t> ((k + 1) * block_size, x.size ());
+          for (unsigned int i = k * block_size; i < last; ++i)
+            detect (i, x[i], r[i], surfaces, b);
         }
-        const std::size_t first = contacts.size ();
-        for (unsigned int c = 0; c < group.size (); ++c)
-        {
-          const FacetProximity<dim> &self    = group[c];
-          bool                       dropped = false;
-          for (unsigned int o = 0; o < group.size () && !dropped; ++o)
-          {
-            if (feature[c] == interior)
-              break;
-            const FacetProximity<dim> &other = group[o];
-            if (o == c)
-              continue;
-            bool shares = true;
-            for (unsigned int a = 0; a < dim; ++a)
-              if (feature[c] & (1u << a))
-              {
-                const auto &of = mesh.facets[other.facet];
-                shares &= std::find (of.begin (),
-                                     of.end (),
-                                     mesh.facets[self.facet][a]) != of.end ();
-              }
-            const double tolerance = distance_tolerance * r[i];
-            dropped =
-              shares &&
-              (other.distance < self.distance - tolerance ||
-               (std::abs (other.distance - self.distance) <= tolerance &&
-                other.facet < self.facet));
-          }
-          if (!dropped)
-            contacts.push_back (self);
-        }
-        if (contacts.size () > first + 1)
-          share_footprints (contacts, first, r[i]);
-      }
+      },
+      1);
+    for (const Block &b : blocks)
+      contacts.insert (contacts.end (), b.contacts.begin (), b.contacts.end ());
   }
 
   template class SurfaceContactDetector<2>;

@@ -9,7 +9,9 @@
 // thread must have used the threaded loop at every step. The same for the
 // fully periodic gas of periodic_gas.prm (pairs through minimum images) and
 // for the spinning drum of rotating_drum.prm (a turning cylinder wall and
-// two planes in the threaded wall pass, the force on each wall compared).
+// two planes in the threaded wall pass, the force on each wall compared),
+// and for the pour into the STL funnel of pour_hopper.prm (the surface
+// contacts searched in parallel blocks of particles).
 // On one thread the bed with the energy balance off takes the plain loop
 // (ContactLoop::compute_pairs<true>, no observers), with it on the general
 // one: the two must give the same bits too.
@@ -127,5 +129,24 @@ main (int argc, char **argv)
                      testing::same_motion (drum, drum2) &&
                        drum.summary["walls"] == drum2.summary["walls"] &&
                        drum.summary["energy"] == drum2.summary["energy"]);
+
+      // STL surfaces: the funnel of pour_hopper.prm, whose contacts are
+      // searched in blocks of particles on the threads.
+      const testing::Overrides pour_time{{"Time/End time", "0.15"},
+                                         {"Output/Snapshot interval", "0"}};
+      const State              hopper =
+        run (prm_dir + "/pour_hopper.prm", out, 1, true, pour_time);
+      const State hopper2 =
+        run (prm_dir + "/pour_hopper.prm", out, 2, true, pour_time);
+      check.is_true (
+        "hopper: " +
+          hopper.summary["final_contacts"]["particle_surface"].dump () +
+          " sphere-funnel contacts at the end (> 50)",
+        hopper.summary["final_contacts"]["particle_surface"] > 50);
+      check.is_true ("hopper, 2 threads: positions, velocities, angular "
+                     "velocities, forces and torques bitwise, energy balance "
+                     "identical",
+                     testing::same_motion (hopper, hopper2) &&
+                       hopper.summary["energy"] == hopper2.summary["energy"]);
     });
 }

@@ -43,6 +43,13 @@ namespace demfe::dem
    * and of lower index. A flat surface thus gives one contact, a convex
    * ridge one, a concave valley two. The result is sorted by (particle,
    * surface, facet) and does not depend on anything but the input.
+   * Before its closest point is computed, a candidate must pass two tests
+   * that never reject a contact: the particle's box of half-width R must
+   * overlap the facet's bounding box, and its centre must lie within R of
+   * the facet's plane (line in 2D); most candidates of a particle in the
+   * bulk fail them. Blocks of particles are searched in parallel (TBB
+   * through deal.II), each into its own list; the lists are joined in
+   * order, so the result does not depend on the number of threads.
    */
   template <int dim> class SurfaceContactDetector
   {
@@ -62,6 +69,17 @@ namespace demfe::dem
     }
 
   private:
+    /// A facet's bounding box and plane (unit normal n, offset n . v_0).
+    struct FacetBounds
+    {
+      dealii::Point<dim>     lower;
+      dealii::Point<dim>     upper;
+      dealii::Tensor<1, dim> normal;
+      double                 offset;
+      /// False for a degenerate facet, whose plane is not defined.
+      bool has_plane;
+    };
+
     /// Facets per grid cell, as (cell key, facet) pairs sorted by key.
     struct Grid
     {
@@ -71,6 +89,7 @@ namespace demfe::dem
       double                                          cell = 1.;
       std::array<std::int64_t, dim>                   n_cells;
       std::vector<std::pair<std::uint64_t, unsigned>> entries;
+      std::vector<FacetBounds>                        bounds;
     };
 
     void
@@ -82,11 +101,28 @@ namespace demfe::dem
                 const double               r,
                 std::vector<unsigned int> &facets) const;
 
-    std::vector<Grid>                grids;
-    std::vector<unsigned int>        scratch;
-    std::vector<FacetProximity<dim>> group;
-    std::vector<unsigned char>       feature;
-    std::size_t                      builds = 0;
+    /// The contacts of a block of particles, and the work space of its
+    /// search (kept from step to step).
+    struct Block
+    {
+      std::vector<unsigned int>        scratch;
+      std::vector<FacetProximity<dim>> group;
+      std::vector<unsigned char>       feature;
+      std::vector<FacetProximity<dim>> contacts;
+    };
+
+    /// Append the contacts of particle @p i at @p x, radius @p r, to
+    /// @p b.contacts.
+    void
+    detect (const unsigned int                   i,
+            const dealii::Point<dim>            &x,
+            const double                         r,
+            const std::vector<SurfaceMesh<dim>> &surfaces,
+            Block                               &b) const;
+
+    std::vector<Grid>  grids;
+    std::vector<Block> blocks;
+    std::size_t        builds = 0;
   };
 } // namespace demfe::dem
 
