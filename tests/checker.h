@@ -18,6 +18,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -191,6 +192,16 @@ namespace demfe::testing
     std::string                           log_file;
     std::chrono::steady_clock::time_point previous_check;
   };
+
+  /// The bytes of @p file (a checkpoint, to compare two runs).
+  inline std::string
+  file_bytes (const std::string &file)
+  {
+    std::ifstream in (file, std::ios::binary);
+    AssertThrow (in, dealii::ExcMessage ("cannot read " + file));
+    return std::string ((std::istreambuf_iterator<char> (in)),
+                        std::istreambuf_iterator<char> ());
+  }
 
   /// The columns of a history.csv by name; an empty cell (a probed particle
   /// that was removed) reads as a quiet NaN.

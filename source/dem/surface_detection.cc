@@ -188,7 +188,8 @@ namespace demfe::dem
       lo[d] = std::max (0., a);
       hi[d] = std::min<double> (b, g.n_cells[d] - 1);
     }
-    std::array<std::int64_t, dim> c = lo;
+    const double                  reach = r * (1. + reject_margin);
+    std::array<std::int64_t, dim> c     = lo;
     while (true)
     {
       std::uint64_t key = 0;
@@ -200,9 +201,8 @@ namespace demfe::dem
            ++e)
       {
         // Farther than R from the facet's box or plane: no contact.
-        const FacetBounds &b     = g.bounds[e->second];
-        const double       reach = r * (1. + reject_margin);
-        bool               near  = true;
+        const FacetBounds &b    = g.bounds[e->second];
+        bool               near = true;
         for (unsigned int d = 0; d < dim; ++d)
           near = near && x[d] > b.lower[d] - reach && x[d] < b.upper[d] + reach;
         if (near &&

@@ -84,6 +84,13 @@ namespace
     return file;
   }
 
+  /// Entry @p what of the energy balance in the summary of @p s.
+  double
+  energy_of (const State &s, const std::string &what)
+  {
+    return s.summary["energy"][what].get<double> ();
+  }
+
   /// dt^2 (|F|^2 / m + |T|^2 / I) / 8 of probed sphere @p p (radius 1 mm,
   /// rho 2500) in row @p row of @p history: what the trapezoidal rule of
   /// the energy balance lacks against the kinetic energy of the half-step
@@ -291,12 +298,9 @@ main (int argc, char **argv)
         for (unsigned int k = 0; k < launched.size (); ++k)
           kept += trapezoidal_remainder (
             history_ab, "p" + std::to_string (k) + "_", 0, dt_value);
-        const auto energy_of = [] (const State &s, const std::string &what)
-        { return s.summary["energy"][what].get<double> (); };
-        const double launched_kinetic =
-          0.5 * mass *
-          (2. * 1.5 * 1.5 + 2. * 1.4 * 1.4 + 1.2 * 1.2 + 1.6 * 1.6 + 1.1 * 1.1 +
-           0.9 * 0.9);
+        double launched_kinetic = 0.;
+        for (const Launched &l : launched)
+          launched_kinetic += 0.5 * mass * l.speed * l.speed;
         std::cout << "  energy: balance errors " << std::setprecision (17)
                   << energy_of (ab, "energy_balance_error") << " (A + B), "
                   << energy_of (b, "energy_balance_error")
@@ -544,10 +548,8 @@ main (int argc, char **argv)
       {
         const std::string push =
           std::string (DEMFE_TEST_SCENES) + "/removal_push_3d.prm";
-        const State pushed = run (push, out + "/push", {});
-        const auto  rows   = testing::read_history (out + "/push/history.csv");
-        const auto  energy_of = [] (const State &s, const std::string &what)
-        { return s.summary["energy"][what].get<double> (); };
+        const State  pushed = run (push, out + "/push", {});
+        const auto   rows   = testing::read_history (out + "/push/history.csv");
         const double dt_value = pushed.summary["time_step"].get<double> ();
         const double kept =
           trapezoidal_remainder (rows, "p0_", 0, dt_value) +
@@ -604,11 +606,7 @@ main (int argc, char **argv)
                {{"Time/End time", before.str ()},
                 {"Output/Checkpoint interval", "1000000"}});
         const auto bytes_of = [&] (const std::string &half)
-        {
-          std::ifstream in (out + half + "/checkpoint.bin", std::ios::binary);
-          return std::string ((std::istreambuf_iterator<char> (in)),
-                              std::istreambuf_iterator<char> ());
-        };
+        { return testing::file_bytes (out + half + "/checkpoint.bin"); };
         check.is_true (
           "push: two runs to the step before the removal write "
           "the same checkpoint bytes, the contacts' stored "

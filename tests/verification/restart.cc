@@ -28,15 +28,6 @@ using namespace demfe;
 
 namespace
 {
-  std::string
-  bytes_of (const std::string &file)
-  {
-    std::ifstream in (file, std::ios::binary);
-    AssertThrow (in, dealii::ExcMessage ("cannot read " + file));
-    return std::string ((std::istreambuf_iterator<char> (in)),
-                        std::istreambuf_iterator<char> ());
-  }
-
   void
   write_bytes (const std::string &file, const std::string &bytes)
   {
@@ -54,7 +45,7 @@ namespace
   std::string
   particle_section (const std::string &file)
   {
-    const std::string  bytes   = bytes_of (file);
+    const std::string  bytes   = testing::file_bytes (file);
     std::size_t        offset  = 32 + 8 + 8 + 4;
     const std::size_t  begin   = offset;
     const unsigned int sizes[] = {24, 24, 24, 24, 24, 8, 8, 8, 8, 4, 8};
@@ -177,10 +168,12 @@ main (int argc, char **argv)
         const nlohmann::json s_full   = full_run.summary;
         // Nothing undefined is written (no padding bytes, no addresses).
         run (file, dir + "/full_again", full);
-        const std::string whole = bytes_of (dir + "/full/checkpoint.bin");
-        check.is_true (c.name + ": a second run writes the same " +
-                         std::to_string (whole.size ()) + " checkpoint bytes",
-                       whole == bytes_of (dir + "/full_again/checkpoint.bin"));
+        const std::string whole =
+          testing::file_bytes (dir + "/full/checkpoint.bin");
+        check.is_true (
+          c.name + ": a second run writes the same " +
+            std::to_string (whole.size ()) + " checkpoint bytes",
+          whole == testing::file_bytes (dir + "/full_again/checkpoint.bin"));
 
         const unsigned long steps = s_full["steps"].get<unsigned long> ();
         testing::Overrides  half  = c.overrides;
@@ -192,7 +185,7 @@ main (int argc, char **argv)
 
         // A stale temporary file, cut short, beside the good checkpoint.
         const std::string checkpoint = dir + "/half/checkpoint.bin";
-        const std::string good       = bytes_of (checkpoint);
+        const std::string good       = testing::file_bytes (checkpoint);
         write_bytes (checkpoint + ".tmp", good.substr (0, good.size () / 2));
         testing::Overrides restart = c.overrides;
         restart.emplace_back ("Output/Checkpoint interval", "1000000");
@@ -285,9 +278,10 @@ main (int argc, char **argv)
       }
 
       // Damaged checkpoints are refused, naming the file and the reason.
-      const std::string  file    = prm + "/restart_settling_bed.prm";
-      const std::string  dir     = out + "/restart_settling_bed";
-      const std::string  good    = bytes_of (dir + "/half/checkpoint.bin");
+      const std::string file = prm + "/restart_settling_bed.prm";
+      const std::string dir  = out + "/restart_settling_bed";
+      const std::string good =
+        testing::file_bytes (dir + "/half/checkpoint.bin");
       const std::string  bad     = dir + "/damaged.bin";
       testing::Overrides base    = {{"Time/End time", "0.04"}};
       std::string        damaged = good;
