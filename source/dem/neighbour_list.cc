@@ -199,77 +199,110 @@ namespace demfe::dem
         by_cell[cursor[cell_of[i]]++] = i;
     }
 
-    std::size_t extra = 0;
-    for (unsigned int i = 0; i < n; ++i)
+    // The rows of particles [first, last) into @p rows, each row's end
+    // (relative to rows) in offsets[i + 1].
+    const auto fill_rows = [&] (const unsigned int         first,
+                                const unsigned int         last,
+                                std::vector<unsigned int> &rows)
     {
-      const std::size_t  row = list.size ();
-      std::array<int, 3> c{};
-      for (unsigned int d = 0; d < dim; ++d)
-        c[d] = cell_coordinate (p.position[i][d], d);
-      // The neighbour cell range per axis; a periodic one wraps (an axis of
-      // fewer than three cells is taken whole).
-      std::array<int, 3> lo{}, hi{};
-      for (unsigned int d = 0; d < dim; ++d)
+      rows.clear ();
+      std::size_t extra = std::lower_bound (extra_pairs.begin (),
+                                            extra_pairs.end (),
+                                            std::make_pair (first, 0u)) -
+                          extra_pairs.begin ();
+      for (unsigned int i = first; i < last; ++i)
       {
-        const int n_d = n_cells[d];
-        if (periodic.axis[d] && n_d >= 3)
+        const std::size_t  row = rows.size ();
+        std::array<int, 3> c{};
+        for (unsigned int d = 0; d < dim; ++d)
+          c[d] = cell_coordinate (p.position[i][d], d);
+        // The neighbour cell range per axis; a periodic one wraps (an axis
+        // of fewer than three cells is taken whole).
+        std::array<int, 3> lo{}, hi{};
+        for (unsigned int d = 0; d < dim; ++d)
         {
-          lo[d] = c[d] - 1;
-          hi[d] = c[d] + 1;
-        }
-        else if (periodic.axis[d])
-        {
-          lo[d] = 0;
-          hi[d] = n_d - 1;
-        }
-        else
-        {
-          lo[d] = std::max (c[d] - 1, 0);
-          hi[d] = std::min (c[d] + 1, n_d - 1);
-        }
-      }
-      const auto wrapped = [&] (const int k, const unsigned int d)
-      {
-        const int n_d = n_cells[d];
-        return static_cast<unsigned int> ((k + n_d) % n_d);
-      };
-      for (int cz = lo[2]; cz <= hi[2]; ++cz)
-        for (int cy = lo[1]; cy <= hi[1]; ++cy)
-          for (int cx = lo[0]; cx <= hi[0]; ++cx)
+          const int n_d = n_cells[d];
+          if (periodic.axis[d] && n_d >= 3)
           {
-            const unsigned int cell =
-              (wrapped (cz, 2) * n_cells[1] + wrapped (cy, 1)) * n_cells[0] +
-              wrapped (cx, 0);
-            for (unsigned int k = cell_start[cell]; k < cell_start[cell + 1];
-                 ++k)
-            {
-              const unsigned int j = by_cell[k];
-              if (j <= i)
-                continue;
-              const double reach = p.radius[i] + p.radius[j] + skin_distance;
-              if (periodic.minimum_image (p.position[j] - p.position[i])
-                    .norm_square () < reach * reach)
-                list.push_back (j);
-            }
+            lo[d] = c[d] - 1;
+            hi[d] = c[d] + 1;
           }
-      bool with_extra = false;
-      while (extra < extra_pairs.size () && extra_pairs[extra].first <= i)
-      {
-        if (extra_pairs[extra].first == i)
+          else if (periodic.axis[d])
+          {
+            lo[d] = 0;
+            hi[d] = n_d - 1;
+          }
+          else
+          {
+            lo[d] = std::max (c[d] - 1, 0);
+            hi[d] = std::min (c[d] + 1, n_d - 1);
+          }
+        }
+        const auto wrapped = [&] (const int k, const unsigned int d)
+        {
+          const int n_d = n_cells[d];
+          return static_cast<unsigned int> ((k + n_d) % n_d);
+        };
+        for (int cz = lo[2]; cz <= hi[2]; ++cz)
+          for (int cy = lo[1]; cy <= hi[1]; ++cy)
+            for (int cx = lo[0]; cx <= hi[0]; ++cx)
+            {
+              const unsigned int cell =
+                (wrapped (cz, 2) * n_cells[1] + wrapped (cy, 1)) * n_cells[0] +
+                wrapped (cx, 0);
+              for (unsigned int k = cell_start[cell]; k < cell_start[cell + 1];
+                   ++k)
+              {
+                const unsigned int j = by_cell[k];
+                if (j <= i)
+                  continue;
+                const double reach = p.radius[i] + p.radius[j] + skin_distance;
+                if (periodic.minimum_image (p.position[j] - p.position[i])
+                      .norm_square () < reach * reach)
+                  rows.push_back (j);
+              }
+            }
+        bool with_extra = false;
+        for (; extra < extra_pairs.size () && extra_pairs[extra].first == i;
+             ++extra)
         {
           AssertThrow (extra_pairs[extra].second > i &&
                          extra_pairs[extra].second < n,
                        dealii::ExcMessage ("internal: bad extra pair"));
-          list.push_back (extra_pairs[extra].second);
+          rows.push_back (extra_pairs[extra].second);
           with_extra = true;
         }
-        ++extra;
+        std::sort (rows.begin () + row, rows.end ());
+        if (with_extra)
+          rows.erase (std::unique (rows.begin () + row, rows.end ()),
+                      rows.end ());
+        offsets[i + 1] = rows.size ();
       }
-      std::sort (list.begin () + row, list.end ());
-      if (with_extra)
-        list.erase (std::unique (list.begin () + row, list.end ()),
-                    list.end ());
-      offsets[i + 1] = list.size ();
+    };
+    // Blocks of rows on the threads, each into its own list, joined in
+    // block order: the list is the same on any number of threads.
+    constexpr unsigned int                 block    = 512;
+    const unsigned int                     n_blocks = (n + block - 1) / block;
+    std::vector<std::vector<unsigned int>> block_rows (n_blocks);
+    dealii::parallel::apply_to_subranges (
+      0u,
+      n_blocks,
+      [&] (const unsigned int begin, const unsigned int end)
+      {
+        for (unsigned int b = begin; b < end; ++b)
+          fill_rows (b * block,
+                     std::min<unsigned int> ((b + 1) * block, n),
+                     block_rows[b]);
+      },
+      1);
+    for (unsigned int b = 0; b < n_blocks; ++b)
+    {
+      const std::size_t base = list.size ();
+      list.insert (list.end (), block_rows[b].begin (), block_rows[b].end ());
+      for (unsigned int i = b * block;
+           i < std::min<unsigned int> ((b + 1) * block, n);
+           ++i)
+        offsets[i + 1] += base;
     }
     if (with_first_rows)
       build_first_rows ();

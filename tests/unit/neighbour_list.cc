@@ -446,6 +446,25 @@ namespace
     check.is_true ("extra pair (0, 3) beyond reach is listed, (0, 1) once: "
                    "row 0 = {1, 3}",
                    row0 == std::vector<unsigned int> ({1, 3}));
+
+    // Rows are built in blocks of 512 particles (on the threads): pairs
+    // whose first particle opens, closes or lies past a block still land
+    // in their own row, and only there. 1200 spheres 3 mm apart, none in
+    // reach of another.
+    Particles<3> line;
+    for (unsigned int i = 0; i < 1200; ++i)
+      line.add (
+        dealii::Point<3> (0.003 * i, 0., 0.), 1e-3, 1000., 1., 0, {}, {});
+    const Pairs extra = {
+      {0, 1100}, {0, 1199}, {511, 512}, {512, 513}, {1023, 1199}, {1024, 1025}};
+    list.build (line, extra);
+    Pairs listed;
+    for (unsigned int i = 0; i < line.size (); ++i)
+      for (std::size_t c = list.row_begin (i); c < list.row_end (i); ++c)
+        listed.emplace_back (i, list.neighbours ()[c]);
+    check.is_true ("extra pairs across row blocks of 512: exactly the six "
+                   "pairs, each in its own row",
+                   listed == extra);
   }
 
   /// The contact loop, fed by the list, against the brute-force count.

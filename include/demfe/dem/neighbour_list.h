@@ -25,7 +25,9 @@ namespace demfe::dem
    * the two largest shares add up to the skin. The cell edge is the largest
    * diameter plus the skin, so neighbours are in the 3^dim adjacent cells
    * for any size ratio; small particles then share a cell by the hundreds
-   * at 1:100, correct but slower.
+   * at 1:100, correct but slower. The rows are built in blocks of 512
+   * particles on the threads, each block into its own list, and joined in
+   * block order: the list does not depend on the thread count.
    *
    * With periodic boundaries the cells tile the periodic extent and wrap
    * around it, and distances and displacements are minimum images
