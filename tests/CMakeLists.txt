@@ -68,6 +68,10 @@ demfe_bad_prm(wrong_components "Particle 0/Position' = '0, 0'" "exactly 3")
 demfe_bad_prm(material_index "Particle 0/Material' = 3" "\\[0, 0\\]")
 demfe_bad_prm(negative_skin "Contact detection/Skin' = -0.001" "\\[0, inf\\)")
 demfe_bad_prm(particle_file_radius "Particle file' = '.*particle_file_radius.csv', line 3: radius = 0 " "\\(0, inf\\)")
+demfe_bad_prm(probe_wall "Output/Probe walls' names wall 1" "\\[0, 1\\)")
+demfe_bad_prm(particle_file_column "Particle file' = '.*particle_file_column.csv', line 1: unknown column 'vq'" "allowed columns: x, y, z, r, vx, vy, vz, wx, wy, wz, material")
+demfe_bad_prm(particle_file_count "Particle file' = '.*particle_file_count.csv', line 3: expected 5 numbers, one per column of the header")
+demfe_bad_prm(particle_file_no_radius "Particle file' = '.*particle_file_no_radius.csv', line 1: the header lacks the column 'r'" "required: x, y, z, r")
 demfe_bad_prm(insertion_deviation "Insertion/Radius standard deviation' = -0.0001" "\\(0, inf\\)")
 demfe_bad_prm(insertion_window "Insertion/Radius minimum' = 0.0009999" "keep only" "at least 0.001")
 demfe_bad_prm(insertion_mean "Insertion/Radius mean' = 0.001" "\\[0.0005, 0.0009\\]")
@@ -106,7 +110,7 @@ foreach(name linear_collision linear_static_loads sliding_friction linear_time_s
              storakers_compression rolling_resistance bond_breakage
              law_time_step_sweeps energy_balance law_walls_and_2d thermal
              energy_conservation restart pouring pour_hopper cylinders periodic
-             threads removal)
+             threads removal moving_planes)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)
@@ -123,7 +127,7 @@ add_test(NAME stability.step_above_critical
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm
           "at t = .* (the contact of particle 0 with particle 1 overlaps by|the energy created)")
 set_tests_properties(stability.step_above_critical PROPERTIES LABELS stability)
-foreach(name law_walls_and_2d cylinders periodic removal)
+foreach(name law_walls_and_2d cylinders periodic removal moving_planes)
   target_compile_definitions(test_${name} PRIVATE
     DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
 endforeach()

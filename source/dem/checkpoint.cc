@@ -18,7 +18,7 @@ namespace demfe::dem
     // global ids. 5: contact histories without the empty slots' padding.
     // 6: records with padding (bonds, heat and surface contacts) written
     // member by member.
-    constexpr std::uint32_t version = 7;
+    constexpr std::uint32_t version = 8;
 
     struct Header
     {

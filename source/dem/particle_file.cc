@@ -3,12 +3,41 @@
 #include <demfe/core/parameter_checks.h>
 #include <demfe/dem/particle_file.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 namespace demfe::dem
 {
+  namespace
+  {
+    /// The columns a particle file may hold, in the order of the full
+    /// positional form: position, radius, velocity, angular velocity (about
+    /// z in 2D), material.
+    template <int dim>
+    std::vector<std::string>
+    column_names ()
+    {
+      if constexpr (dim == 2)
+        return {"x", "y", "r", "vx", "vy", "wz", "material"};
+      else
+        return {
+          "x", "y", "z", "r", "vx", "vy", "vz", "wx", "wy", "wz", "material"};
+    }
+
+    std::string
+    joined (const std::vector<std::string> &names)
+    {
+      std::string out;
+      for (const std::string &n : names)
+        out += (out.empty () ? "" : ", ") + n;
+      return out;
+    }
+  } // namespace
+
   template <int dim>
   std::vector<ParticleInput<dim>>
   read_particle_file (const std::string &file,
@@ -20,27 +49,38 @@ namespace demfe::dem
     AssertThrow (in,
                  dealii::ExcMessage ("parameter '" + key + "' = '" + file +
                                      "': the file cannot be read"));
-    const std::string zero_function = dim == 2 ? "0; 0" : "0; 0; 0";
-    const std::string zero_moment   = dim == 2 ? "0" : "0; 0; 0";
+    const std::string zero_function      = dim == 2 ? "0; 0" : "0; 0; 0";
+    const std::string zero_moment        = dim == 2 ? "0" : "0; 0; 0";
+    const std::vector<std::string> names = column_names<dim> ();
+    // Field indices of the named columns: radius, velocity, angular
+    // velocity and material follow the position.
+    const unsigned int radius = dim, velocity = dim + 1, angular = 2 * dim + 1,
+                       material = names.size () - 1;
 
     std::vector<ParticleInput<dim>> particles;
-    std::string                     line;
+    std::string                     line, text;
     unsigned int                    line_number = 0;
     std::vector<double>             values;
+    // The field of each column, from a header line; empty: positional.
+    std::vector<unsigned int> header;
+    std::vector<unsigned int> positional;
+    std::vector<double>       field (names.size ());
     while (std::getline (in, line))
     {
       ++line_number;
       const std::string where = "parameter '" + key + "' = '" + file +
                                 "', line " + std::to_string (line_number);
-      for (char &c : line)
+      // Separators become blanks in a copy; messages quote the line.
+      text = line;
+      for (char &c : text)
         if (c == ',' || c == ';' || c == '\t' || c == '\r')
           c = ' ';
-      const std::size_t first = line.find_first_not_of (' ');
-      if (first == std::string::npos || line[first] == '#')
+      const std::size_t first = text.find_first_not_of (' ');
+      if (first == std::string::npos || text[first] == '#')
         continue;
       // strtod: an order of magnitude faster than streams on 50,000 lines.
       values.clear ();
-      const char *cursor  = line.c_str ();
+      const char *cursor  = text.c_str ();
       bool        numeric = true;
       for (;;)
       {
@@ -58,21 +98,89 @@ namespace demfe::dem
         values.push_back (value);
         cursor = end;
       }
-      if (!numeric && particles.empty () && values.empty ())
-        continue; // a header line
-      AssertThrow (
-        numeric && (values.size () == dim + 1 || values.size () == dim + 2),
-        dealii::ExcMessage (where + ": expected " + std::to_string (dim + 1) +
-                            " or " + std::to_string (dim + 2) +
-                            " numbers (position, radius[, material]), got '" +
-                            line + "'"));
-      ParticleInput<dim> p;
-      for (unsigned int d = 0; d < dim; ++d)
+      if (!numeric && particles.empty () && values.empty () && header.empty ())
       {
-        AssertThrow (std::isfinite (values[d]),
-                     dealii::ExcMessage (where + ": position is not finite"));
-        p.position[d] = values[d];
+        // A header names the columns, in any order and any subset that
+        // holds the position and the radius.
+        std::istringstream tokens (text);
+        std::string        name;
+        while (tokens >> name)
+        {
+          for (char &c : name)
+            c = std::tolower (static_cast<unsigned char> (c));
+          if (name == "radius")
+            name = "r";
+          const auto field = std::find (names.begin (), names.end (), name);
+          AssertThrow (
+            field != names.end (),
+            dealii::ExcMessage (
+              where + ": unknown column '" + name +
+              "' in the header; allowed columns: " + joined (names)));
+          const unsigned int f = field - names.begin ();
+          AssertThrow (std::find (header.begin (), header.end (), f) ==
+                         header.end (),
+                       dealii::ExcMessage (where + ": column '" + name +
+                                           "' appears twice in the header"));
+          header.push_back (f);
+        }
+        for (unsigned int f = 0; f <= radius; ++f)
+          AssertThrow (
+            std::find (header.begin (), header.end (), f) != header.end (),
+            dealii::ExcMessage (
+              where + ": the header lacks the column '" + names[f] +
+              "' (required: " +
+              joined ({names.begin (), names.begin () + radius + 1}) + ")"));
+        continue;
       }
+      const std::vector<unsigned int> *fields = &header;
+      if (header.empty ())
+      {
+        // Without a header the count of numbers tells the form: position
+        // and radius, then optionally velocity and angular velocity, then
+        // optionally the material.
+        const std::size_t n          = values.size ();
+        const bool        short_form = n == radius + 1 || n == radius + 2;
+        const bool        full_form  = n == material || n == material + 1;
+        AssertThrow (
+          numeric && (short_form || full_form),
+          dealii::ExcMessage (
+            where + ": expected " + std::to_string (radius + 1) + " or " +
+            std::to_string (radius + 2) + " numbers (" +
+            joined ({names.begin (), names.begin () + radius + 1}) +
+            "[, material]) or " + std::to_string (material) + " or " +
+            std::to_string (material + 1) + " (" +
+            joined ({names.begin (), names.end () - 1}) +
+            "[, material]), or a header line naming the columns; got '" + line +
+            "'"));
+        positional.clear ();
+        const unsigned int n_kinematic = short_form ? radius + 1 : material;
+        for (unsigned int f = 0; f < n_kinematic; ++f)
+          positional.push_back (f);
+        if (n > n_kinematic)
+          positional.push_back (material);
+        fields = &positional;
+      }
+      else
+        AssertThrow (numeric && values.size () == header.size (),
+                     dealii::ExcMessage (
+                       where + ": expected " + std::to_string (header.size ()) +
+                       " numbers, one per column of the header, got '" + line +
+                       "'"));
+
+      std::fill (field.begin (), field.end (), 0.);
+      for (unsigned int c = 0; c < fields->size (); ++c)
+        field[(*fields)[c]] = values[c];
+      const auto finite =
+        [&] (const unsigned int begin, const unsigned int end, const char *what)
+      {
+        for (unsigned int f = begin; f < end; ++f)
+          AssertThrow (
+            std::isfinite (field[f]),
+            dealii::ExcMessage (where + ": " + what + " is not finite"));
+      };
+      finite (0, dim, "position");
+      finite (velocity, angular, "velocity");
+      finite (angular, material, "angular velocity");
       const auto check =
         [&] (const char *what, const double value, const core::Range &range)
       {
@@ -82,19 +190,24 @@ namespace demfe::dem
             where + ": " + what + " = " + core::format_number (value) +
             " is out of range; allowed range: " + range.to_string ()));
       };
-      check ("radius", values[dim], core::Range::positive ());
-      p.radius   = values[dim];
-      p.material = 0;
-      if (values.size () == dim + 2)
+      check ("radius", field[radius], core::Range::positive ());
+      check ("material",
+             field[material],
+             core::Range::closed (0., n_materials - 1.));
+      AssertThrow (
+        field[material] == std::floor (field[material]),
+        dealii::ExcMessage (where + ": material must be an integer"));
+
+      ParticleInput<dim> p;
+      for (unsigned int d = 0; d < dim; ++d)
       {
-        check ("material",
-               values[dim + 1],
-               core::Range::closed (0., n_materials - 1.));
-        AssertThrow (
-          values[dim + 1] == std::floor (values[dim + 1]),
-          dealii::ExcMessage (where + ": material must be an integer"));
-        p.material = static_cast<unsigned int> (values[dim + 1]);
+        p.position[d] = field[d];
+        p.velocity[d] = field[velocity + d];
       }
+      for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+        p.angular_velocity[d] = field[angular + d];
+      p.radius         = field[radius];
+      p.material       = static_cast<unsigned int> (field[material]);
       p.force          = zero_function;
       p.moment         = zero_moment;
       p.motion         = PrescribedMotion::free;

@@ -43,7 +43,8 @@ namespace demfe::dem
     std::vector<unsigned int>
     parse_indices (const PrmScope    &s,
                    const std::string &key,
-                   const unsigned int n)
+                   const unsigned int n,
+                   const std::string &what = "particle")
     {
       std::vector<unsigned int> result;
       for (const std::string &item :
@@ -52,16 +53,15 @@ namespace demfe::dem
         const int i = dealii::Utilities::string_to_int (item);
         AssertThrow (i >= 0 && static_cast<unsigned int> (i) < n,
                      dealii::ExcMessage ("parameter '" + s.path (key) +
-                                         "' names particle " + item +
+                                         "' names " + what + " " + item +
                                          "; allowed range: [0, " +
                                          std::to_string (n) + ")"));
-        // Each probe has its own history columns, named by the particle.
-        AssertThrow (std::find (result.begin (), result.end (), i) ==
-                       result.end (),
-                     dealii::ExcMessage ("parameter '" + s.path (key) +
-                                         "' names particle " + item +
-                                         " twice; allowed: each particle "
-                                         "once"));
+        // Each probe has its own history columns, named by its index.
+        AssertThrow (
+          std::find (result.begin (), result.end (), i) == result.end (),
+          dealii::ExcMessage ("parameter '" + s.path (key) + "' names " + what +
+                              " " + item + " twice; allowed: each " + what +
+                              " once"));
         result.push_back (i);
       }
       return result;
@@ -171,6 +171,9 @@ namespace demfe::dem
         {"xmin", "xmax"}, {"ymin", "ymax"}, {"zmin", "zmax"}};
       scene.periodic.lower  = lower;
       scene.periodic.length = upper - lower;
+      // All its planes translate together.
+      const std::string velocity = s.get ("Box velocity");
+      core::TimeFunction (s.path ("Box velocity"), velocity, dim);
       std::vector<std::string> open =
         dealii::Utilities::split_string_list (s.get ("Box open faces"), ',');
       for (std::string &face : open)
@@ -201,7 +204,10 @@ namespace demfe::dem
           wall.material  = material;
           scene.walls.push_back (wall);
           scene.wall_thermal.push_back ({true, "293.15", s.path ("Box")});
-          scene.wall_motion.push_back ({"0", "0"});
+          scene.wall_motion.push_back ({velocity,
+                                        dim == 2 ? "0" : "0; 0; 0",
+                                        s.path ("Box velocity"),
+                                        ""});
         }
     }
 
@@ -289,6 +295,23 @@ namespace demfe::dem
       }
     }
 
+    /// The Velocity and Angular velocity of a 'Wall k' or 'Cylinder k'
+    /// subsection (@p rotation components), parsed now so that errors stop
+    /// the run before it starts.
+    inline WallMotionInput
+    read_wall_motion (const PrmScope    &p,
+                      const unsigned int dim,
+                      const unsigned int rotation)
+    {
+      const WallMotionInput motion{p.get ("Velocity"),
+                                   p.get ("Angular velocity"),
+                                   p.path ("Velocity"),
+                                   p.path ("Angular velocity")};
+      core::TimeFunction (motion.velocity_key, motion.velocity, dim);
+      core::TimeFunction (motion.angular_key, motion.angular_speed, rotation);
+      return motion;
+    }
+
     /// The wall of a 'Cylinder k' subsection, its thermal boundary and its
     /// motion.
     template <int dim, typename MaterialCheck>
@@ -322,11 +345,7 @@ namespace demfe::dem
       wall.material = check_material (p);
       scene.walls.push_back (wall);
       scene.wall_thermal.push_back (read_thermal_boundary (p));
-      const WallMotionInput motion{p.get ("Velocity"),
-                                   p.get ("Angular velocity")};
-      core::TimeFunction (p.path ("Velocity"), motion.velocity, dim);
-      core::TimeFunction (p.path ("Angular velocity"), motion.angular_speed, 1);
-      scene.wall_motion.push_back (motion);
+      scene.wall_motion.push_back (read_wall_motion (p, dim, 1));
     }
 
     /// Refuse a particle of the initial state on the wrong side of a
@@ -588,6 +607,13 @@ namespace demfe::dem
       "particles present at t = 0 (prm, then file, then fill). A probe "
       "follows its particle through removals; its cells are empty once it "
       "is removed.");
+    prm.declare_entry (
+      "Probe walls",
+      "",
+      Anything (),
+      "Analytic walls whose point and the force the particles exert on them "
+      "go to history.csv, e.g. '0': the Wall k, then the Cylinder k, then "
+      "the Box planes (xmin, xmax, ymin, ...).");
     prm.declare_entry (
       "Probe contacts",
       "",
@@ -957,9 +983,12 @@ namespace demfe::dem
       "Particle file",
       "",
       Anything (),
-      "CSV file of further particles, one a line: x, y[, z], r[, material]; "
-      "at rest, free, at 293.15 K; a relative path is relative to the prm "
-      "file. Numbered after the 'Particle k' subsections.");
+      "CSV file of further particles, one a line: x, y[, z], r[, material] "
+      "or x, y[, z], r, vx, vy[, vz], wx, wy, wz (wz only in 2D)"
+      "[, material]; or any of these columns in any order under a header "
+      "line naming them (x, y, z, r required). Free, at 293.15 K; a "
+      "relative path is relative to the prm file. Numbered after the "
+      "'Particle k' subsections.");
     for (unsigned int p = 0; p < counts.n_particles; ++p)
     {
       prm.enter_subsection (numbered ("Particle", p));
@@ -1028,6 +1057,11 @@ namespace demfe::dem
                        "upper and lower face of the last coordinate.");
     prm.declare_entry (
       "Box material", "0", Integer (0), "Material of the Box planes.");
+    prm.declare_entry ("Box velocity",
+                       zero_function,
+                       Anything (),
+                       "Translation velocity of all Box planes [m/s] as "
+                       "functions of t.");
     prm.declare_entry ("Box periodic axes",
                        "",
                        Anything (),
@@ -1046,6 +1080,18 @@ namespace demfe::dem
         "Normal pointing to the particles' side (normalized on input).");
       prm.declare_entry (
         "Material", "0", Integer (0), "Index of its material.");
+      prm.declare_entry ("Velocity",
+                         zero_function,
+                         Anything (),
+                         "Translation velocity of the plane [m/s] as "
+                         "functions of t.");
+      prm.declare_entry (
+        "Angular velocity",
+        zero_moment_func,
+        Anything (),
+        "Angular velocity [rad/s] about Point (which moves with the "
+        "Velocity) as functions of t: 1 component (about z) in 2D, 3 in 3D; "
+        "the plane turns, its Normal with it.");
       declare_thermal_boundary (prm,
                                 "Wall temperature [K] as a function of t.");
       prm.leave_subsection ();
@@ -1415,7 +1461,7 @@ namespace demfe::dem
         wall.material = check_material (p);
         s.walls.push_back (wall);
         s.wall_thermal.push_back (read_thermal_boundary (p));
-        s.wall_motion.push_back ({"0", "0"});
+        s.wall_motion.push_back (read_wall_motion (p, dim, rotation_dim<dim>));
       }
       for (unsigned int k = 0; k < counts.n_cylinders; ++k)
         add_cylinder (
@@ -1466,6 +1512,7 @@ namespace demfe::dem
       SceneCounts present = counts;
       present.n_particles = s.particles.size ();
       s.probe_contacts    = parse_contact_probes (o, "Probe contacts", present);
+      s.probe_walls = parse_indices (o, "Probe walls", s.walls.size (), "wall");
     }
     check_particles_against_cylinders (counts, s);
     check_periodic_extent (s);

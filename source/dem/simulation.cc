@@ -90,6 +90,10 @@ namespace demfe::dem
       for (const ContactProbeInput &probe : s.probe_contacts)
         for (const std::string &column : contact_probe_columns<dim> (probe))
           c.push_back (column);
+      for (const unsigned int w : s.probe_walls)
+        for (const std::string q : {"", "f"})
+          for (unsigned int d = 0; d < dim; ++d)
+            c.push_back ("w" + std::to_string (w) + "_" + q + axis[d]);
       if (s.energy_balance)
         for (const std::string &e : EnergyBalance<dim>::columns ())
           c.push_back (e);
@@ -326,13 +330,18 @@ namespace demfe::dem
     if (impact_velocity == 0.)
       for (const auto &v : particles.velocity)
         impact_velocity = std::max (impact_velocity, 2. * v.norm ());
-    // A moving cylinder's surface speed at t = 0 counts like a particle's.
+    // A moving wall's speed at t = 0 counts like a particle's: a plane's
+    // translation (its turning speed grows with the distance from its
+    // point, which only the prm's impact velocity can bound), a cylinder's
+    // surface speed.
     wall_motions.set_state (0., walls);
     if (p.impact_velocity == 0.)
       for (const Wall<dim> &w : walls)
         impact_velocity = std::max (
           impact_velocity,
-          2. * (w.velocity.norm () + std::abs (w.angular_speed) * w.radius));
+          2. * (w.velocity.norm () + (w.shape == WallShape::cylinder
+                                        ? w.angular_velocity.norm () * w.radius
+                                        : 0.)));
 
     if (p.insertion.pouring ())
     {
@@ -800,6 +809,14 @@ namespace demfe::dem
           row.push_back (f.tangential.norm ());
           row.push_back (f.slipping ? 1. : 0.);
         }
+        for (const unsigned int w : s.probe_walls)
+        {
+          const dealii::Tensor<1, dim> f = contacts.force_on_wall (w);
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back (walls[w].point[d]);
+          for (unsigned int d = 0; d < dim; ++d)
+            row.push_back (f[d]);
+        }
         if (s.energy_balance)
           for (const double e : energy.row ())
             row.push_back (e);
@@ -1250,8 +1267,9 @@ namespace demfe::dem
     {
       nlohmann::json &j = wall_summary[std::to_string (w)];
       j["force"]        = to_json<dim> (contacts.force_on_wall (w));
-      if (walls[w].shape == WallShape::cylinder)
-        j["point"] = to_json<dim> (walls[w].point);
+      j["point"]        = to_json<dim> (walls[w].point);
+      if (walls[w].shape == WallShape::plane)
+        j["normal"] = to_json<dim> (walls[w].normal);
     }
     summary["walls"]               = wall_summary;
     nlohmann::json surface_summary = nlohmann::json::object ();

@@ -1,44 +1,9 @@
 #include <demfe/dem/surface_motion.h>
 
-#include <cmath>
-
 namespace demfe::dem
 {
   namespace
   {
-    /// The rotation by the angle |phi| about phi (Rodrigues), about z in 2D.
-    dealii::Tensor<2, 2>
-    rotation_by (const AngularVector<2> &phi)
-    {
-      const double         c = std::cos (phi[0]), s = std::sin (phi[0]);
-      dealii::Tensor<2, 2> q;
-      q[0][0] = c;
-      q[0][1] = -s;
-      q[1][0] = s;
-      q[1][1] = c;
-      return q;
-    }
-
-    dealii::Tensor<2, 3>
-    rotation_by (const AngularVector<3> &phi)
-    {
-      const double         angle = phi.norm ();
-      dealii::Tensor<2, 3> q;
-      for (unsigned int d = 0; d < 3; ++d)
-        q[d][d] = 1.;
-      if (angle == 0.)
-        return q;
-      const dealii::Tensor<1, 3> a = phi / angle;
-      dealii::Tensor<2, 3>       k;
-      k[0][1] = -a[2];
-      k[0][2] = a[1];
-      k[1][0] = a[2];
-      k[1][2] = -a[0];
-      k[2][0] = -a[1];
-      k[2][1] = a[0];
-      return q + std::sin (angle) * k + (1. - std::cos (angle)) * (k * k);
-    }
-
     template <int n>
     dealii::Tensor<1, n>
     value (const core::TimeFunction &f, const double t)

@@ -7,26 +7,43 @@ namespace demfe::dem
   {
     for (unsigned int w = 0; w < scene.walls.size (); ++w)
     {
-      const WallMotionInput &in  = scene.wall_motion[w];
-      const std::string     &key = scene.wall_thermal[w].key;
-      keys.push_back (key);
-      if (scene.walls[w].shape == WallShape::plane)
-      {
-        motions.emplace_back (); // planes are fixed
-        continue;
-      }
-      auto v = std::make_unique<core::TimeFunction> (
-        key + "/Velocity", in.velocity, dim);
+      const WallMotionInput &in = scene.wall_motion[w];
+      keys.push_back (
+        "'" + in.velocity_key + "'" +
+        (in.angular_key.empty () ? "" : ", '" + in.angular_key + "'"));
+      // A cylinder's angular speed about its axis; a plane's angular
+      // velocity.
+      const bool plane = scene.walls[w].shape == WallShape::plane;
+      auto       v     = std::make_unique<core::TimeFunction> (
+        in.velocity_key, in.velocity, dim);
       auto omega = std::make_unique<core::TimeFunction> (
-        key + "/Angular velocity", in.angular_speed, 1);
+        in.angular_key, in.angular_speed, plane ? rotation_dim<dim> : 1);
       Motion m;
       if (!v->is_zero () || !omega->is_zero ())
       {
         m.velocity      = std::move (v);
         m.angular_speed = std::move (omega);
+        m.turning       = !m.angular_speed->is_zero ();
       }
       motions.push_back (std::move (m));
     }
+  }
+
+  template <int dim>
+  AngularVector<dim>
+  WallMotions<dim>::angular_velocity (const unsigned int w,
+                                      const Wall<dim>   &wall,
+                                      const double       time) const
+  {
+    AngularVector<dim> omega;
+    if (wall.shape == WallShape::plane)
+      for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+        omega[d] = motions[w].angular_speed->value (time, d);
+    else if constexpr (dim == 3)
+      omega = motions[w].angular_speed->value (time, 0) * wall.normal;
+    else
+      omega[0] = motions[w].angular_speed->value (time, 0);
+    return omega;
   }
 
   template <int dim>
@@ -39,7 +56,7 @@ namespace demfe::dem
       {
         for (unsigned int d = 0; d < dim; ++d)
           walls[w].velocity[d] = motions[w].velocity->value (time, d);
-        walls[w].angular_speed = motions[w].angular_speed->value (time, 0);
+        walls[w].angular_velocity = angular_velocity (w, walls[w], time);
       }
   }
 
@@ -52,8 +69,18 @@ namespace demfe::dem
     const double half = time + 0.5 * dt;
     for (unsigned int w = 0; w < motions.size (); ++w)
       if (motions[w].velocity)
+      {
         for (unsigned int d = 0; d < dim; ++d)
           walls[w].point[d] += dt * motions[w].velocity->value (half, d);
+        // A plane turns about its point by omega(t + dt/2) dt; a cylinder
+        // keeps its shape.
+        if (motions[w].turning && walls[w].shape == WallShape::plane)
+        {
+          dealii::Tensor<1, dim> &n = walls[w].normal;
+          n = rotation_by (dt * angular_velocity (w, walls[w], half)) * n;
+          n /= n.norm (); // no drift of |n| over many steps
+        }
+      }
   }
 
   template <int dim>
@@ -66,8 +93,9 @@ namespace demfe::dem
     {
       out.put (motions[w].velocity != nullptr);
       out.put (walls[w].point);
+      out.put (walls[w].normal);
       out.put (walls[w].velocity);
-      out.put (walls[w].angular_speed);
+      out.put (walls[w].angular_velocity);
     }
   }
 
@@ -92,16 +120,15 @@ namespace demfe::dem
       in.get (moving);
       AssertThrow (
         moving == (motions[w].velocity != nullptr),
-        dealii::ExcMessage (key + "wall " + std::to_string (w) + " was " +
-                            (moving ? "moving" : "at rest") +
-                            " in the checkpoint and is " +
-                            (motions[w].velocity ? "moving" : "at rest") +
-                            " in this scene ('" + keys[w] +
-                            "/Velocity', 'Angular velocity'); restart with the "
-                            "scene that wrote it"));
+        dealii::ExcMessage (
+          key + "wall " + std::to_string (w) + " was " +
+          (moving ? "moving" : "at rest") + " in the checkpoint and is " +
+          (motions[w].velocity ? "moving" : "at rest") + " in this scene (" +
+          keys[w] + "); restart with the scene that wrote it"));
       in.get (walls[w].point);
+      in.get (walls[w].normal);
       in.get (walls[w].velocity);
-      in.get (walls[w].angular_speed);
+      in.get (walls[w].angular_velocity);
     }
   }
 

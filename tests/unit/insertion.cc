@@ -15,9 +15,15 @@
 //    periodic face (none the walled one).
 //  - Lattices: cubic 10 x 10 x 10 sites, hexagonal 2D rows of 10 and 9.
 //  - Walls/Box with an open top equals the five explicit planes.
+//  - Particle files (particle_file_*.csv): a header naming the columns in
+//    any order, each positional form (4, 5, 10 and 11 values in 3D; 7 in
+//    2D), and one read through a prm after a 'Particle k': every field
+//    equals the value written in the file (the same decimal literal, so
+//    exactly); absent columns are zero.
 #include "../test_tools.h"
 
 #include <demfe/dem/insertion.h>
+#include <demfe/dem/particle_file.h>
 
 using namespace demfe;
 
@@ -207,6 +213,86 @@ namespace
     check.absolute (name + ": particles outside the region", out, 0., 0.);
     check.is_true (name + ": the same seed gives the same particles",
                    reproduced);
+  }
+  /// A particle read from a file against the values written there.
+  template <int dim>
+  bool
+  read_as (const dem::ParticleInput<dim> &p,
+           const dealii::Point<dim>      &x,
+           const double                   r,
+           const dealii::Tensor<1, dim>  &v,
+           const dem::AngularVector<dim>  omega,
+           const unsigned int             material)
+  {
+    const bool same = p.radius == r && p.material == material &&
+                      p.angular_velocity == omega && p.temperature == 293.15 &&
+                      p.motion == dem::PrescribedMotion::free;
+    return same && p.position == x && p.velocity == v;
+  }
+
+  void
+  check_particle_files (testing::Checker &check, const std::string &scenes)
+  {
+    const auto header = dem::read_particle_file<3> (
+      scenes + "/particle_file_header.csv", "test", 2, 293.15);
+    check.absolute ("header file: particles", header.size (), 2., 0.);
+    check.is_true (
+      "header file (material; r; Z; x; y; vz; wx; wy; wz): line 1 as written, "
+      "vx = vy = 0",
+      header.size () == 2 &&
+        read_as<3> (header[0],
+                    dealii::Point<3> (0.25, -0.125, 0.5),
+                    0.002,
+                    dealii::Tensor<1, 3> ({0., 0., -3.5}),
+                    dem::AngularVector<3> ({10., -20., 30.}),
+                    1));
+    check.is_true ("header file: line 2 at rest, material 0",
+                   header.size () == 2 &&
+                     read_as<3> (header[1],
+                                 dealii::Point<3> (0.2, 0.3, 0.1),
+                                 0.001,
+                                 dealii::Tensor<1, 3> (),
+                                 dem::AngularVector<3> (),
+                                 0));
+
+    const auto positional = dem::read_particle_file<3> (
+      scenes + "/particle_file_positional.csv", "test", 2, 293.15);
+    const dealii::Point<3>      x (0.1, 0.2, 0.3);
+    const dealii::Tensor<1, 3>  v ({1.5, -2.5, 0.75}), rest;
+    const dem::AngularVector<3> omega ({4., -5., 6.});
+    check.is_true (
+      "positional file: 4, 5, 10 and 11 values give x y z r, + material, "
+      "+ v omega, + both",
+      positional.size () == 4 &&
+        read_as<3> (positional[0], x, 0.01, rest, {}, 0) &&
+        read_as<3> (positional[1], x, 0.01, rest, {}, 1) &&
+        read_as<3> (positional[2], x, 0.01, v, omega, 0) &&
+        read_as<3> (positional[3], x, 0.01, v, omega, 1));
+
+    const auto plane = dem::read_particle_file<2> (
+      scenes + "/particle_file_2d.csv", "test", 2, 293.15);
+    check.is_true ("2D file: x y r vx vy wz material",
+                   plane.size () == 1 &&
+                     read_as<2> (plane[0],
+                                 dealii::Point<2> (0.1, 0.2),
+                                 0.01,
+                                 dealii::Tensor<1, 2> ({1.5, -2.5}),
+                                 dem::AngularVector<2> ({7.}),
+                                 1));
+
+    // Through a prm: after its 'Particle 0', the path relative to the prm.
+    const auto scene =
+      dem::read_scene_parameters<3> (scenes + "/particle_file.prm");
+    check.is_true ("prm with a particle file: Particle 0, then the file's "
+                   "two, the first moving and spinning",
+                   scene.particles.size () == 3 &&
+                     scene.particles[0].radius == 0.003 &&
+                     read_as<3> (scene.particles[1],
+                                 dealii::Point<3> (0.25, -0.125, 0.5),
+                                 0.002,
+                                 dealii::Tensor<1, 3> ({0., 0., -3.5}),
+                                 dem::AngularVector<3> ({10., -20., 30.}),
+                                 1));
   }
 } // namespace
 
@@ -405,6 +491,7 @@ main (int argc, char **argv)
                          std::to_string (box.walls.size ()) + " walls)",
                        same && box.walls.size () == 5);
       }
+      check_particle_files (check, scenes);
       return check.exit_code ();
     });
 }

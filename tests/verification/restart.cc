@@ -15,7 +15,10 @@
 // balance (surface terms included) and the stability monitor's record; and
 // the rotating drum of rotating_drum.prm turning at 3 rad/s while it shakes
 // sideways, where the walls' state (axis point) must be identical too; and
-// the gas of periodic_gas.prm in a box periodic along x, y and z. A
+// the gas of periodic_gas.prm in a box periodic along x, y and z; and
+// the piston of piston_compaction.prm moving down into the falling
+// spheres while it tilts, where its force, point and normal must be
+// identical too. A
 // stale, truncated checkpoint.bin.tmp next to the checkpoint is ignored; a
 // damaged, truncated, foreign, old-format or mismatching checkpoint is
 // refused by name.
@@ -156,7 +159,12 @@ main (int argc, char **argv)
          0.06,
          {{"Walls/Cylinder 0/Angular velocity", "3"},
           {"Walls/Cylinder 0/Velocity", "0.01 * cos(50 * t); 0; 0"}}},
-        {"periodic_gas", 0.02, {}}};
+        {"periodic_gas", 0.02, {}},
+        {"piston_compaction",
+         0.04,
+         {{"Insertion/Number of particles", "200"},
+          {"Walls/Wall 0/Velocity", "0; 0; -0.5"},
+          {"Walls/Wall 0/Angular velocity", "0.5; 0; 0"}}}};
       for (const Case &c : cases)
       {
         const std::string  file = prm + "/" + c.name + ".prm";
@@ -263,6 +271,14 @@ main (int argc, char **argv)
                          s_full["walls"] == s_restart["walls"] &&
                            s_full["walls"]["2"]["point"][0].get<double> () !=
                              0.);
+        if (c.name == "piston_compaction")
+          check.is_true (
+            c.name + ": the piston's force, point and normal (turning) "
+                     "after the restart are bit for bit the uninterrupted "
+                     "ones (it pushed spheres: work != 0)",
+            s_full["walls"] == s_restart["walls"] &&
+              s_full["walls"]["0"]["normal"][1].get<double> () != 0. &&
+              s_full["energy"]["work_moving_surfaces"].get<double> () != 0.);
         check.is_true (c.name + ": the stability monitor's record after the "
                                 "restart is the uninterrupted one",
                        s_full["stability_monitor"] ==

@@ -9,15 +9,23 @@
 namespace demfe::dem
 {
   /**
-   * @brief Read particles from a CSV file, one per line: x, y[, z], r and
-   * optionally a material index (comma or blank separated; lines starting
-   * with '#' and a header line that is not numeric are skipped). Scenes of
+   * @brief Read particles from a CSV file, one per line (comma, semicolon,
+   * tab or blank separated; lines starting with '#' are skipped). Scenes of
    * tens of thousands of particles need this: a prm subsection per particle
-   * parses too slowly. The other fields take the defaults of a 'Particle k'
-   * subsection (at rest, free, no loads, @p temperature).
+   * parses too slowly.
    *
-   * Every bad value stops with the file, line, value and allowed range
-   * (@p key names the prm key that gave the file).
+   * A first line that is not numeric is a header naming the columns, in
+   * any order: x, y[, z], r (or radius) are required; vx, vy[, vz] the
+   * velocity, wx, wy, wz the angular velocity (wz only in 2D) and material
+   * the material index are optional and default to zero. Without a header
+   * the number of values on a line tells its columns: x, y[, z], r
+   * [, material], or x, y[, z], r, vx, vy[, vz], wx, wy, wz (wz in 2D)
+   * [, material]. The other fields take the defaults of a 'Particle k'
+   * subsection (free, no loads, @p temperature).
+   *
+   * Every bad value stops with the file, line, value and allowed range, an
+   * unknown or repeated column with the allowed names (@p key names the prm
+   * key that gave the file).
    */
   template <int dim>
   std::vector<ParticleInput<dim>>

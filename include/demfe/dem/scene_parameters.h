@@ -77,13 +77,17 @@ namespace demfe::dem
     std::string key;
   };
 
-  /// Motion of an analytic wall (a cylinder) as muparser functions of t:
-  /// the translation velocity of its axis and its angular speed about it;
-  /// "0" for a wall at rest.
+  /// Motion of an analytic wall as muparser functions of t: the
+  /// translation velocity of its point and its angular velocity (a plane:
+  /// about its point, rotation_dim components; a cylinder: the speed about
+  /// its axis); "0" for a wall at rest. The keys are the prm entries they
+  /// came from (the Box planes have no angular one: empty).
   struct WallMotionInput
   {
     std::string velocity;
     std::string angular_speed;
+    std::string velocity_key;
+    std::string angular_key;
   };
 
   /// A surface wall of the prm: its mesh at t = 0 and a rigid motion, the
@@ -163,6 +167,8 @@ namespace demfe::dem
     bool                           energy_balance;
     std::vector<unsigned int>      probe_particles;
     std::vector<ContactProbeInput> probe_contacts;
+    /// Analytic walls (Wall k, Cylinder k, Box planes) in history.csv.
+    std::vector<unsigned int> probe_walls;
     /// Steps between checkpoints (and one at the end); 0: none.
     unsigned int checkpoint_interval;
     /// Checkpoint to continue from; empty: start at t = 0.

@@ -18,9 +18,10 @@ namespace demfe::dem
   };
 
   /**
-   * @brief An analytic wall of infinite mass: a fixed plane, or an infinite
-   * circular cylinder (a circle in 2D) with particles inside or outside,
-   * which may translate and turn about its axis (doc/walls.md).
+   * @brief An analytic wall of infinite mass: a plane, or an infinite
+   * circular cylinder (a circle in 2D) with particles inside or outside.
+   * Either may translate; a plane may turn about its point, a cylinder
+   * about its axis (doc/walls.md).
    */
   template <int dim> struct Wall
   {
@@ -33,10 +34,11 @@ namespace demfe::dem
     /// Cylinder only: radius and side of the particles.
     double radius = 0.;
     bool   inside = true;
-    /// Cylinder only: translation velocity of the axis and angular speed
-    /// about it (right-handed about normal, about z in 2D) at this step.
+    /// Translation velocity of the point (a plane's pivot, a cylinder's
+    /// axis) and angular velocity about it (about z in 2D; along the axis
+    /// for a cylinder) at this step.
     dealii::Tensor<1, dim> velocity;
-    double                 angular_speed = 0.;
+    AngularVector<dim>     angular_velocity;
   };
 
   /// Where a particle centre meets a wall: the signed distance of the
@@ -58,7 +60,17 @@ namespace demfe::dem
   {
     if (w.shape == WallShape::plane)
     {
-      return {(x - w.point) * w.normal, w.point, w.normal, w.velocity};
+      const double distance = (x - w.point) * w.normal;
+      if (w.angular_velocity == AngularVector<dim> ())
+        return {distance, w.point, w.normal, w.velocity};
+      // A turning plane moves at the contact point x - distance n (eq. 25
+      // on the wall side).
+      return {distance,
+              w.point,
+              w.normal,
+              w.velocity +
+                rotational_velocity (w.angular_velocity,
+                                     x - distance * w.normal - w.point)};
     }
     dealii::Tensor<1, dim> radial = x - w.point;
     dealii::Tensor<1, dim> along;
@@ -74,15 +86,10 @@ namespace demfe::dem
     else
       e[0] = 1.;
     const dealii::Tensor<1, dim> arm = w.radius * e;
-    AngularVector<dim>           omega;
-    if constexpr (dim == 3)
-      omega = w.angular_speed * w.normal;
-    else
-      omega[0] = w.angular_speed;
     return {w.inside ? w.radius - d : d - w.radius,
             w.point + along + arm,
             w.inside ? -e : e,
-            w.velocity + rotational_velocity (omega, arm)};
+            w.velocity + rotational_velocity (w.angular_velocity, arm)};
   }
 
   /**
