@@ -120,6 +120,10 @@ add_test(NAME unit.snapshots
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_snapshots.py $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/collision_linear.prm ${TEST_OUTPUT}/snapshots)
 set_tests_properties(unit.snapshots PROPERTIES LABELS unit)
+add_test(NAME unit.wall_snapshots
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_wall_snapshots.py $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes ${TEST_OUTPUT}/wall_snapshots)
+set_tests_properties(unit.wall_snapshots PROPERTIES LABELS unit)
 
 # Stability: an unstable run stops by itself with a clear message.
 add_test(NAME stability.step_above_critical

@@ -46,6 +46,14 @@ namespace demfe::dem
       std::cout << "demfe-dem: output in " << parameters.output_directory
                 << "/ (history.csv, summary.json"
                 << (parameters.snapshot_interval > 0 ? ", particles.pvd" : "")
+                << (parameters.snapshot_interval > 0 &&
+                        !parameters.walls.empty ()
+                      ? ", walls.pvd"
+                      : "")
+                << (parameters.snapshot_interval > 0 &&
+                        !parameters.surfaces.empty ()
+                      ? ", surfaces.pvd"
+                      : "")
                 << ")" << std::endl;
     }
   } // namespace

@@ -21,11 +21,13 @@
 #include <demfe/dem/stability_monitor.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 namespace demfe::dem
 {
@@ -162,10 +164,40 @@ namespace demfe::dem
                  {normal, tangential, magnitude, overlap, kind});
     }
 
-    /// One snapshot of the cylinders (planes are unbounded and left out):
-    /// in 3D a band of triangles over the particles' extent along the axis,
-    /// in 2D the circle as lines; the wall's velocity at each vertex (it
-    /// shows the rotation) and the wall index of each cell.
+    /// Two unit vectors that complete the unit vector @p a to a
+    /// right-handed frame (3D); in 2D the first is a turned by 90 degrees.
+    template <int dim>
+    std::pair<dealii::Tensor<1, dim>, dealii::Tensor<1, dim>>
+    frame_around (const dealii::Tensor<1, dim> &a)
+    {
+      dealii::Tensor<1, dim> e1, e2;
+      if constexpr (dim == 3)
+      {
+        unsigned int least = 0;
+        for (unsigned int d = 1; d < 3; ++d)
+          if (std::abs (a[d]) < std::abs (a[least]))
+            least = d;
+        dealii::Tensor<1, 3> unit;
+        unit[least] = 1.;
+        e1          = dealii::cross_product_3d (a, unit);
+        e1 /= e1.norm ();
+        e2 = dealii::cross_product_3d (a, e1);
+      }
+      else
+      {
+        e1[0] = -a[1];
+        e1[1] = a[0];
+      }
+      return {e1, e2};
+    }
+
+    /// One snapshot of the analytic walls. A plane is unbounded: it is
+    /// drawn as the rectangle (a segment in 2D) of it that covers the
+    /// projection of the particles' bounding box (centres +- the largest
+    /// radius), none without particles. A cylinder: in 3D a band of
+    /// triangles over the particles' extent along the axis, in 2D the
+    /// circle as lines. Point data: the wall's velocity at each vertex (it
+    /// shows a rotation); cell data: the wall index.
     template <int dim>
     void
     write_wall_snapshot (core::SurfaceOutput<dim>     &out,
@@ -179,24 +211,88 @@ namespace demfe::dem
       std::vector<unsigned int>       cells;
       using Field = typename core::SurfaceOutput<dim>::Field;
       Field velocity{"velocity", dim, {}}, wall{"wall", 1, {}};
+      // The particles' bounding box, for the planes.
+      dealii::Point<dim> box_lower, box_upper;
+      if (p.size () > 0)
+      {
+        const double r = *std::max_element (p.radius.begin (), p.radius.end ());
+        for (unsigned int d = 0; d < dim; ++d)
+        {
+          box_lower[d] = std::numeric_limits<double>::infinity ();
+          box_upper[d] = -box_lower[d];
+        }
+        for (const dealii::Point<dim> &x : p.position)
+          for (unsigned int d = 0; d < dim; ++d)
+          {
+            box_lower[d] = std::min (box_lower[d], x[d] - r);
+            box_upper[d] = std::max (box_upper[d], x[d] + r);
+          }
+      }
       for (unsigned int w = 0; w < walls.size (); ++w)
       {
         const Wall<dim> &c = walls[w];
-        if (c.shape != WallShape::cylinder)
+        if (c.shape == WallShape::plane)
+        {
+          if (p.size () == 0)
+            continue;
+          const auto [e1, e2] = frame_around<dim> (c.normal);
+          // The box's corners projected onto the plane's axes e1 (, e2).
+          std::array<double, 2> lo{{std::numeric_limits<double>::infinity (),
+                                    std::numeric_limits<double>::infinity ()}};
+          std::array<double, 2> hi{{-lo[0], -lo[1]}};
+          for (unsigned int k = 0; k < (1u << dim); ++k)
+          {
+            dealii::Tensor<1, dim> corner;
+            for (unsigned int d = 0; d < dim; ++d)
+              corner[d] =
+                ((k >> d) & 1u ? box_upper[d] : box_lower[d]) - c.point[d];
+            const double s1 = corner * e1, s2 = corner * e2;
+            lo = {{std::min (lo[0], s1), std::min (lo[1], s2)}};
+            hi = {{std::max (hi[0], s1), std::max (hi[1], s2)}};
+          }
+          const unsigned int offset = points.size ();
+          if constexpr (dim == 3)
+          {
+            for (const double a : {lo[0], hi[0]})
+              for (const double b : {lo[1], hi[1]})
+                points.push_back (c.point + a * e1 + b * e2);
+            cells.insert (cells.end (),
+                          {offset,
+                           offset + 2,
+                           offset + 1,
+                           offset + 1,
+                           offset + 2,
+                           offset + 3});
+            wall.values.insert (wall.values.end (), {1. * w, 1. * w});
+          }
+          else
+          {
+            points.push_back (c.point + lo[0] * e1);
+            points.push_back (c.point + hi[0] * e1);
+            cells.insert (cells.end (), {offset, offset + 1});
+            wall.values.push_back (w);
+          }
+          for (unsigned int a = offset; a < points.size (); ++a)
+          {
+            const dealii::Tensor<1, dim> v =
+              closest_point (c, points[a]).velocity;
+            for (unsigned int d = 0; d < dim; ++d)
+              velocity.values.push_back (v[d]);
+          }
           continue;
+        }
+        // The circle's plane: normal to the axis in 3D, the xy plane in 2D.
         dealii::Tensor<1, dim> e1, e2;
-        double                 lower = -c.radius, upper = c.radius;
+        if constexpr (dim == 3)
+          std::tie (e1, e2) = frame_around<dim> (c.normal);
+        else
+        {
+          e1[0] = 1.;
+          e2[1] = 1.;
+        }
+        double lower = -c.radius, upper = c.radius;
         if constexpr (dim == 3)
         {
-          unsigned int least = 0;
-          for (unsigned int d = 1; d < 3; ++d)
-            if (std::abs (c.normal[d]) < std::abs (c.normal[least]))
-              least = d;
-          dealii::Tensor<1, 3> unit;
-          unit[least] = 1.;
-          e1          = dealii::cross_product_3d (c.normal, unit);
-          e1 /= e1.norm ();
-          e2 = dealii::cross_product_3d (c.normal, e1);
           if (p.size () > 0)
           {
             lower = std::numeric_limits<double>::infinity ();
@@ -208,11 +304,6 @@ namespace demfe::dem
               upper              = std::max (upper, along + p.radius[i]);
             }
           }
-        }
-        else
-        {
-          e1[0] = 1.;
-          e2[1] = 1.;
         }
         const unsigned int offset = points.size ();
         for (unsigned int k = 0; k < n; ++k)
@@ -579,10 +670,7 @@ namespace demfe::dem
     std::unique_ptr<core::SurfaceOutput<dim>>    wall_snapshots;
     if (s.snapshot_interval > 0)
     {
-      if (std::any_of (walls.begin (),
-                       walls.end (),
-                       [] (const Wall<dim> &w)
-                       { return w.shape == WallShape::cylinder; }))
+      if (!walls.empty ())
         wall_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
           s.output_directory, "walls");
       snapshots = std::make_unique<core::PointCloudOutput<dim>> (
