@@ -110,13 +110,13 @@ namespace demfe::dem
             c = std::tolower (static_cast<unsigned char> (c));
           if (name == "radius")
             name = "r";
-          const auto field = std::find (names.begin (), names.end (), name);
+          const auto column = std::find (names.begin (), names.end (), name);
           AssertThrow (
-            field != names.end (),
+            column != names.end (),
             dealii::ExcMessage (
               where + ": unknown column '" + name +
               "' in the header; allowed columns: " + joined (names)));
-          const unsigned int f = field - names.begin ();
+          const unsigned int f = column - names.begin ();
           AssertThrow (std::find (header.begin (), header.end (), f) ==
                          header.end (),
                        dealii::ExcMessage (where + ": column '" + name +

@@ -16,7 +16,8 @@
 //    exactly.
 //  - tilt: the plane turning about x at Omega: after t its normal is
 //    (0, -sin Omega t, cos Omega t) within n eps (a rotation per step by
-//    Omega dt about the same axis).
+//    Omega dt about the same axis); in 2D the line y = 0 turning about z,
+//    (-sin Omega t, cos Omega t).
 #include "../test_tools.h"
 
 using namespace demfe;
@@ -189,6 +190,23 @@ main (int argc, char **argv)
                         std::cos (theta),
                         tol);
         check.absolute ("tilt: normal x = 0", normal[0].get<double> (), 0., 0.);
+      }
+      {
+        // The same in 2D: the line y = 0 turning about z.
+        const nlohmann::json s = testing::run_scene<2> (
+          scenes + "/plane_tilt_2d.prm", out + "/tilt_2d");
+        const double theta = 2. * s["end_time"].get<double> ();
+        const double tol   = 10. * s["steps"].get<double> () *
+                           std::numeric_limits<double>::epsilon ();
+        const auto &normal = s["walls"]["0"]["normal"];
+        check.absolute ("2D tilt: normal x = -sin (Omega t) (10 n eps)",
+                        normal[0].get<double> (),
+                        -std::sin (theta),
+                        tol);
+        check.absolute ("2D tilt: normal y = cos (Omega t) (10 n eps)",
+                        normal[1].get<double> (),
+                        std::cos (theta),
+                        tol);
       }
       return check.exit_code ();
     });
