@@ -82,8 +82,8 @@ namespace demfe::dem
         const std::string message =
           "parameter '" + s.path (key) + "' entry '" + item +
           "' must be 'i-j' (particles i < j) or 'i-wk' "
-          "(particle i, wall k: the Wall k, then the Cylinder k) with i, j "
-          "below " +
+          "(particle i, wall k: the Wall k, then the Cylinder k, then the "
+          "Box planes) with i, j below " +
           std::to_string (c.n_particles) + " and k below " +
           std::to_string (c.n_walls + c.n_cylinders);
         AssertThrow (ends.size () == 2 && !ends[0].empty () &&
@@ -171,9 +171,16 @@ namespace demfe::dem
         {"xmin", "xmax"}, {"ymin", "ymax"}, {"zmin", "zmax"}};
       scene.periodic.lower  = lower;
       scene.periodic.length = upper - lower;
-      // All its planes translate together.
+      // All its planes move together: translate, and turn about one pivot.
       const std::string velocity = s.get ("Box velocity");
       core::TimeFunction (s.path ("Box velocity"), velocity, dim);
+      const std::string angular = s.get ("Box angular velocity");
+      core::TimeFunction (
+        s.path ("Box angular velocity"), angular, rotation_dim<dim>);
+      const dealii::Point<dim> pivot =
+        s.get ("Box pivot").empty ()
+          ? dealii::Point<dim> (0.5 * (lower + upper))
+          : dealii::Point<dim> (s.get_tensor<dim> ("Box pivot"));
       std::vector<std::string> open =
         dealii::Utilities::split_string_list (s.get ("Box open faces"), ',');
       for (std::string &face : open)
@@ -201,13 +208,14 @@ namespace demfe::dem
           Wall<dim> wall;
           wall.point     = side == 0 ? lower : upper;
           wall.normal[d] = side == 0 ? 1. : -1.;
+          wall.pivot     = pivot;
           wall.material  = material;
           scene.walls.push_back (wall);
           scene.wall_thermal.push_back ({true, "293.15", s.path ("Box")});
           scene.wall_motion.push_back ({velocity,
-                                        dim == 2 ? "0" : "0; 0; 0",
+                                        angular,
                                         s.path ("Box velocity"),
-                                        ""});
+                                        s.path ("Box angular velocity")});
         }
     }
 
@@ -323,6 +331,7 @@ namespace demfe::dem
       Wall<dim> wall;
       wall.shape             = WallShape::cylinder;
       wall.point             = dealii::Point<dim> (p.get_tensor<dim> ("Point"));
+      wall.pivot             = wall.point;
       wall.radius            = p.get_double ("Radius", Range::positive ());
       wall.inside            = p.get ("Side") == "inside";
       const std::string axis = p.get ("Axis");
@@ -1062,6 +1071,17 @@ namespace demfe::dem
                        Anything (),
                        "Translation velocity of all Box planes [m/s] as "
                        "functions of t.");
+    prm.declare_entry ("Box angular velocity",
+                       zero_moment_func,
+                       Anything (),
+                       "Angular velocity [rad/s] of all Box planes about "
+                       "Box pivot as functions of t: 1 component (about z) "
+                       "in 2D, 3 in 3D.");
+    prm.declare_entry ("Box pivot",
+                       "",
+                       Anything (),
+                       "The point the Box turns about at t = 0 [m] (it "
+                       "moves with Box velocity); empty: the Box centre.");
     prm.declare_entry ("Box periodic axes",
                        "",
                        Anything (),
@@ -1089,9 +1109,14 @@ namespace demfe::dem
         "Angular velocity",
         zero_moment_func,
         Anything (),
-        "Angular velocity [rad/s] about Point (which moves with the "
+        "Angular velocity [rad/s] about Pivot (which moves with the "
         "Velocity) as functions of t: 1 component (about z) in 2D, 3 in 3D; "
         "the plane turns, its Normal with it.");
+      prm.declare_entry ("Pivot",
+                         "",
+                         Anything (),
+                         "The point the plane turns about at t = 0 [m]; "
+                         "empty: Point.");
       declare_thermal_boundary (prm,
                                 "Wall temperature [K] as a function of t.");
       prm.leave_subsection ();
@@ -1458,6 +1483,9 @@ namespace demfe::dem
         Wall<dim> wall;
         wall.point    = dealii::Point<dim> (p.get_tensor<dim> ("Point"));
         wall.normal   = read_direction<dim> (p, "Normal");
+        wall.pivot    = p.get ("Pivot").empty ()
+                          ? wall.point
+                          : dealii::Point<dim> (p.get_tensor<dim> ("Pivot"));
         wall.material = check_material (p);
         s.walls.push_back (wall);
         s.wall_thermal.push_back (read_thermal_boundary (p));
@@ -1511,7 +1539,9 @@ namespace demfe::dem
         parse_indices (o, "Probe particles", s.particles.size ());
       SceneCounts present = counts;
       present.n_particles = s.particles.size ();
-      s.probe_contacts    = parse_contact_probes (o, "Probe contacts", present);
+      // The Box planes follow the Wall k and the Cylinder k.
+      present.n_walls  = s.walls.size () - counts.n_cylinders;
+      s.probe_contacts = parse_contact_probes (o, "Probe contacts", present);
       s.probe_walls = parse_indices (o, "Probe walls", s.walls.size (), "wall");
     }
     check_particles_against_cylinders (counts, s);

@@ -70,15 +70,26 @@ namespace demfe::dem
     for (unsigned int w = 0; w < motions.size (); ++w)
       if (motions[w].velocity)
       {
+        Wall<dim>             &wall = walls[w];
+        dealii::Tensor<1, dim> shift;
         for (unsigned int d = 0; d < dim; ++d)
-          walls[w].point[d] += dt * motions[w].velocity->value (half, d);
-        // A plane turns about its point by omega(t + dt/2) dt; a cylinder
-        // keeps its shape.
-        if (motions[w].turning && walls[w].shape == WallShape::plane)
+          shift[d] = dt * motions[w].velocity->value (half, d);
+        // A plane turns about its pivot by omega(t + dt/2) dt, its point
+        // carried along; a cylinder keeps its shape.
+        if (motions[w].turning && wall.shape == WallShape::plane)
         {
-          dealii::Tensor<1, dim> &n = walls[w].normal;
-          n = rotation_by (dt * angular_velocity (w, walls[w], half)) * n;
-          n /= n.norm (); // no drift of |n| over many steps
+          const dealii::Tensor<2, dim> q =
+            rotation_by (dt * angular_velocity (w, wall, half));
+          const dealii::Tensor<1, dim> arm = wall.point - wall.pivot;
+          wall.pivot += shift;
+          wall.point  = wall.pivot + q * arm;
+          wall.normal = q * wall.normal;
+          wall.normal /= wall.normal.norm (); // no drift of |n|
+        }
+        else
+        {
+          wall.point += shift;
+          wall.pivot += shift;
         }
       }
   }
@@ -93,6 +104,7 @@ namespace demfe::dem
     {
       out.put (motions[w].velocity != nullptr);
       out.put (walls[w].point);
+      out.put (walls[w].pivot);
       out.put (walls[w].normal);
       out.put (walls[w].velocity);
       out.put (walls[w].angular_velocity);
@@ -126,6 +138,7 @@ namespace demfe::dem
           (motions[w].velocity ? "moving" : "at rest") + " in this scene (" +
           keys[w] + "); restart with the scene that wrote it"));
       in.get (walls[w].point);
+      in.get (walls[w].pivot);
       in.get (walls[w].normal);
       in.get (walls[w].velocity);
       in.get (walls[w].angular_velocity);

@@ -14,6 +14,11 @@
 //    (Mindlin's radial return) and nothing along x; the plane's work equals
 //    the friction dissipation and mu N Omega L t; the normal stays (0, 0, 1)
 //    exactly.
+//  - tilting box: a Box turning about x through its floor's centre (Box
+//    pivot) under a non-rotating ball on the floor: the ball starts to
+//    slide when tan (Omega t) = mu and slides from then on; the floor's
+//    corner point turns about the pivot (n eps); the x faces keep their
+//    normal exactly.
 //  - tilt: the plane turning about x at Omega: after t its normal is
 //    (0, -sin Omega t, cos Omega t) within n eps (a rotation per step by
 //    Omega dt about the same axis); in 2D the line y = 0 turning about z,
@@ -191,6 +196,67 @@ main (int argc, char **argv)
                         tol);
         check.absolute ("tilt: normal x = 0", normal[0].get<double> (), 0., 0.);
       }
+      {
+        // A box tilting about the x axis through its floor's centre at
+        // Omega: the ball on the floor (rotation fixed) sticks until
+        // tan (Omega t) = mu. While it sticks it turns with the floor about
+        // the pivot at the distance R: the centrifugal acceleration
+        // Omega^2 R is 1.3e-4 g, which bounds the shift of the onset.
+        const double         mu = 0.3, omega = 0.5;
+        const std::string    dir = out + "/tilting_box";
+        const nlohmann::json s =
+          testing::run_scene<3> (scenes + "/plane_tilting_box_3d.prm", dir);
+        const auto   h     = testing::read_history (dir + "/history.csv");
+        const auto  &time  = h.at ("time");
+        const auto  &slip  = h.at ("c0_w4_slip");
+        unsigned int onset = 0;
+        while (onset < slip.size () && slip[onset] == 0.)
+          ++onset;
+        const double expected = std::atan (mu) / omega;
+        const double row      = time[1] - time[0];
+        check.relative (
+          "tilting box: the ball starts to slide at tan (Omega t) "
+          "= mu, t = " +
+            core::format_number (expected) + " s (rows every " +
+            core::format_number (row) + " s; 2e-3)",
+          onset < slip.size () ? time[onset] : 0.,
+          expected,
+          2e-3);
+        unsigned int stuck_after = 0;
+        for (unsigned int r = onset; r < slip.size (); ++r)
+          if (slip[r] == 0.)
+            ++stuck_after;
+        check.absolute ("tilting box: rows after the onset without slip",
+                        stuck_after,
+                        0.,
+                        0.);
+        // The floor's point, the corner (-L, -L, 0), turned about x.
+        const double theta = omega * s["end_time"].get<double> ();
+        const double tol   = 10. * s["steps"].get<double> () *
+                           std::numeric_limits<double>::epsilon () * 0.05;
+        const auto &floor = s["walls"]["4"];
+        check.absolute ("tilting box: floor point y = -L cos (Omega t)",
+                        floor["point"][1].get<double> (),
+                        -0.05 * std::cos (theta),
+                        tol);
+        check.absolute ("tilting box: floor point z = -L sin (Omega t)",
+                        floor["point"][2].get<double> (),
+                        -0.05 * std::sin (theta),
+                        tol);
+        check.absolute (
+          "tilting box: the x faces keep their normal (1, 0, 0)",
+          std::abs (s["walls"]["0"]["normal"][0].get<double> () - 1.) +
+            std::abs (s["walls"]["0"]["normal"][1].get<double> ()) +
+            std::abs (s["walls"]["0"]["normal"][2].get<double> ()),
+          0.,
+          0.);
+        check.at_most (
+          "tilting box: relative energy balance error (as pouring)",
+          std::abs (
+            s["energy"]["relative_energy_balance_error"].get<double> ()),
+          1e-4);
+      }
+
       {
         // The same in 2D: the line y = 0 turning about z.
         const nlohmann::json s = testing::run_scene<2> (

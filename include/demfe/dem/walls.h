@@ -20,8 +20,8 @@ namespace demfe::dem
   /**
    * @brief An analytic wall of infinite mass: a plane, or an infinite
    * circular cylinder (a circle in 2D) with particles inside or outside.
-   * Either may translate; a plane may turn about its point, a cylinder
-   * about its axis (doc/walls.md).
+   * Either may translate; a plane may turn about a pivot, a cylinder about
+   * its axis (doc/walls.md).
    */
   template <int dim> struct Wall
   {
@@ -34,9 +34,12 @@ namespace demfe::dem
     /// Cylinder only: radius and side of the particles.
     double radius = 0.;
     bool   inside = true;
-    /// Translation velocity of the point (a plane's pivot, a cylinder's
-    /// axis) and angular velocity about it (about z in 2D; along the axis
-    /// for a cylinder) at this step.
+    /// Plane only: the point it turns about (its Point unless the prm
+    /// gives another; a Box's planes share one).
+    dealii::Point<dim> pivot;
+    /// Translation velocity (of a plane's pivot and point, of a cylinder's
+    /// axis) and angular velocity about the pivot or the axis (about z in
+    /// 2D; along the axis for a cylinder) at this step.
     dealii::Tensor<1, dim> velocity;
     AngularVector<dim>     angular_velocity;
   };
@@ -64,13 +67,13 @@ namespace demfe::dem
       if (w.angular_velocity == AngularVector<dim> ())
         return {distance, w.point, w.normal, w.velocity};
       // A turning plane moves at the contact point x - distance n (eq. 25
-      // on the wall side).
+      // on the wall side, about the pivot).
       return {distance,
               w.point,
               w.normal,
               w.velocity +
                 rotational_velocity (w.angular_velocity,
-                                     x - distance * w.normal - w.point)};
+                                     x - distance * w.normal - w.pivot)};
     }
     dealii::Tensor<1, dim> radial = x - w.point;
     dealii::Tensor<1, dim> along;
