@@ -122,6 +122,10 @@ add_test(NAME unit.snapshots
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_snapshots.py $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/collision_linear.prm ${TEST_OUTPUT}/snapshots)
 set_tests_properties(unit.snapshots PROPERTIES LABELS unit)
+add_test(NAME unit.stop_request
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_stop_request.sh $<TARGET_FILE:demfe-dem>
+          ${PRM_DIR}/periodic_gas.prm)
+set_tests_properties(unit.stop_request PROPERTIES LABELS unit)
 add_test(NAME unit.wall_snapshots
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_wall_snapshots.py $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes ${TEST_OUTPUT}/wall_snapshots)

@@ -1,6 +1,8 @@
 #include <deal.II/base/exceptions.h>
 
+#include <demfe/core/parameter_checks.h>
 #include <demfe/core/prm_scope.h>
+#include <demfe/core/run_requests.h>
 #include <demfe/dem/application.h>
 #include <demfe/dem/scene_parameters.h>
 #include <demfe/dem/simulation.h>
@@ -42,7 +44,9 @@ namespace demfe::dem
       parameters.particles.shrink_to_fit ();
       std::cout << "demfe-dem: " << prm_file << ": "
                 << simulation.description () << std::endl;
-      print_results (simulation.run ());
+      core::install_run_request_handlers ();
+      const nlohmann::json summary = simulation.run ();
+      print_results (summary);
       std::cout << "demfe-dem: output in " << parameters.output_directory
                 << "/ (history.csv, summary.json"
                 << (parameters.snapshot_interval > 0 ? ", particles.pvd" : "")
@@ -55,6 +59,16 @@ namespace demfe::dem
                       ? ", surfaces.pvd"
                       : "")
                 << ")" << std::endl;
+      AssertThrow (summary["status"] != "interrupted",
+                   dealii::ExcMessage (
+                     "stopped by " + summary["stopped_by"].get<std::string> () +
+                     " at t = " +
+                     core::format_number (summary["end_time"].get<double> ()) +
+                     " s (step " +
+                     std::to_string (summary["steps"].get<unsigned long> ()) +
+                     ") before the end time; the state is in " +
+                     parameters.output_directory +
+                     "/checkpoint.bin: continue with 'Restart/File'"));
     }
   } // namespace
 

@@ -9,6 +9,7 @@
 #include <demfe/core/parameter_checks.h>
 #include <demfe/core/point_output.h>
 #include <demfe/core/progress.h>
+#include <demfe/core/run_requests.h>
 #include <demfe/core/surface_output.h>
 #include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_law_registry.h>
@@ -1179,6 +1180,10 @@ namespace demfe::dem
                          std::ceil ((s.end_time - t) / dt - 1e-9));
       }
     };
+    // The signal whose stop request ended the run before its end time, if
+    // any; the checkpoints written on request (SIGUSR1).
+    std::string   stopped_by;
+    unsigned long n_requested = 0;
     try
     {
       if (restart)
@@ -1211,12 +1216,23 @@ namespace demfe::dem
         insert_due (t);
         remove_escaped ();
         compute_forces (step, t);
+        // A stop request (SIGTERM, SIGINT) makes this step the last one,
+        // with its row, snapshot and a checkpoint.
+        if (const int signal = core::take_stop_request ();
+            signal != 0 && step < steps)
+        {
+          steps      = step;
+          stopped_by = core::signal_name (signal);
+        }
         check_state (t);
         observe (step, t);
         update_temperatures (step, t);
         monitor_step ();
-        if (s.checkpoint_interval > 0 &&
-            (step % s.checkpoint_interval == 0 || step == steps))
+        const bool requested = core::take_checkpoint_request ();
+        n_requested += requested ? 1 : 0;
+        if (requested || !stopped_by.empty () ||
+            (s.checkpoint_interval > 0 &&
+             (step % s.checkpoint_interval == 0 || step == steps)))
           write_checkpoint (step);
       }
     }
@@ -1251,13 +1267,16 @@ namespace demfe::dem
       summary["inserted_particles"] = pouring->n_inserted ();
     if (s.removal)
       summary["removed_particles"] = n_removed;
-    summary["stability_monitor"]  = monitor.summary ();
-    summary["final_time_step"]    = dt;
-    summary["status"]             = "completed";
-    summary["end_time"]           = t;
-    summary["steps"]              = steps;
-    summary["wall_time"]          = timer.wall_time ();
-    summary["stepping_wall_time"] = stepping.wall_time ();
+    summary["stability_monitor"] = monitor.summary ();
+    summary["final_time_step"]   = dt;
+    summary["status"] = stopped_by.empty () ? "completed" : "interrupted";
+    if (!stopped_by.empty ())
+      summary["stopped_by"] = stopped_by;
+    summary["checkpoints_on_request"] = n_requested;
+    summary["end_time"]               = t;
+    summary["steps"]                  = steps;
+    summary["wall_time"]              = timer.wall_time ();
+    summary["stepping_wall_time"]     = stepping.wall_time ();
     summary["particle_steps_per_second"] =
       stepping.wall_time () > 0. ? particle_steps / stepping.wall_time () : 0.;
     if (s.energy_balance)

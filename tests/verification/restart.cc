@@ -21,9 +21,14 @@
 // identical too. A
 // stale, truncated checkpoint.bin.tmp next to the checkpoint is ignored; a
 // damaged, truncated, foreign, old-format or mismatching checkpoint is
-// refused by name.
+// refused by name. Checkpoints on request: SIGUSR1 in the middle of the
+// settling bed writes one and the run goes on, SIGTERM stops the run with
+// one; a restart from either ends bit for bit as the uninterrupted run.
+#include <demfe/core/run_requests.h>
+
 #include "../test_tools.h"
 
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 
@@ -365,5 +370,60 @@ main (int argc, char **argv)
                      e7.find ("wall 2 was moving in the checkpoint and is at "
                               "rest in this scene ('Walls/Cylinder 0/") !=
                        std::string::npos);
+
+      // Checkpoints on request (run_requests.h) in the settling bed: SIGUSR1
+      // at step k writes one and the run goes on; SIGTERM at step k ends
+      // the run after it, with one. A restart from either ends bit for bit
+      // as the uninterrupted run above.
+      core::install_run_request_handlers ();
+      const std::string bed = prm + "/restart_settling_bed.prm";
+      const std::string ref = out + "/restart_settling_bed/full/checkpoint.bin";
+      const std::string here = out + "/on_request";
+      const auto        signalled =
+        [&] (const std::string &name, const int signal, const unsigned long at)
+      {
+        dem::Simulation<3> simulation (dem::read_scene_parameters<3> (
+          bed,
+          {{"Output/Snapshot interval", "0"},
+           {"Output/Progress interval", "0"},
+           {"Output/Directory", here + "/" + name},
+           {"Time/End time", "0.04"}}));
+        simulation.after_forces =
+          [signal, at] (const unsigned long step, const double)
+        {
+          if (step == at)
+            std::raise (signal);
+          return true;
+        };
+        return simulation.run ();
+      };
+      const auto restarted_bytes = [&] (const std::string &name)
+      {
+        run (bed,
+             here + "/" + name + "_restarted",
+             {{"Time/End time", "0.04"},
+              {"Output/Checkpoint interval", "1000000"},
+              {"Restart/File", here + "/" + name + "/checkpoint.bin"}});
+        return particle_section (here + "/" + name +
+                                 "_restarted/checkpoint.bin");
+      };
+      const std::string    full_particles = particle_section (ref);
+      const nlohmann::json usr1           = signalled ("usr1", SIGUSR1, 1000);
+      check.is_true ("SIGUSR1 at step 1000: one checkpoint on request, the "
+                     "run completed",
+                     usr1["checkpoints_on_request"] == 1 &&
+                       usr1["status"] == "completed");
+      check.is_true ("SIGUSR1: a restart from its checkpoint (step 1000) "
+                     "ends bit for bit as the uninterrupted run",
+                     restarted_bytes ("usr1") == full_particles);
+      const nlohmann::json term = signalled ("term", SIGTERM, 1500);
+      check.is_true ("SIGTERM at step 1500: the run stops there, status "
+                     "interrupted, stopped_by SIGTERM",
+                     term["status"] == "interrupted" &&
+                       term["stopped_by"] == "SIGTERM" &&
+                       term["steps"] == 1500);
+      check.is_true ("SIGTERM: a restart from its checkpoint ends bit for "
+                     "bit as the uninterrupted run",
+                     restarted_bytes ("term") == full_particles);
     });
 }
