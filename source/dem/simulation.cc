@@ -424,7 +424,7 @@ namespace demfe::dem
         impact_velocity = std::max (impact_velocity, 2. * v.norm ());
     // A moving wall's speed at t = 0 counts like a particle's: a plane's
     // translation (its turning speed grows with the distance from its
-    // point, which only the prm's impact velocity can bound), a cylinder's
+    // pivot, which only the prm's impact velocity can bound), a cylinder's
     // surface speed.
     wall_motions.set_state (0., walls);
     if (p.impact_velocity == 0.)

@@ -27,6 +27,37 @@
 
 using namespace demfe;
 
+namespace
+{
+  /// The normal of wall 0 at the end of run @p s against the exact rotation
+  /// by Omega t: component @p sine is -sin (Omega t), @p cosine cos (Omega
+  /// t), within 10 n eps (one rotation by Omega dt per step).
+  void
+  check_turned_normal (testing::Checker     &check,
+                       const std::string    &tag,
+                       const nlohmann::json &s,
+                       const double          omega,
+                       const unsigned int    sine,
+                       const unsigned int    cosine)
+  {
+    const char *const axis[] = {"x", "y", "z"};
+    const double      theta  = omega * s["end_time"].get<double> ();
+    const double      tol =
+      10. * s["steps"].get<double> () * std::numeric_limits<double>::epsilon ();
+    const auto &normal = s["walls"]["0"]["normal"];
+    check.absolute (tag + ": normal " + axis[sine] +
+                      " = -sin (Omega t) (10 n eps)",
+                    normal[sine].get<double> (),
+                    -std::sin (theta),
+                    tol);
+    check.absolute (tag + ": normal " + axis[cosine] +
+                      " = cos (Omega t) (10 n eps)",
+                    normal[cosine].get<double> (),
+                    std::cos (theta),
+                    tol);
+  }
+} // namespace
+
 int
 main (int argc, char **argv)
 {
@@ -182,19 +213,11 @@ main (int argc, char **argv)
           out + "/tilt",
           {{"Walls/Wall 0/Angular velocity", "2; 0; 0"},
                {"Particles/Particle 0/Position", "0.1, 0, 0.05"}});
-        const double theta = omega * s["end_time"].get<double> ();
-        const double tol   = 10. * s["steps"].get<double> () *
-                           std::numeric_limits<double>::epsilon ();
-        const auto &normal = s["walls"]["0"]["normal"];
-        check.absolute ("tilt: normal y = -sin (Omega t) (10 n eps)",
-                        normal[1].get<double> (),
-                        -std::sin (theta),
-                        tol);
-        check.absolute ("tilt: normal z = cos (Omega t) (10 n eps)",
-                        normal[2].get<double> (),
-                        std::cos (theta),
-                        tol);
-        check.absolute ("tilt: normal x = 0", normal[0].get<double> (), 0., 0.);
+        check_turned_normal (check, "tilt", s, omega, 1, 2);
+        check.absolute ("tilt: normal x = 0",
+                        s["walls"]["0"]["normal"][0].get<double> (),
+                        0.,
+                        0.);
       }
       {
         // A box tilting about the x axis through its floor's centre at
@@ -259,20 +282,13 @@ main (int argc, char **argv)
 
       {
         // The same in 2D: the line y = 0 turning about z.
-        const nlohmann::json s = testing::run_scene<2> (
-          scenes + "/plane_tilt_2d.prm", out + "/tilt_2d");
-        const double theta = 2. * s["end_time"].get<double> ();
-        const double tol   = 10. * s["steps"].get<double> () *
-                           std::numeric_limits<double>::epsilon ();
-        const auto &normal = s["walls"]["0"]["normal"];
-        check.absolute ("2D tilt: normal x = -sin (Omega t) (10 n eps)",
-                        normal[0].get<double> (),
-                        -std::sin (theta),
-                        tol);
-        check.absolute ("2D tilt: normal y = cos (Omega t) (10 n eps)",
-                        normal[1].get<double> (),
-                        std::cos (theta),
-                        tol);
+        check_turned_normal (check,
+                             "2D tilt",
+                             testing::run_scene<2> (
+                               scenes + "/plane_tilt_2d.prm", out + "/tilt_2d"),
+                             2.,
+                             0,
+                             1);
       }
       return check.exit_code ();
     });
