@@ -27,7 +27,7 @@
 //    error below 1e-4 (as pouring), and the walls.pvd time series written.
 #include <demfe/dem/critical_time_step.h>
 
-#include "../test_tools.h"
+#include "overtaking_wall.h"
 
 #include <filesystem>
 
@@ -213,40 +213,20 @@ main (int argc, char **argv)
       check_gas<2> (check, scenes + "/cylinder_gas_2d.prm", out + "/gas_2d");
 
       {
-        // A moving ring overtakes a disc at rest. In the ring's frame an
-        // elastic impact on a fixed wall: COR 1 up to the central-difference
-        // energy error of an oscillator, (omega_crit dt)^2 / 4 = f^2 at
-        // dt = f dt_crit (f = 0.05); the disc then leaves at u (1 + e).
+        // A moving ring overtakes a disc at rest (overtaking_wall.h), at
+        // dt = 0.05 dt_crit.
         const double         u = 0.5, f = 0.05;
         const double         m = rho * M_PI * R * R * 4. / 3. * R;
         const nlohmann::json s = testing::run_scene<2> (
           scenes + "/cylinder_moving_2d.prm", out + "/moving_ring");
-        const double e =
-          s["contacts"]["c0_w0"]["coefficient_of_restitution"].get<double> ();
-        check.relative ("moving ring: COR in the ring's frame = 1 within "
-                        "(omega_crit dt)^2 / 4",
-                        e,
-                        1.,
-                        f * f);
-        check.relative ("moving ring: the disc leaves at u (1 + e)",
-                        s["particles"]["0"]["velocity"][0].get<double> (),
-                        u * (1. + e),
-                        1e-12);
-        check.absolute ("moving ring: no sideways velocity",
-                        s["particles"]["0"]["velocity"][1].get<double> (),
-                        0.,
-                        0.);
+        testing::check_overtaking_wall (
+          check, "moving ring", "ring", "disc", s, u, f, m, 0, 1);
         // The centre is a sum of n steps dt u: round-off up to n eps.
         check.relative ("moving ring: centre at u t_end (n eps)",
                         s["walls"]["0"]["point"][0].get<double> (),
                         u * s["end_time"].get<double> (),
                         s["steps"].get<double> () *
                           std::numeric_limits<double>::epsilon ());
-        check.relative ("moving ring: work of the ring = 2 m u^2 within "
-                        "(omega_crit dt)^2 / 4",
-                        s["energy"]["work_moving_surfaces"].get<double> (),
-                        2. * m * u * u,
-                        f * f);
       }
 
       {

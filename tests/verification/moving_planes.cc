@@ -1,11 +1,9 @@
 // Moving plane walls (doc/walls.md, issue 4): a plane translates with its
-// Velocity and turns about its Point with its Angular velocity, through the
+// Velocity and turns about its Pivot with its Angular velocity, through the
 // same wall loop as the fixed planes.
 //  - piston: a plane moving at u overtakes a ball at rest (elastic,
-//    frictionless, infinite mass): COR 1 in the plane's frame within the
-//    central-difference energy error of an oscillator, (omega_crit dt)^2 / 4
-//    = f^2 at dt = f dt_crit; the ball leaves at u (1 + e); the plane's
-//    point is at z0 + u t (n eps); the plane's work is 2 m u^2 within f^2.
+//    frictionless, infinite mass; the checks of overtaking_wall.h); the
+//    plane's point is at z0 + u t (n eps).
 //    The same plane as the bottom face of a Box moving as a whole (Box
 //    velocity) gives the same ball velocity, bit for bit.
 //  - turntable: the plane turning about its normal under a ball held at
@@ -23,7 +21,7 @@
 //    (0, -sin Omega t, cos Omega t) within n eps (a rotation per step by
 //    Omega dt about the same axis); in 2D the line y = 0 turning about z,
 //    (-sin Omega t, cos Omega t).
-#include "../test_tools.h"
+#include "overtaking_wall.h"
 
 using namespace demfe;
 
@@ -74,31 +72,14 @@ main (int argc, char **argv)
         const double         u = 0.5, f = 0.05, z0 = -0.02;
         const nlohmann::json s = testing::run_scene<3> (
           scenes + "/plane_piston_3d.prm", out + "/piston");
-        const double e =
-          s["contacts"]["c0_w0"]["coefficient_of_restitution"].get<double> ();
-        check.relative ("piston: COR in the plane's frame = 1 within "
-                        "(omega_crit dt)^2 / 4",
-                        e,
-                        1.,
-                        f * f);
-        const double v = s["particles"]["0"]["velocity"][2].get<double> ();
-        check.relative (
-          "piston: the ball leaves at u (1 + e)", v, u * (1. + e), 1e-12);
-        check.absolute ("piston: no sideways velocity",
-                        s["particles"]["0"]["velocity"][0].get<double> (),
-                        0.,
-                        0.);
+        const double v = testing::check_overtaking_wall (
+          check, "piston", "plane", "ball", s, u, f, m, 2, 0);
         // The point is z0 plus a sum of n steps dt u: round-off up to n eps.
         check.absolute ("piston: the plane's point at z0 + u t_end (n eps)",
                         s["walls"]["0"]["point"][2].get<double> (),
                         z0 + u * s["end_time"].get<double> (),
                         s["steps"].get<double> () *
                           std::numeric_limits<double>::epsilon () * 0.01);
-        check.relative ("piston: work of the plane = 2 m u^2 within "
-                        "(omega_crit dt)^2 / 4",
-                        s["energy"]["work_moving_surfaces"].get<double> (),
-                        2. * m * u * u,
-                        f * f);
         // The wall probe: at every row the plane's point and the force on
         // it, the ball's only contact force with the opposite sign.
         const auto   h = testing::read_history (out + "/piston/history.csv");
