@@ -21,6 +21,12 @@ namespace demfe::core
     on_stop_signal (const int signal)
     {
       stop_flag = signal;
+      // While the run finishes its step and checkpoint, a second stop
+      // signal takes the default action and ends it at once (signal() is
+      // async-signal-safe); the checkpoint is written atomically, so the
+      // previous one stays usable.
+      std::signal (SIGTERM, SIG_DFL);
+      std::signal (SIGINT, SIG_DFL);
     }
   } // namespace
 
@@ -28,8 +34,15 @@ namespace demfe::core
   install_run_request_handlers ()
   {
     std::signal (SIGUSR1, on_checkpoint_signal);
-    std::signal (SIGTERM, on_stop_signal);
-    std::signal (SIGINT, on_stop_signal);
+    // The other stop signal is blocked while the handler runs, so that
+    // two arriving together are one request and one default action.
+    struct sigaction stop = {};
+    stop.sa_handler       = on_stop_signal;
+    sigemptyset (&stop.sa_mask);
+    sigaddset (&stop.sa_mask, SIGTERM);
+    sigaddset (&stop.sa_mask, SIGINT);
+    sigaction (SIGTERM, &stop, nullptr);
+    sigaction (SIGINT, &stop, nullptr);
   }
 
   bool

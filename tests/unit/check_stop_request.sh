@@ -3,7 +3,7 @@
 # run after the current step with a checkpoint: exit code 1, a message
 # naming the signal and the checkpoint, summary.json with status
 # "interrupted", and checkpoint.bin; SIGUSR1 before it writes a checkpoint
-# and the run goes on.
+# and the run goes on. A second stop signal ends the run at once.
 #   check_stop_request.sh <demfe-dem> <prm file of a scene>
 set -u
 exe=$1 scene=$2
@@ -40,5 +40,21 @@ grep -q '"status": "interrupted"' "$work/out/summary.json" ||
 grep -q '"checkpoints_on_request": 1' "$work/out/summary.json" ||
   { echo "FAIL: summary.json does not count the SIGUSR1 checkpoint"; fail=1; }
 [[ -s "$work/out/checkpoint.bin" ]] || { echo "FAIL: no checkpoint.bin"; fail=1; }
+# A second stop signal while the first is honoured ends the run at once:
+# SIGINT and SIGTERM sent to the stopped process arrive together, SIGINT
+# first (the lower number) with SIGTERM blocked; SIGTERM then finds its
+# default action.
+"$exe" "$work/long.prm" >"$work/stdout2" 2>"$work/stderr2" &
+pid=$!
+sleep 2
+kill -STOP "$pid"
+kill -INT "$pid"
+kill -TERM "$pid"
+kill -CONT "$pid"
+wait "$pid"
+rc=$?
+echo "second stop signal: exit code $rc"
+[[ $rc -eq 143 ]] ||
+  { echo "FAIL: exit code $rc, expected 143 (killed by the second signal)"; fail=1; }
 [[ $fail -eq 0 ]] && echo "PASS"
 exit $fail

@@ -425,5 +425,16 @@ main (int argc, char **argv)
       check.is_true ("SIGTERM: a restart from its checkpoint ends bit for "
                      "bit as the uninterrupted run",
                      restarted_bytes ("term") == full_particles);
+      // After a stop request a second SIGTERM or SIGINT is not caught: it
+      // would end the run at once.
+      const auto is_default = [] (const int signal)
+      {
+        struct sigaction action;
+        sigaction (signal, nullptr, &action);
+        return action.sa_handler == SIG_DFL;
+      };
+      check.is_true ("after the stop request SIGTERM and SIGINT take their "
+                     "default action (a second one ends the run at once)",
+                     is_default (SIGTERM) && is_default (SIGINT));
     });
 }

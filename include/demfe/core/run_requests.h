@@ -11,7 +11,9 @@ namespace demfe::core
    * for a checkpoint and a clean stop after it (a batch system's notice
    * before its time limit, Ctrl-C). The handlers only set flags; the time
    * loop polls them between steps, so a request never interrupts a step.
-   * Without install_run_request_handlers() the flags stay clear.
+   * A second SIGTERM or SIGINT after the first is not caught: it ends the
+   * run at once. Without install_run_request_handlers() the flags stay
+   * clear.
    */
   void
   install_run_request_handlers ();
