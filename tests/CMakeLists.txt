@@ -214,6 +214,15 @@ add_test(NAME stability.contact_stiffens
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/contact_stiffens.prm
           "at t = .* the contact of particle 0 with particle 1 has the tangent stiffness .* its critical time step .* is below the time step")
+# The same monitors for a contact with an STL surface (flat_square.stl).
+add_test(NAME stability.surface_overlap
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/stability/surface_overlap.prm
+          "at t = .* s the contact of particle 0 with surface 0 overlaps by 0\\.[5-9]")
+add_test(NAME stability.surface_stiffens
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/stability/surface_stiffens.prm
+          "at t = .* the contact of particle 0 with surface 0 has the tangent stiffness .* its critical time step .* is below the time step")
 add_test(NAME stability.balance_error_blowup
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/balance_error_blowup.prm
@@ -233,6 +242,7 @@ add_test(NAME stability.campaign
           --output ${TEST_OUTPUT}/stability_campaign
           --table ${TEST_OUTPUT}/stability_campaign/stability.md)
 set_tests_properties(stability.contact_stiffens stability.balance_error_blowup
+  stability.surface_overlap stability.surface_stiffens
   stability.adaptive_time_step stability.campaign PROPERTIES LABELS stability)
 
 # The report driver of ./demfe verify end to end on two cases, into the build

@@ -758,12 +758,12 @@ namespace demfe::dem
     {
       if (contacts.max_relative_overlap () > max_relative_overlap)
       {
-        const auto [i, j, wall] = contacts.most_overlapping_contact ();
+        const auto [i, j, partner] = contacts.most_overlapping_contact ();
         AssertThrow (false,
                      dealii::ExcMessage (
                        "at t = " + core::format_number (t) +
                        " s the contact of particle " + std::to_string (i) +
-                       " with " + (wall ? "wall " : "particle ") +
+                       " with " + partner_name (partner) + " " +
                        std::to_string (j) + " overlaps by " +
                        core::format_number (contacts.max_relative_overlap ()) +
                        " of the smaller radius (limit " +

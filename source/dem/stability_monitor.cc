@@ -49,7 +49,7 @@ namespace demfe::dem
       return dt;
     const std::string where =
       "at t = " + core::format_number (t) + " s the contact of particle " +
-      std::to_string (c.i) + " with " + (c.wall ? "wall " : "particle ") +
+      std::to_string (c.i) + " with " + partner_name (c.partner) + " " +
       std::to_string (c.j) + " has the tangent stiffness " +
       core::format_number (c.normal_stiffness) + " N/m at the overlap " +
       core::format_number (c.overlap) + " m; its critical time step " +

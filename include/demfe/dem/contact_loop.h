@@ -153,7 +153,7 @@ namespace demfe::dem
       for (Probe &pr : probes)
         pr.in_contact = false;
       largest_relative_overlap  = 0.;
-      worst_contact             = {0, 0, false};
+      worst_contact             = {0, 0, Partner::particle};
       largest_squared_frequency = 0.;
       if (tracking_heat)
         heat.clear ();
@@ -396,7 +396,7 @@ namespace demfe::dem
       return largest_relative_overlap;
     }
 
-    std::tuple<unsigned int, unsigned int, bool>
+    std::tuple<unsigned int, unsigned int, Partner>
     most_overlapping_contact () const override
     {
       return worst_contact;
@@ -412,17 +412,21 @@ namespace demfe::dem
       const ContactSide i{p.radius[c.i],
                           p.inverse_mass[c.i],
                           1. / (inertia_factor<dim> * p.mass[c.i])};
+      const bool        rigid = c.partner != Partner::particle;
       const ContactSide j =
-        c.wall ? ContactSide{std::numeric_limits<double>::infinity (), 0., 0.}
-               : ContactSide{p.radius[c.j],
-                             p.inverse_mass[c.j],
-                             1. / (inertia_factor<dim> * p.mass[c.j])};
-      c.critical_time_step = Law::critical_time_step_at (
-        i,
-        j,
-        parameters (p.material[c.i],
-                    c.wall ? walls[c.j].material : p.material[c.j]),
-        {c.overlap, c.normal_stiffness});
+        rigid ? ContactSide{std::numeric_limits<double>::infinity (), 0., 0.}
+              : ContactSide{p.radius[c.j],
+                            p.inverse_mass[c.j],
+                            1. / (inertia_factor<dim> * p.mass[c.j])};
+      const unsigned int material_j =
+        c.partner == Partner::particle ? p.material[c.j]
+        : c.partner == Partner::wall   ? walls[c.j].material
+                                       : (*surfaces)[c.j].material;
+      c.critical_time_step =
+        Law::critical_time_step_at (i,
+                                    j,
+                                    parameters (p.material[c.i], material_j),
+                                    {c.overlap, c.normal_stiffness});
       return c;
     }
 
@@ -687,30 +691,30 @@ namespace demfe::dem
     /// The most overlapping and the stiffest contact of a set.
     struct Extremes
     {
-      double                                       relative_overlap  = 0.;
-      std::tuple<unsigned int, unsigned int, bool> worst             = {};
-      double                                       squared_frequency = 0.;
-      StiffestContact                              stiffest;
+      double                                          relative_overlap  = 0.;
+      std::tuple<unsigned int, unsigned int, Partner> worst             = {};
+      double                                          squared_frequency = 0.;
+      StiffestContact                                 stiffest;
 
       /// Keeps the first of equal values, as a serial pass does.
       void
       note (const ContactKinematics<dim> &k,
             const unsigned int            i,
             const unsigned int            j,
-            const bool                    wall,
+            const Partner                 partner,
             const NormalElasticResult    &elastic)
       {
         const double relative = k.overlap / std::min (k.radius_i, k.radius_j);
         if (relative > relative_overlap)
         {
           relative_overlap = relative;
-          worst            = {i, j, wall};
+          worst            = {i, j, partner};
         }
         const double omega2 = elastic.stiffness / k.effective_mass;
         if (omega2 > squared_frequency)
         {
           squared_frequency = omega2;
-          stiffest = {true, i, j, wall, k.overlap, elastic.stiffness, 0.};
+          stiffest = {true, i, j, partner, k.overlap, elastic.stiffness, 0.};
         }
       }
     };
@@ -719,14 +723,14 @@ namespace demfe::dem
     note_overlap (const ContactKinematics<dim> &k,
                   const unsigned int            i,
                   const unsigned int            j,
-                  const bool                    wall,
+                  const Partner                 partner,
                   const NormalElasticResult    &elastic)
     {
       Extremes e{largest_relative_overlap,
                  worst_contact,
                  largest_squared_frequency,
                  stiffest};
-      e.note (k, i, j, wall, elastic);
+      e.note (k, i, j, partner, elastic);
       take (e);
     }
 
@@ -820,7 +824,7 @@ namespace demfe::dem
               probe_cursor = observe (
                 k, false, i, j, x_j, f, law, h, elastic, {}, probe_cursor);
             next_pairs.push_back ({i, j, h});
-            note_overlap (k, i, j, false, elastic);
+            note_overlap (k, i, j, Partner::particle, elastic);
           }
         }
         add (p, i, row);
@@ -904,7 +908,7 @@ namespace demfe::dem
                                     c.velocity,
                                     probe_cursor);
           next_walls.push_back ({i, w, h});
-          note_overlap (k, i, w, true, elastic);
+          note_overlap (k, i, w, Partner::wall, elastic);
         }
       }
       wall_contacts.swap (next_walls);
@@ -1293,7 +1297,7 @@ namespace demfe::dem
               chunk.stored.push_back (Law::stored_energy (k, law, h, elastic));
             }
             chunk.contacts.push_back ({i, j, h});
-            chunk.extremes.note (k, i, j, false, elastic);
+            chunk.extremes.note (k, i, j, Partner::particle, elastic);
           }
         }
         if (neighbours.first_row (i) >= chunk.first_row)
@@ -1358,7 +1362,7 @@ namespace demfe::dem
           p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
           chunk.wall_forces.emplace_back (w, f_ij);
           chunk.wall_contacts.push_back ({i, w, h});
-          chunk.wall_extremes.note (k, i, w, true, elastic);
+          chunk.wall_extremes.note (k, i, w, Partner::wall, elastic);
         }
       }
     }
@@ -1484,8 +1488,10 @@ namespace demfe::dem
                           p.material[i], material, (*temperature)[i], scaled)
                       : parameters (p.material[i], material);
         NormalElasticResult elastic;
-        ContactForce<dim>   f =
-          Law::evaluate (k, law, h, dt, tracking_energy ? &elastic : nullptr);
+        ContactForce<dim>   f = Law::evaluate (k, law, h, dt, &elastic);
+        // The whole contact's overlap and stiffness: a facet's share of it
+        // does not make it softer.
+        note_overlap (k, i, c.surface, Partner::surface, elastic);
         if (c.share < 1.)
           f.scale (c.share);
         if (tracking_energy)
@@ -1615,18 +1621,18 @@ namespace demfe::dem
     std::vector<Probe>                                 probes;
     std::vector<unsigned int>                          pair_probe_order;
     std::vector<unsigned int>                          wall_probe_order;
-    double                                       largest_relative_overlap = 0.;
-    std::tuple<unsigned int, unsigned int, bool> worst_contact;
-    double                                       largest_squared_frequency = 0.;
-    StiffestContact                              stiffest;
-    bool                                         tracking_energy = false;
-    bool                                         tracking_heat   = false;
-    bool                                         recording       = false;
-    std::vector<ContactRecord<dim>>              records;
-    std::vector<HeatRecord>                      heat;
-    std::vector<EnergyRecord>                    energy_records;
-    StoredEnergy                                 stored;
-    double                                       slip_work_step = 0.;
+    double largest_relative_overlap = 0.;
+    std::tuple<unsigned int, unsigned int, Partner> worst_contact;
+    double                          largest_squared_frequency = 0.;
+    StiffestContact                 stiffest;
+    bool                            tracking_energy = false;
+    bool                            tracking_heat   = false;
+    bool                            recording       = false;
+    std::vector<ContactRecord<dim>> records;
+    std::vector<HeatRecord>         heat;
+    std::vector<EnergyRecord>       energy_records;
+    StoredEnergy                    stored;
+    double                          slip_work_step = 0.;
     /// The stored energy of each contact of this step, for removals
     /// (track_energy (true)); partner j is a wall or surface when @p wall.
     struct ContactEnergy

@@ -51,15 +51,32 @@ namespace demfe::dem
     double overlap;
   };
 
+  /// What particle i of a contact touches.
+  enum class Partner : unsigned char
+  {
+    particle,
+    wall,
+    surface
+  };
+
+  /// "particle", "wall" or "surface", as a message names it.
+  constexpr const char *
+  partner_name (const Partner partner)
+  {
+    return partner == Partner::particle ? "particle"
+           : partner == Partner::wall   ? "wall"
+                                        : "surface";
+  }
+
   /// The contact of a step whose normal oscillator is the fastest, with the
   /// critical step of eqs. 14-16 at its current tangent stiffness.
   struct StiffestContact
   {
     bool         any = false;
     unsigned int i;
-    /// Partner particle, or wall index when @p wall.
+    /// Partner particle, wall or surface index.
     unsigned int j;
-    bool         wall;
+    Partner      partner;
     double       overlap;
     double       normal_stiffness;
     double       critical_time_step;
@@ -167,7 +184,7 @@ namespace demfe::dem
     virtual double
     max_relative_overlap () const = 0;
 
-    virtual std::tuple<unsigned int, unsigned int, bool>
+    virtual std::tuple<unsigned int, unsigned int, Partner>
     most_overlapping_contact () const = 0;
 
     /// The contact of this step with the largest k_n / m* (tangent
