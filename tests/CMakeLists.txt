@@ -137,7 +137,7 @@ add_test(NAME stability.step_above_critical
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm
           "at t = .* (the contact of particle 0 with particle 1 overlaps by|the energy created)")
 set_tests_properties(stability.step_above_critical PROPERTIES LABELS stability)
-foreach(name law_walls_and_2d cylinders periodic removal moving_planes)
+foreach(name law_walls_and_2d cylinders periodic removal moving_planes threads)
   target_compile_definitions(test_${name} PRIVATE
     DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
 endforeach()

@@ -1298,14 +1298,15 @@ namespace demfe::dem
       summary["centre_extent"] = {{"lower", to_json<dim> (lower)},
                                   {"upper", to_json<dim> (upper)}};
     }
-    summary["threads"]             = threads;
-    summary["threaded_pair_steps"] = contacts.n_threaded_steps ();
-    summary["neighbour_list"]      = {{"skin", s.neighbour_skin},
-                                      {"builds", contacts.n_neighbour_builds ()}};
-    summary["final_contacts"]      = {
-           {"particle_particle", contacts.n_pair_contacts ()},
-           {"particle_wall", contacts.n_wall_contacts ()},
-           {"particle_surface", contacts.surface_contacts ().size ()}};
+    summary["threads"]                = threads;
+    summary["threaded_pair_steps"]    = contacts.n_threaded_steps ();
+    summary["threaded_surface_steps"] = contacts.n_threaded_surface_steps ();
+    summary["neighbour_list"]         = {{"skin", s.neighbour_skin},
+                                         {"builds", contacts.n_neighbour_builds ()}};
+    summary["final_contacts"]         = {
+              {"particle_particle", contacts.n_pair_contacts ()},
+              {"particle_wall", contacts.n_wall_contacts ()},
+              {"particle_surface", contacts.surface_contacts ().size ()}};
 
     nlohmann::json probes;
     for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)

@@ -11,7 +11,9 @@
 // for the spinning drum of rotating_drum.prm (a turning cylinder wall and
 // two planes in the threaded wall pass, the force on each wall compared),
 // and for the pour into the STL funnel of pour_hopper.prm (the surface
-// contacts searched in parallel blocks of particles).
+// contacts searched in parallel blocks of particles), and for a bed on an
+// STL floor (surface_bed_3d.prm), whose surface contacts are evaluated in
+// chunks of whole particles on the threads.
 // On one thread the bed with the energy balance off takes the plain loop
 // (ContactLoop::compute_pairs<true>, no observers), with it on the general
 // one: the two must give the same bits too.
@@ -148,5 +150,29 @@ main (int argc, char **argv)
                      "identical",
                      testing::same_motion (hopper, hopper2) &&
                        hopper.summary["energy"] == hopper2.summary["energy"]);
+
+      // A bed on a flat STL floor of 128 facets: enough surface contacts
+      // for their evaluation to run on the threads too.
+      const std::string bed_on_stl =
+        std::string (DEMFE_TEST_SCENES) + "/surface_bed_3d.prm";
+      const State bed1 = run (bed_on_stl, out + "/surface_bed", 1, true, {});
+      const State bed2 = run (bed_on_stl, out + "/surface_bed", 2, true, {});
+      const unsigned long on_floor =
+        bed1.summary["final_contacts"]["particle_surface"];
+      check.is_true ("surface bed: " + std::to_string (on_floor) +
+                       " sphere-floor contacts at the end (>= 256, where "
+                       "threads take them)",
+                     on_floor >= 256);
+      check.is_true ("surface bed: surface contacts on the threads in " +
+                       bed2.summary["threaded_surface_steps"].dump () + " of " +
+                       bed2.summary["steps"].dump () +
+                       " steps with 2 threads, none with 1",
+                     bed2.summary["threaded_surface_steps"] > 0 &&
+                       bed1.summary["threaded_surface_steps"] == 0);
+      check.is_true ("surface bed, 2 threads: positions, velocities, angular "
+                     "velocities, forces and torques bitwise, energy balance "
+                     "identical",
+                     testing::same_motion (bed1, bed2) &&
+                       bed1.summary["energy"] == bed2.summary["energy"]);
     });
 }

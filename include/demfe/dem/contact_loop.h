@@ -76,7 +76,8 @@ namespace demfe::dem
    * vertex velocity. A surface contact's history is carried over from the
    * contact of the same particle and surface in the previous step whose
    * normal is closest to the new one (within 30 degrees), so that rolling
-   * across an edge keeps the tangential spring.
+   * across an edge keeps the tangential spring. With threads they are
+   * evaluated in chunks of whole particles, bitwise as on one thread.
    */
   template <int dim, typename Law>
   class ContactLoop final : public ContactModel<dim>
@@ -357,6 +358,12 @@ namespace demfe::dem
     n_threaded_steps () const override
     {
       return threaded_steps;
+    }
+
+    std::size_t
+    n_threaded_surface_steps () const override
+    {
+      return threaded_surface_steps;
     }
 
     std::size_t
@@ -672,6 +679,20 @@ namespace demfe::dem
       stored += e;
       if (keeping_contact_energy)
         contact_energy.push_back ({i, j, wall, e});
+    }
+
+    /// The energy records of a chunk, in its order: the sums are then the
+    /// serial loop's.
+    void
+    add_energy (const std::vector<EnergyRecord> &records,
+                const std::vector<StoredEnergy> &energy)
+    {
+      for (std::size_t c = 0; c < records.size (); ++c)
+      {
+        energy_records.push_back (records[c]);
+        slip_work_step += records[c].force.slip_dissipation;
+        add_stored (records[c].i, records[c].j, records[c].wall, energy[c]);
+      }
     }
 
     void
@@ -1224,16 +1245,6 @@ namespace demfe::dem
       wall_contacts.swap (next_walls);
 
       // The serial order of the sums: all pairs, then all walls.
-      const auto add_energy = [this] (const std::vector<EnergyRecord> &records,
-                                      const std::vector<StoredEnergy> &energy)
-      {
-        for (std::size_t c = 0; c < records.size (); ++c)
-        {
-          energy_records.push_back (records[c]);
-          slip_work_step += records[c].force.slip_dissipation;
-          add_stored (records[c].i, records[c].j, records[c].wall, energy[c]);
-        }
-      };
       for (const Chunk &chunk : chunks)
       {
         add_energy (chunk.energy, chunk.stored);
@@ -1435,22 +1446,107 @@ namespace demfe::dem
       }
     };
 
+    /// A range of the proximity list that holds whole particles, and what
+    /// its contacts give, joined in chunk order.
+    struct SurfaceChunk
+    {
+      std::size_t                      begin;
+      std::size_t                      end;
+      std::vector<SurfaceContact<dim>> contacts;
+      std::vector<SurfaceState>        states;
+      std::vector<EnergyRecord>        energy;
+      std::vector<StoredEnergy>        stored;
+      Extremes                         extremes;
+    };
+
     /// The contacts of the particles with the surfaces (see the class
-    /// documentation).
-    DEMFE_HOT_LOOP void
+    /// documentation). With threads the proximity list is cut into chunks
+    /// of whole particles: each particle's forces are summed in the serial
+    /// order, so the result does not depend on the thread count. Force
+    /// chains and temperature-dependent laws keep one chunk, since they
+    /// write shared storage.
+    void
     compute_surfaces (Particles<dim> &p, const double dt)
+    {
+      detector.find (p.position, p.radius, *surfaces, proximity);
+      taken.assign (surface_states.size (), 0);
+      // A parallel region costs about 8 us here, a surface contact about
+      // 0.1 us: from a few hundred contacts on, two threads gain.
+      const bool threaded = n_threads > 1 && !recording &&
+                            temperature == nullptr && proximity.size () >= 256;
+      const std::size_t n_chunks = threaded ? 2 * n_threads : 1;
+      surface_chunks.resize (n_chunks);
+      std::size_t start = 0;
+      for (std::size_t c = 0; c < n_chunks; ++c)
+      {
+        std::size_t end =
+          c + 1 == n_chunks
+            ? proximity.size ()
+            : std::max (start, proximity.size () * (c + 1) / n_chunks);
+        while (end > 0 && end < proximity.size () &&
+               proximity[end].particle == proximity[end - 1].particle)
+          ++end;
+        surface_chunks[c].begin = start;
+        surface_chunks[c].end   = end;
+        start                   = end;
+      }
+      if (threaded)
+      {
+        ++threaded_surface_steps;
+        dealii::parallel::apply_to_subranges (
+          std::size_t (0),
+          n_chunks,
+          [&] (const std::size_t begin, const std::size_t end)
+          {
+            for (std::size_t c = begin; c < end; ++c)
+              evaluate_surfaces (surface_chunks[c], p, dt);
+          },
+          1);
+      }
+      else
+        evaluate_surfaces (surface_chunks[0], p, dt);
+
+      surface_out.clear ();
+      next_surface_states.clear ();
+      for (const SurfaceChunk &chunk : surface_chunks)
+      {
+        surface_out.insert (
+          surface_out.end (), chunk.contacts.begin (), chunk.contacts.end ());
+        next_surface_states.insert (next_surface_states.end (),
+                                    chunk.states.begin (),
+                                    chunk.states.end ());
+        add_energy (chunk.energy, chunk.stored);
+        take (chunk.extremes);
+      }
+      surface_states.swap (next_surface_states);
+    }
+
+    /// The surface contacts of one chunk, in proximity order.
+    DEMFE_HOT_LOOP void
+    evaluate_surfaces (SurfaceChunk &chunk, Particles<dim> &p, const double dt)
     {
       // cos 30 degrees: the least alignment of the normals of one contact
       // in consecutive steps.
       const double same_contact = std::sqrt (3.) / 2.;
-      detector.find (p.position, p.radius, *surfaces, proximity);
-      surface_out.clear ();
-      next_surface_states.clear ();
-      taken.assign (surface_states.size (), false);
-      std::size_t old = 0;
-      for (const FacetProximity<dim> &c : proximity)
+      chunk.contacts.clear ();
+      chunk.states.clear ();
+      chunk.energy.clear ();
+      chunk.stored.clear ();
+      chunk.extremes = Extremes ();
+      if (chunk.begin == chunk.end)
+        return;
+      // The old states of this chunk's first particle onwards.
+      std::size_t old =
+        std::lower_bound (surface_states.begin (),
+                          surface_states.end (),
+                          proximity[chunk.begin].particle,
+                          [] (const SurfaceState &s, const unsigned int i)
+                          { return s.i < i; }) -
+        surface_states.begin ();
+      for (std::size_t n = chunk.begin; n < chunk.end; ++n)
       {
-        const unsigned int i = c.particle;
+        const FacetProximity<dim> &c = proximity[n];
+        const unsigned int         i = c.particle;
         while (old < surface_states.size () &&
                std::tie (surface_states[old].i, surface_states[old].surface) <
                  std::tie (i, c.surface))
@@ -1462,7 +1558,8 @@ namespace demfe::dem
              o < surface_states.size () && surface_states[o].i == i &&
              surface_states[o].surface == c.surface;
              ++o)
-          if (!taken[o] && -(surface_states[o].normal * c.normal) > alignment)
+          if (taken[o] == 0 &&
+              -(surface_states[o].normal * c.normal) > alignment)
           {
             alignment = -(surface_states[o].normal * c.normal);
             best      = o;
@@ -1470,7 +1567,7 @@ namespace demfe::dem
         History h{};
         if (best < surface_states.size ())
         {
-          taken[best] = true;
+          taken[best] = 1;
           h           = surface_states[best].history;
         }
         const unsigned int           material = (*surfaces)[c.surface].material;
@@ -1491,33 +1588,40 @@ namespace demfe::dem
         ContactForce<dim>   f = Law::evaluate (k, law, h, dt, &elastic);
         // The whole contact's overlap and stiffness: a facet's share of it
         // does not make it softer.
-        note_overlap (k, i, c.surface, Partner::surface, elastic);
+        chunk.extremes.note (k, i, c.surface, Partner::surface, elastic);
         if (c.share < 1.)
           f.scale (c.share);
         if (tracking_energy)
         {
-          record_energy (k, i, c.surface, true, false, f, c.velocity);
+          chunk.energy.push_back ({i,
+                                   c.surface,
+                                   true,
+                                   false,
+                                   k.normal,
+                                   k.arm_i,
+                                   k.arm_j,
+                                   f,
+                                   c.velocity});
           StoredEnergy e = Law::stored_energy (k, law, h, elastic);
           e *= c.share;
-          add_stored (i, c.surface, true, e);
+          chunk.stored.push_back (e);
         }
         const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
         if (recording)
           record (k, 2, false, i, c.surface, c.point, f);
         p.force[i] += f_ij;
         p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
-        surface_out.push_back ({i,
-                                c.surface,
-                                c.facet,
-                                c.weights,
-                                c.point,
-                                -f_ij,
-                                -f.moment,
-                                f.slip_dissipation,
-                                c.share});
-        next_surface_states.push_back ({i, c.surface, k.normal, h});
+        chunk.contacts.push_back ({i,
+                                   c.surface,
+                                   c.facet,
+                                   c.weights,
+                                   c.point,
+                                   -f_ij,
+                                   -f.moment,
+                                   f.slip_dissipation,
+                                   c.share});
+        chunk.states.push_back ({i, c.surface, k.normal, h});
       }
-      surface_states.swap (next_surface_states);
     }
 
     /// The intact bond of (i, j) in the (i, j)-sorted list @p bonds, or
@@ -1585,26 +1689,27 @@ namespace demfe::dem
       }
     }
 
-    std::vector<Material>                              materials;
-    ContactLawInput                                    input;
-    const std::vector<double>                         *temperature = nullptr;
-    std::unique_ptr<core::TimeFunction>                modulus_factor;
-    std::unique_ptr<core::TimeFunction>                mu_factor;
-    Parameters                                         scaled;
-    std::size_t                                        n_materials;
-    std::vector<Parameters>                            table;
-    double                                             bond_gap;
-    std::vector<laws::BrittleBond::Parameters>         bond_table;
-    std::vector<laws::BrittleBond::State<dim>>         bonds;
-    std::vector<laws::BrittleBond::State<dim>>         wall_bonds;
-    std::size_t                                        n_broken = 0;
-    NeighbourList<dim>                                 neighbours;
-    WallReach<dim>                                     wall_reach;
-    unsigned int                                       n_threads      = 1;
-    std::size_t                                        threaded_steps = 0;
-    std::vector<Chunk>                                 chunks;
-    PeriodicBoundaries<dim>                            periodic;
-    bool                                               periodic_any = false;
+    std::vector<Material>                      materials;
+    ContactLawInput                            input;
+    const std::vector<double>                 *temperature = nullptr;
+    std::unique_ptr<core::TimeFunction>        modulus_factor;
+    std::unique_ptr<core::TimeFunction>        mu_factor;
+    Parameters                                 scaled;
+    std::size_t                                n_materials;
+    std::vector<Parameters>                    table;
+    double                                     bond_gap;
+    std::vector<laws::BrittleBond::Parameters> bond_table;
+    std::vector<laws::BrittleBond::State<dim>> bonds;
+    std::vector<laws::BrittleBond::State<dim>> wall_bonds;
+    std::size_t                                n_broken = 0;
+    NeighbourList<dim>                         neighbours;
+    WallReach<dim>                             wall_reach;
+    unsigned int                               n_threads              = 1;
+    std::size_t                                threaded_steps         = 0;
+    std::size_t                                threaded_surface_steps = 0;
+    std::vector<Chunk>                         chunks;
+    PeriodicBoundaries<dim>                    periodic;
+    bool                                       periodic_any = false;
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;
     std::vector<Contact>                               pairs;
     std::vector<Contact>                               next_pairs;
@@ -1615,13 +1720,16 @@ namespace demfe::dem
     std::vector<SurfaceContact<dim>>                   surface_out;
     std::vector<SurfaceState>                          surface_states;
     std::vector<SurfaceState>                          next_surface_states;
-    std::vector<bool>                                  taken;
-    std::vector<Contact>                               next_walls;
-    std::vector<dealii::Tensor<1, dim>>                wall_force;
-    std::vector<Probe>                                 probes;
-    std::vector<unsigned int>                          pair_probe_order;
-    std::vector<unsigned int>                          wall_probe_order;
-    double largest_relative_overlap = 0.;
+    /// Whether an old surface state was carried over this step (a byte per
+    /// state: chunks on threads set them side by side).
+    std::vector<unsigned char>          taken;
+    std::vector<SurfaceChunk>           surface_chunks;
+    std::vector<Contact>                next_walls;
+    std::vector<dealii::Tensor<1, dim>> wall_force;
+    std::vector<Probe>                  probes;
+    std::vector<unsigned int>           pair_probe_order;
+    std::vector<unsigned int>           wall_probe_order;
+    double                              largest_relative_overlap = 0.;
     std::tuple<unsigned int, unsigned int, Partner> worst_contact;
     double                          largest_squared_frequency = 0.;
     StiffestContact                 stiffest;

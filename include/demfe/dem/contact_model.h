@@ -158,6 +158,10 @@ namespace demfe::dem
     virtual std::size_t
     n_threaded_steps () const = 0;
 
+    /// Steps whose surface contacts were evaluated on threads so far.
+    virtual std::size_t
+    n_threaded_surface_steps () const = 0;
+
     /// Pairs interact through their minimum image across the periodic
     /// faces of @p b from now on (periodic.h).
     virtual void
