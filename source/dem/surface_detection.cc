@@ -168,28 +168,41 @@ namespace demfe::dem
   }
 
   template <int dim>
+  bool
+  SurfaceContactDetector<dim>::near (const FacetBounds        &b,
+                                     const dealii::Point<dim> &x,
+                                     const double              reach)
+  {
+    // Farther than reach from the facet's box or plane: no contact.
+    bool inside = true;
+    for (unsigned int d = 0; d < dim; ++d)
+      inside = inside && x[d] > b.lower[d] - reach && x[d] < b.upper[d] + reach;
+    return inside &&
+           (!b.has_plane || std::abs (b.normal * x - b.offset) < reach);
+  }
+
+  template <int dim>
   void
   SurfaceContactDetector<dim>::candidates (
     const Grid                &g,
     const dealii::Point<dim>  &x,
-    const double               r,
+    const double               reach,
     std::vector<unsigned int> &facets) const
   {
-    facets.clear ();
     if (g.entries.empty ())
       return;
+    const std::size_t             first = facets.size ();
     std::array<std::int64_t, dim> lo, hi;
     for (unsigned int d = 0; d < dim; ++d)
     {
-      const double a = std::floor ((x[d] - r - g.lower[d]) / g.cell);
-      const double b = std::floor ((x[d] + r - g.lower[d]) / g.cell);
+      const double a = std::floor ((x[d] - reach - g.lower[d]) / g.cell);
+      const double b = std::floor ((x[d] + reach - g.lower[d]) / g.cell);
       if (b < 0. || a >= g.n_cells[d])
         return;
       lo[d] = std::max (0., a);
       hi[d] = std::min<double> (b, g.n_cells[d] - 1);
     }
-    const double                  reach = r * (1. + reject_margin);
-    std::array<std::int64_t, dim> c     = lo;
+    std::array<std::int64_t, dim> c = lo;
     while (true)
     {
       std::uint64_t key = 0;
@@ -199,40 +212,65 @@ namespace demfe::dem
              g.entries.begin (), g.entries.end (), std::make_pair (key, 0u));
            e != g.entries.end () && e->first == key;
            ++e)
-      {
-        // Farther than R from the facet's box or plane: no contact.
-        const FacetBounds &b    = g.bounds[e->second];
-        bool               near = true;
-        for (unsigned int d = 0; d < dim; ++d)
-          near = near && x[d] > b.lower[d] - reach && x[d] < b.upper[d] + reach;
-        if (near &&
-            (!b.has_plane || std::abs (b.normal * x - b.offset) < reach))
+        if (near (g.bounds[e->second], x, reach))
           facets.push_back (e->second);
-      }
       unsigned int d = 0;
       for (; d < dim && ++c[d] > hi[d]; ++d)
         c[d] = lo[d];
       if (d == dim)
         break;
     }
-    std::sort (facets.begin (), facets.end ());
-    facets.erase (std::unique (facets.begin (), facets.end ()), facets.end ());
+    std::sort (facets.begin () + first, facets.end ());
+    facets.erase (std::unique (facets.begin () + first, facets.end ()),
+                  facets.end ());
+  }
+
+  template <int dim>
+  void
+  SurfaceContactDetector<dim>::look_up (
+    const std::vector<dealii::Point<dim>> &x,
+    const std::vector<double>             &r,
+    const unsigned int                     first,
+    const unsigned int                     last,
+    const double                           skin,
+    Block                                 &b) const
+  {
+    ++b.lookups;
+    b.x_kept.assign (x.begin () + first, x.begin () + last);
+    b.r_kept.assign (r.begin () + first, r.begin () + last);
+    b.start.clear ();
+    b.kept.clear ();
+    for (unsigned int i = first; i < last; ++i)
+      for (const Grid &g : grids)
+      {
+        b.start.push_back (b.kept.size ());
+        candidates (g, x[i], r[i] * (1. + reject_margin) + skin, b.kept);
+      }
+    b.start.push_back (b.kept.size ());
   }
 
   template <int dim>
   void
   SurfaceContactDetector<dim>::detect (
     const unsigned int                   i,
+    const unsigned int                   k,
     const dealii::Point<dim>            &x,
     const double                         r,
     const std::vector<SurfaceMesh<dim>> &surfaces,
     Block                               &b) const
   {
     constexpr unsigned char interior = (1u << dim) - 1;
+    const double            reach    = r * (1. + reject_margin);
     for (unsigned int s = 0; s < surfaces.size (); ++s)
     {
       const SurfaceMesh<dim> &mesh = surfaces[s];
-      candidates (grids[s], x, r, b.scratch);
+      // The kept candidates that pass the tests now: those a fresh lookup
+      // would give, in the same order.
+      b.scratch.clear ();
+      const unsigned int n = k * surfaces.size () + s;
+      for (unsigned int c = b.start[n]; c < b.start[n + 1]; ++c)
+        if (near (grids[s].bounds[b.kept[c]], x, reach))
+          b.scratch.push_back (b.kept[c]);
       b.group.clear ();
       b.feature.clear ();
       for (const unsigned int f : b.scratch)
@@ -305,18 +343,23 @@ namespace demfe::dem
     const std::vector<dealii::Point<dim>> &x,
     const std::vector<double>             &r,
     const std::vector<SurfaceMesh<dim>>   &surfaces,
-    std::vector<FacetProximity<dim>>      &contacts)
+    std::vector<FacetProximity<dim>>      &contacts,
+    const double                           skin)
   {
     contacts.clear ();
+    const bool new_surfaces = grids.size () != surfaces.size ();
     grids.resize (surfaces.size ());
     const double r_max =
       r.empty () ? 0. : *std::max_element (r.begin (), r.end ());
     for (unsigned int s = 0; s < surfaces.size (); ++s)
       update_grid (grids[s], surfaces[s], r_max);
+    const bool voided = new_surfaces || builds != builds_seen;
+    builds_seen       = builds;
 
     // Each particle on its own: threads do not change what is found.
     constexpr unsigned int block_size = 256;
     blocks.resize ((x.size () + block_size - 1) / block_size);
+    const double half_skin = 0.5 * skin;
     dealii::parallel::apply_to_subranges (
       0u,
       static_cast<unsigned int> (blocks.size ()),
@@ -326,15 +369,39 @@ namespace demfe::dem
         {
           Block &b = blocks[k];
           b.contacts.clear ();
+          const unsigned int first = k * block_size;
           const unsigned int last =
             std::min<std::size_t> ((k + 1) * block_size, x.size ());
-          for (unsigned int i = k * block_size; i < last; ++i)
-            detect (i, x[i], r[i], surfaces, b);
+          // A particle still finds its facets among the kept ones while its
+          // move plus its growth stays within half the skin.
+          bool kept = !voided && b.x_kept.size () == last - first;
+          for (unsigned int i = first; kept && i < last; ++i)
+          {
+            const double grown = r[i] - b.r_kept[i - first];
+            kept               = grown <= half_skin &&
+                   (x[i] - b.x_kept[i - first]).norm_square () <=
+                     (half_skin - std::max (grown, 0.)) *
+                       (half_skin - std::max (grown, 0.));
+          }
+          if (!kept)
+            look_up (x, r, first, last, skin, b);
+          for (unsigned int i = first; i < last; ++i)
+            detect (i, i - first, x[i], r[i], surfaces, b);
         }
       },
       1);
     for (const Block &b : blocks)
       contacts.insert (contacts.end (), b.contacts.begin (), b.contacts.end ());
+  }
+
+  template <int dim>
+  std::size_t
+  SurfaceContactDetector<dim>::n_lookups () const
+  {
+    std::size_t n = 0;
+    for (const Block &b : blocks)
+      n += b.lookups;
+    return n;
   }
 
   template class SurfaceContactDetector<2>;

@@ -3,7 +3,8 @@
 // wherever it is (facet interiors, edges, vertices of six triangles, points
 // within round-off of them), at the analytic foot point and distance; a
 // convex ridge gives one contact, a concave valley two; at a slightly
-// concave kink the two contacts share their footprint and count once.
+// concave kink the two contacts share their footprint and count once;
+// candidates kept between steps give the same contacts as a fresh search.
 #include "checker.h"
 
 #include <demfe/core/parameter_checks.h>
@@ -173,6 +174,72 @@ main ()
                        "of share 1 (their footprints apart)",
                        found_2d.size () == 2 && found_2d[0].share == 1. &&
                          found_2d[1].share == 1.);
+      }
+
+      // Kept candidates (a Verlet list of facets): 300 spheres drifting over
+      // a bumpy mesh, some growing, the mesh raised R / 2 once, found with a
+      // skin of R / 2 by one detector and afresh by a new one every step:
+      // the same contacts, bit for bit, with fewer grid lookups. (Keeping
+      // the candidates until a move of 2 skins fails the first check.)
+      {
+        // Bumps of wavelength R and height 0.4 R on facets of R / 6: each
+        // sphere touches several bump tops.
+        dem::SurfaceMesh<3> bumpy = flat_mesh (96, R / 6.);
+        for (dealii::Point<3> &v : bumpy.vertices)
+          v[2] = 0.2 * R * std::sin (2. * M_PI * v[0] / R) *
+                 std::cos (2. * M_PI * v[1] / R);
+        std::vector<dem::SurfaceMesh<3>>       mesh{bumpy};
+        std::uniform_real_distribution<double> at (0.01, 0.03), step (-1., 1.);
+        std::vector<dealii::Point<3>>          walkers;
+        std::vector<double>                    radii;
+        for (unsigned int k = 0; k < 300; ++k)
+        {
+          walkers.emplace_back (at (random), at (random), 0.9 * R);
+          radii.push_back (R * (0.8 + 0.4 * k / 299.));
+        }
+        const double                        skin = 0.5 * R;
+        dem::SurfaceContactDetector<3>      kept;
+        std::vector<dem::FacetProximity<3>> with_kept, fresh;
+        bool                                same       = true;
+        std::size_t                         n_contacts = 0;
+        const unsigned int                  n_steps    = 200;
+        for (unsigned int n = 0; n < n_steps; ++n)
+        {
+          for (unsigned int k = 0; k < walkers.size (); ++k)
+          {
+            // A drift of about 6 R in all, across facets, and a jitter.
+            walkers[k][0] += 0.03 * R * (1. + 0.5 * step (random));
+            walkers[k][1] += 0.005 * R * step (random);
+            walkers[k][2] += 0.005 * R * step (random);
+            if (k % 7 == 0)
+              radii[k] *= 1.002;
+          }
+          if (n == n_steps / 2)
+            for (dealii::Point<3> &v : mesh[0].vertices)
+              v[2] += 0.5 * R;
+          kept.find (walkers, radii, mesh, with_kept, skin);
+          dem::SurfaceContactDetector<3> ().find (walkers, radii, mesh, fresh);
+          n_contacts += fresh.size ();
+          same = same && with_kept.size () == fresh.size ();
+          for (std::size_t c = 0; same && c < fresh.size (); ++c)
+            same = with_kept[c].particle == fresh[c].particle &&
+                   with_kept[c].facet == fresh[c].facet &&
+                   with_kept[c].point == fresh[c].point &&
+                   with_kept[c].normal == fresh[c].normal &&
+                   with_kept[c].distance == fresh[c].distance &&
+                   with_kept[c].share == fresh[c].share;
+        }
+        check.is_true ("kept candidates: the same " +
+                         std::to_string (n_contacts) +
+                         " contacts bit for bit as a fresh search, over " +
+                         std::to_string (n_steps) + " steps",
+                       same && n_contacts > 100 * n_steps);
+        const std::size_t block_steps = 2 * n_steps; // 300 = 2 blocks
+        check.is_true (
+          "kept candidates: " + std::to_string (kept.n_lookups ()) +
+            " grid lookups of " + std::to_string (block_steps) +
+            " block-steps (at most a quarter)",
+          4 * kept.n_lookups () <= block_steps);
       }
       return check.exit_code ();
     });

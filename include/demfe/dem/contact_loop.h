@@ -1468,7 +1468,8 @@ namespace demfe::dem
     void
     compute_surfaces (Particles<dim> &p, const double dt)
     {
-      detector.find (p.position, p.radius, *surfaces, proximity);
+      detector.find (
+        p.position, p.radius, *surfaces, proximity, neighbours.skin ());
       taken.assign (surface_states.size (), 0);
       // A parallel region costs about 8 us here, a surface contact about
       // 0.1 us: from a few hundred contacts on, two threads gain.
