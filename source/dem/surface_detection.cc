@@ -377,11 +377,10 @@ namespace demfe::dem
           bool kept = !voided && b.x_kept.size () == last - first;
           for (unsigned int i = first; kept && i < last; ++i)
           {
-            const double grown = r[i] - b.r_kept[i - first];
-            kept               = grown <= half_skin &&
-                   (x[i] - b.x_kept[i - first]).norm_square () <=
-                     (half_skin - std::max (grown, 0.)) *
-                       (half_skin - std::max (grown, 0.));
+            const double grown = std::max (r[i] - b.r_kept[i - first], 0.);
+            const double room  = half_skin - grown;
+            kept               = room >= 0. &&
+                   (x[i] - b.x_kept[i - first]).norm_square () <= room * room;
           }
           if (!kept)
             look_up (x, r, first, last, skin, b);
