@@ -94,6 +94,7 @@ demfe_bad_prm(cylinder_axis_zero "Walls/Cylinder 0/Axis' = '0, 0, 0' must not be
 demfe_bad_prm(cylinder_axis_2d "Walls/Cylinder 0/Axis' = '0, 0, 1' is not used in 2D" "allowed: empty")
 demfe_bad_prm(cylinder_wrong_side "Walls/Cylinder 0/Radius' = 0.05 \\(Side = inside\\): particle 0" "wrong side" "allowed: centres on the inside")
 demfe_bad_prm(cylinder_overlap "Walls/Cylinder 0/Radius' = 0.05 \\(Side = outside\\): particle 0" "overlap of 0.6 of its radius" "at most 0.5")
+demfe_bad_prm(impact_on_surface "radius 0.01 m and a wall or surface of material 0 would overlap by 1.46" "limit 0.5")
 demfe_bad_prm(insertion_beyond_period "Insertion/Box': the insertion region spans \\[-0.01, 0.04\\] m along the periodic x axis" "allowed: within the periodic extent \\[0, 0.04\\] m")
 demfe_bad_prm(periodic_extent "Walls/Box periodic axes': the periodic extent 0.03 m along x" "allowed: extent >= 0.04")
 demfe_bad_prm(periodic_without_box "Walls/Box periodic axes' = 'x, y, z' needs 'Walls/Box'")

@@ -57,9 +57,42 @@ namespace demfe::dem
   }
 
   /**
-   * Kinematics of two particles. The contact point lies in the middle of the
-   * overlap, so s_ij = (R_i - h/2) n_ij and s_ji = -(R_j - h/2) n_ij.
+   * Kinematics of two particles at the centre distance @p distance = |x_j -
+   * x_i| with @p inverse_distance = 1 / distance, which the contact loop
+   * computes for a block of contacts at once. The contact point lies in the
+   * middle of the overlap, so s_ij = (R_i - h/2) n_ij and s_ji = -(R_j - h/2)
+   * n_ij.
    */
+  template <int dim>
+  inline ContactKinematics<dim>
+  particle_kinematics (const dealii::Point<dim>     &x_i,
+                       const dealii::Tensor<1, dim> &v_i,
+                       const AngularVector<dim>     &omega_i,
+                       const double                  r_i,
+                       const double                  m_i,
+                       const dealii::Point<dim>     &x_j,
+                       const dealii::Tensor<1, dim> &v_j,
+                       const AngularVector<dim>     &omega_j,
+                       const double                  r_j,
+                       const double                  m_j,
+                       const double                  distance,
+                       const double                  inverse_distance)
+  {
+    ContactKinematics<dim> k;
+    k.normal           = inverse_distance * (x_j - x_i); // eq. 18
+    k.gap              = distance - r_i - r_j;           // eq. 20
+    k.overlap          = -k.gap;                         // eq. 29
+    k.arm_i            = (r_i - 0.5 * k.overlap) * k.normal;
+    k.arm_j            = -(r_j - 0.5 * k.overlap) * k.normal;
+    k.radius_i         = r_i;
+    k.radius_j         = r_j;
+    k.effective_radius = r_i * r_j / (r_i + r_j); // eq. 56
+    k.effective_mass   = m_i * m_j / (m_i + m_j); // eq. 61
+    set_relative_motion (k, v_i, omega_i, v_j, omega_j);
+    return k;
+  }
+
+  /// Kinematics of two particles, their distance computed here (eq. 21).
   template <int dim>
   inline ContactKinematics<dim>
   particle_kinematics (const dealii::Point<dim>     &x_i,
@@ -73,20 +106,19 @@ namespace demfe::dem
                        const double                  r_j,
                        const double                  m_j)
   {
-    ContactKinematics<dim>       k;
-    const dealii::Tensor<1, dim> d        = x_j - x_i;
-    const double                 distance = d.norm ();            // eq. 21
-    k.normal                              = (1. / distance) * d;  // eq. 18
-    k.gap                                 = distance - r_i - r_j; // eq. 20
-    k.overlap                             = -k.gap;               // eq. 29
-    k.arm_i                               = (r_i - 0.5 * k.overlap) * k.normal;
-    k.arm_j                               = -(r_j - 0.5 * k.overlap) * k.normal;
-    k.radius_i                            = r_i;
-    k.radius_j                            = r_j;
-    k.effective_radius                    = r_i * r_j / (r_i + r_j); // eq. 56
-    k.effective_mass                      = m_i * m_j / (m_i + m_j); // eq. 61
-    set_relative_motion (k, v_i, omega_i, v_j, omega_j);
-    return k;
+    const double distance = (x_j - x_i).norm ();
+    return particle_kinematics (x_i,
+                                v_i,
+                                omega_i,
+                                r_i,
+                                m_i,
+                                x_j,
+                                v_j,
+                                omega_j,
+                                r_j,
+                                m_j,
+                                distance,
+                                1. / distance);
   }
 
   /**

@@ -617,11 +617,14 @@ namespace demfe::dem
       }
     };
 
-    /// Candidates of one row that touch it, found before any is evaluated.
+    /// Candidates of one row that touch it, found before any is evaluated,
+    /// with their centre distances and the inverses (eqs. 18 and 21).
     struct TouchingBlock
     {
       static constexpr unsigned int  size = 64;
       std::array<unsigned int, size> j;
+      std::array<double, size>       distance;
+      std::array<double, size>       inverse_distance;
       unsigned int                   n;
     };
 
@@ -812,7 +815,8 @@ namespace demfe::dem
               with_bonds ? intact_bond (bonds, bond_cursor, i, j) : nullptr;
             if (!overlapping && bond == nullptr)
               continue;
-            const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
+            const ContactKinematics<dim> k =
+              pair_kinematics (p, i, x_j, touching, t);
             if (bond != nullptr)
             {
               const unsigned int m =
@@ -1047,6 +1051,9 @@ namespace demfe::dem
     /// overlap i, or all of them when @p all. Without a branch per
     /// candidate: about half the candidates of a packed bed touch, so the
     /// branch was a coin toss (doc/benchmarks.md, "Contact arithmetic").
+    /// The square roots and divisions of the block are independent of each
+    /// other; taken one per contact they were a latency chain of about 10 %
+    /// of the pair pass (perf, doc/benchmarks.md).
     void
     find_touching (const Particles<dim> &p,
                    const unsigned int    i,
@@ -1062,9 +1069,17 @@ namespace demfe::dem
       for (std::size_t c = begin; c < end; ++c)
       {
         const unsigned int j = candidates[c];
-        block.j[block.n]     = j;
-        block.n += all || overlap (p, i, j, partner_position (p, i, j, images));
+        const double       d2 =
+          (partner_position (p, i, j, images) - p.position[i]).norm_square ();
+        const double reach      = p.radius[i] + p.radius[j];
+        block.j[block.n]        = j;
+        block.distance[block.n] = d2;
+        block.n += all || d2 < reach * reach;
       }
+      for (unsigned int t = 0; t < block.n; ++t)
+        block.distance[t] = std::sqrt (block.distance[t]);
+      for (unsigned int t = 0; t < block.n; ++t)
+        block.inverse_distance[t] = 1. / block.distance[t];
     }
 
     static bool
@@ -1077,12 +1092,15 @@ namespace demfe::dem
       return (x_j - p.position[i]).norm_square () < reach * reach;
     }
 
+    /// The kinematics of the @p t th contact of @p block.
     static ContactKinematics<dim>
     pair_kinematics (const Particles<dim>     &p,
                      const unsigned int        i,
-                     const unsigned int        j,
-                     const dealii::Point<dim> &x_j)
+                     const dealii::Point<dim> &x_j,
+                     const TouchingBlock      &block,
+                     const unsigned int        t)
     {
+      const unsigned int j = block.j[t];
       return particle_kinematics (p.position[i],
                                   p.velocity[i],
                                   p.angular_velocity[i],
@@ -1092,7 +1110,9 @@ namespace demfe::dem
                                   p.velocity[j],
                                   p.angular_velocity[j],
                                   p.radius[j],
-                                  p.mass[j]);
+                                  p.mass[j],
+                                  block.distance[t],
+                                  block.inverse_distance[t]);
     }
 
     static ContactKinematics<dim>
@@ -1287,8 +1307,9 @@ namespace demfe::dem
             const unsigned int       j = touching.j[t];
             const dealii::Point<dim> x_j =
               partner_position (p, i, j, periodic_any);
-            const ContactKinematics<dim> k = pair_kinematics (p, i, j, x_j);
-            History                      h = carried_history (pairs, old, i, j);
+            const ContactKinematics<dim> k =
+              pair_kinematics (p, i, x_j, touching, t);
+            History             h   = carried_history (pairs, old, i, j);
             const Parameters   &law = parameters (p.material[i], p.material[j]);
             NormalElasticResult elastic;
             const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);

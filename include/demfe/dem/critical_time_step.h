@@ -81,9 +81,13 @@ namespace demfe::dem
     };
     const ContactSide wall{std::numeric_limits<double>::infinity (), 0., 0.};
 
-    double     dt = std::numeric_limits<double>::infinity ();
-    const auto contact =
-      [&] (const ContactSide &i, const ContactSide &j, const auto &law)
+    double dt = std::numeric_limits<double>::infinity ();
+    // j is a particle kind or, with infinite radius, a wall or STL surface
+    // of material @p partner_material.
+    const auto contact = [&] (const ContactSide &i,
+                              const ContactSide &j,
+                              const auto        &law,
+                              const unsigned int partner_material)
     {
       Law::validate (i, j, law, impact_velocity);
       const double h =
@@ -98,7 +102,8 @@ namespace demfe::dem
           "speed) between particles of radius " +
           core::format_number (i.radius) + " m and " +
           (std::isfinite (j.radius) ? core::format_number (j.radius) + " m"
-                                    : std::string ("a wall")) +
+                                    : "a wall or surface of material " +
+                                        std::to_string (partner_material)) +
           " would overlap by " + core::format_number (h / r) +
           " of the smaller radius (limit " +
           core::format_number (max_relative_overlap) +
@@ -121,12 +126,13 @@ namespace demfe::dem
       for (auto b = (a->second > 1 ? a : std::next (a)); b != kinds.end (); ++b)
       {
         const auto [mat_b, r_b, m_b] = b->first;
-        contact (side (r_a, m_a), side (r_b, m_b), parameters (mat_a, mat_b));
+        contact (
+          side (r_a, m_a), side (r_b, m_b), parameters (mat_a, mat_b), mat_b);
         bond (side (r_a, m_a), side (r_b, m_b), mat_a, mat_b);
       }
       for (const unsigned int mat_w : wall_materials)
       {
-        contact (side (r_a, m_a), wall, parameters (mat_a, mat_w));
+        contact (side (r_a, m_a), wall, parameters (mat_a, mat_w), mat_w);
         bond (side (r_a, m_a), wall, mat_a, mat_w);
       }
     }
