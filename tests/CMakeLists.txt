@@ -307,6 +307,8 @@ demfe_coupled_bad_prm(missing_dem "DEM parameter file' = 'no_such_scene.prm'" "d
 demfe_coupled_bad_prm(sub_steps "exceeds the FE step limit" "Coupling/Sub-steps': \\[1, 8\\]")
 demfe_coupled_bad_prm(increments_dynamic "Quasi-static/Load increments' = 4" "\\[1, 1\\]")
 demfe_coupled_bad_prm(increments_zero "Quasi-static/Load increments' = 0" "\\[1, 1000000\\]")
+demfe_coupled_bad_prm(checkpoint "Output/Checkpoint interval' = 100 of the DEM scene" "does not hold the FE state" "\\[0, 0\\]")
+demfe_coupled_bad_prm(restart "Restart/File' = '.*checkpoint.bin' of the DEM scene" "cannot restart" "allowed: empty")
 
 # Force chains (Output/Contact network): the contact network VTU against the
 # contact model and k_n h, mu F_n.

@@ -280,6 +280,23 @@ namespace demfe::coupling
                      core::format_number (scene.cylinder_length) +
                      " of the DEM scene; a 2D coupled run needs 1 (the FE "
                      "body is per unit thickness); allowed range: [1, 1]"));
+      // A DEM checkpoint holds the particles but not the FE body, so it can
+      // neither save nor resume a coupled run (a restarted DEM met a fresh
+      // FE body at step 0 and crashed in its first FE step).
+      AssertThrow (scene.restart_file.empty (),
+                   dealii::ExcMessage (
+                     "parameter 'Restart/File' = '" + scene.restart_file +
+                     "' of the DEM scene '" + cp.dem_file +
+                     "': a coupled run cannot restart, since a DEM "
+                     "checkpoint does not hold the FE state; allowed: empty"));
+      AssertThrow (scene.checkpoint_interval == 0,
+                   dealii::ExcMessage (
+                     "parameter 'Output/Checkpoint interval' = " +
+                     std::to_string (scene.checkpoint_interval) +
+                     " of the DEM scene '" + cp.dem_file +
+                     "': a coupled run writes no checkpoint, since a DEM "
+                     "checkpoint does not hold the FE state; allowed range: "
+                     "[0, 0]"));
       if (heat)
         AssertThrow (
           scene.thermal.enabled,
