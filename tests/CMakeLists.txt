@@ -289,6 +289,13 @@ foreach(name impact beam)
   set_tests_properties(mpi.coupling.${name} PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
 endforeach()
 
+# Stop requests to a coupled run, on one process and on 2 ranks (the ranks
+# agree on the FE step).
+add_test(NAME mpi.coupling.stop_request
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_coupled_stop.sh $<TARGET_FILE:demfe-coupled>
+          ${PRM_DIR}/coupled ${DEMFE_MPIEXEC})
+set_tests_properties(mpi.coupling.stop_request PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
+
 # The showcase of `./demfe run` passes its pre-run checks and runs (0.08 s).
 add_test(NAME unit.coupling.showcase_runs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_showcase.sh $<TARGET_FILE:demfe-coupled>

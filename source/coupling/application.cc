@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <demfe/core/parameter_checks.h>
+#include <demfe/core/run_requests.h>
 #include <demfe/coupling/application.h>
 #include <demfe/coupling/coupled_problem.h>
 
@@ -23,8 +24,9 @@ namespace demfe::coupling
       prm.print_parameters (std::cout, dealii::ParameterHandler::PRM);
       return;
     }
-    const CoupledParameters p       = read_coupled_parameters (arguments[0]);
-    const nlohmann::json    summary = run_coupled (p, MPI_COMM_WORLD);
+    const CoupledParameters p = read_coupled_parameters (arguments[0]);
+    core::install_run_request_handlers ();
+    const nlohmann::json summary = run_coupled (p, MPI_COMM_WORLD);
     if (dealii::Utilities::MPI::this_mpi_process (MPI_COMM_WORLD) == 0)
       std::cout << "demfe-coupled: " << arguments[0] << ": "
                 << summary["scheme"].get<std::string> () << ", "
@@ -33,6 +35,16 @@ namespace demfe::coupling
                 << summary["wall_time"].get<double> () << " s\n"
                 << "demfe-coupled: output in " << p.output_directory
                 << "/ (history.csv, summary.json, coupled.pvd)" << std::endl;
+    AssertThrow (
+      summary["status"] != "interrupted",
+      dealii::ExcMessage (
+        "stopped by " + summary["stopped_by"].get<std::string> () +
+        " at t = " + core::format_number (summary["end_time"].get<double> ()) +
+        " s (FE step " +
+        std::to_string (summary["fe_steps"].get<unsigned long> ()) +
+        ") before the end time; a coupled run cannot be restarted (no "
+        "checkpoint holds the FE state), its output up to then is in " +
+        p.output_directory + "/"));
     if (summary.contains ("quasi_static"))
     {
       const nlohmann::json &q = summary["quasi_static"];

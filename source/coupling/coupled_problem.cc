@@ -5,6 +5,7 @@
 #include <demfe/core/json_output.h>
 #include <demfe/core/output_directory.h>
 #include <demfe/core/parameter_checks.h>
+#include <demfe/core/run_requests.h>
 #include <demfe/coupling/coupled_problem.h>
 #include <demfe/coupling/fe_surface.h>
 #include <demfe/coupling/nodal_transfer.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 
 namespace demfe::coupling
@@ -83,6 +85,11 @@ namespace demfe::coupling
 
       bool
       after_forces (const unsigned long step, const double t);
+
+      /// Whether a stop was asked for on any rank (core/run_requests.h);
+      /// a checkpoint request is answered with a notice.
+      bool
+      stop_agreed (const unsigned long step, const double t);
 
       /// The FE side at t^n = @p t, the end of a coupling step.
       void
@@ -150,6 +157,9 @@ namespace demfe::coupling
       /// and its work so far, trapezoidal like the DEM's energy balance.
       double surface_power = 0.;
       double surface_work  = 0.;
+
+      /// The signal that stopped the run (core::signal_name), or empty.
+      std::string stopped_by;
 
       // Quasi-static convergence, per load increment.
       double         fe_residual     = 1.;
@@ -434,6 +444,7 @@ namespace demfe::coupling
       { before_forces (step, t); };
       dem->after_forces = [this] (const unsigned long step, const double t)
       { return after_forces (step, t); };
+      dem->answer_run_requests = false;
     }
 
     template <int dim>
@@ -506,7 +517,31 @@ namespace demfe::coupling
       if (step % sub_steps != 0)
         return true;
       fe_step (step / sub_steps, t);
-      return !converged && fe_steps <= cp.max_fe_steps;
+      return !converged && fe_steps <= cp.max_fe_steps &&
+             !stop_agreed (step, t);
+    }
+
+    template <int dim>
+    bool
+    Problem<dim>::stop_agreed (const unsigned long step, const double t)
+    {
+      // Every rank takes its own requests; the largest signal of any rank
+      // decides, so all end at the same FE step.
+      if (dealii::Utilities::MPI::max (
+            static_cast<int> (core::take_checkpoint_request ()), comm) != 0 &&
+          root)
+        std::cerr << "demfe-coupled: a checkpoint was asked for (SIGUSR1) at "
+                     "t = "
+                  << core::format_number (t)
+                  << " s, but a coupled run writes none (a DEM checkpoint "
+                     "does not hold the FE state); the run goes on"
+                  << std::endl;
+      const int signal =
+        dealii::Utilities::MPI::max (core::take_stop_request (), comm);
+      if (signal == 0 || step >= dem->n_steps ())
+        return false;
+      stopped_by = core::signal_name (signal);
+      return true;
     }
 
     template <int dim>
@@ -898,13 +933,16 @@ namespace demfe::coupling
       summary["dimension"]     = dim;
       summary["ranks"]         = dealii::Utilities::MPI::n_mpi_processes (comm);
       summary["dem_time_step"] = dt / sub_steps;
-      summary["dem_critical_time_step"]  = dem->critical_time_step ();
-      summary["fe_time_step"]            = dt;
-      summary["sub_steps"]               = sub_steps;
-      summary["fe_steps"]                = fe_steps;
-      summary["surface_facets"]          = surface->n_facets ();
-      summary["end_time"]                = end;
-      summary["dem_status"]              = dem_summary.value ("status", "");
+      summary["dem_critical_time_step"] = dem->critical_time_step ();
+      summary["fe_time_step"]           = dt;
+      summary["sub_steps"]              = sub_steps;
+      summary["fe_steps"]               = fe_steps;
+      summary["surface_facets"]         = surface->n_facets ();
+      summary["end_time"]               = end;
+      summary["dem_status"]             = dem_summary.value ("status", "");
+      summary["status"] = stopped_by.empty () ? "completed" : "interrupted";
+      if (!stopped_by.empty ())
+        summary["stopped_by"] = stopped_by;
       summary["max_force_balance_error"] = max_force_mismatch;
       if (elasticity)
       {

@@ -1218,7 +1218,8 @@ namespace demfe::dem
         compute_forces (step, t);
         // A stop request (SIGTERM, SIGINT) makes this step the last one,
         // with its row, snapshot and a checkpoint.
-        if (const int signal = core::take_stop_request ();
+        if (const int signal =
+              answer_run_requests ? core::take_stop_request () : 0;
             signal != 0 && step < steps)
         {
           steps      = step;
@@ -1228,7 +1229,8 @@ namespace demfe::dem
         observe (step, t);
         update_temperatures (step, t);
         monitor_step ();
-        const bool requested = core::take_checkpoint_request ();
+        const bool requested =
+          answer_run_requests && core::take_checkpoint_request ();
         n_requested += requested ? 1 : 0;
         if (requested || !stopped_by.empty () ||
             (s.checkpoint_interval > 0 &&

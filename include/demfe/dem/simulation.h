@@ -81,6 +81,12 @@ namespace demfe::dem
     std::function<void (unsigned long step, double time)> before_forces;
     std::function<bool (unsigned long step, double time)> after_forces;
 
+    /// Whether run() answers the requests of core/run_requests.h (stop,
+    /// checkpoint). An owner whose state a DEM checkpoint does not hold (a
+    /// coupling, whose ranks must also agree on the step) answers them
+    /// itself and ends the run through after_forces.
+    bool answer_run_requests = true;
+
   private:
     nlohmann::json
     run_engine ();
