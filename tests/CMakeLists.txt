@@ -74,6 +74,8 @@ demfe_bad_prm(probe_wall "Output/Probe walls' names wall 1" "\\[0, 1\\)")
 demfe_bad_prm(particle_file_column "Particle file' = '.*particle_file_column.csv', line 1: unknown column 'vq'" "allowed columns: x, y, z, r, vx, vy, vz, wx, wy, wz, material")
 demfe_bad_prm(particle_file_count "Particle file' = '.*particle_file_count.csv', line 3: expected 5 numbers, one per column of the header")
 demfe_bad_prm(particle_file_no_radius "Particle file' = '.*particle_file_no_radius.csv', line 1: the header lacks the column 'r'" "required: x, y, z, r")
+demfe_bad_prm(particle_file_bom "Particle file' = '.*particle_file_bom.csv', line 3: radius = 0 " "\\(0, inf\\)")
+demfe_bad_prm(tiny_radius "particle 0 \\(radius 1e-300 m, density .* has a mass of 0 kg" "allowed: a radius and density")
 demfe_bad_prm(insertion_deviation "Insertion/Radius standard deviation' = -0.0001" "\\(0, inf\\)")
 demfe_bad_prm(insertion_window "Insertion/Radius minimum' = 0.0009999" "keep only" "at least 0.001")
 demfe_bad_prm(insertion_mean "Insertion/Radius mean' = 0.001" "\\[0.0005, 0.0009\\]")
@@ -94,6 +96,8 @@ demfe_bad_prm(cylinder_axis_zero "Walls/Cylinder 0/Axis' = '0, 0, 0' must not be
 demfe_bad_prm(cylinder_axis_2d "Walls/Cylinder 0/Axis' = '0, 0, 1' is not used in 2D" "allowed: empty")
 demfe_bad_prm(cylinder_wrong_side "Walls/Cylinder 0/Radius' = 0.05 \\(Side = inside\\): particle 0" "wrong side" "allowed: centres on the inside")
 demfe_bad_prm(cylinder_overlap "Walls/Cylinder 0/Radius' = 0.05 \\(Side = outside\\): particle 0" "overlap of 0.6 of its radius" "at most 0.5")
+demfe_bad_prm(end_time_steps "Time/End time' = 1e\\+16 s takes .* steps of" "allowed: at most 1000000000000 steps")
+demfe_bad_prm(lattice_sites "Lattice spacing', 0: the largest diameter\\) has .* sites" "allowed: at most 100000000 ")
 demfe_bad_prm(impact_on_surface "radius 0.01 m and a wall or surface of material 0 would overlap by 1.46" "limit 0.5")
 demfe_bad_prm(insertion_beyond_period "Insertion/Box': the insertion region spans \\[-0.01, 0.04\\] m along the periodic x axis" "allowed: within the periodic extent \\[0, 0.04\\] m")
 demfe_bad_prm(periodic_extent "Walls/Box periodic axes': the periodic extent 0.03 m along x" "allowed: extent >= 0.04")
@@ -127,6 +131,10 @@ add_test(NAME unit.stop_request
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_stop_request.sh $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/periodic_gas.prm)
 set_tests_properties(unit.stop_request PROPERTIES LABELS unit)
+add_test(NAME unit.progress_format
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_progress_format.py $<TARGET_FILE:demfe-dem>
+          ${PRM_DIR}/periodic_gas.prm ${TEST_OUTPUT}/progress_format)
+set_tests_properties(unit.progress_format PROPERTIES LABELS unit)
 add_test(NAME unit.wall_snapshots
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_wall_snapshots.py $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes ${TEST_OUTPUT}/wall_snapshots)
@@ -296,6 +304,14 @@ add_test(NAME mpi.coupling.stop_request
           ${PRM_DIR}/coupled ${DEMFE_MPIEXEC})
 set_tests_properties(mpi.coupling.stop_request PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
 
+# Coupled runs end with a whole FE step, Max FE steps limits quasi-static
+# runs only, the FE probe records the temperature, a removed probe particle
+# leaves empty cells.
+add_test(NAME verification.coupling.runs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_coupled_runs.py
+          $<TARGET_FILE:demfe-coupled> ${PRM_DIR}/coupled ${TEST_OUTPUT}/coupled_runs)
+set_tests_properties(verification.coupling.runs PROPERTIES LABELS "verification;coupling")
+
 # The showcase of `./demfe run` passes its pre-run checks and runs (0.08 s).
 add_test(NAME unit.coupling.showcase_runs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coupling/check_showcase.sh $<TARGET_FILE:demfe-coupled>
@@ -314,6 +330,11 @@ demfe_coupled_bad_prm(missing_dem "DEM parameter file' = 'no_such_scene.prm'" "d
 demfe_coupled_bad_prm(sub_steps "exceeds the FE step limit" "Coupling/Sub-steps': \\[1, 8\\]")
 demfe_coupled_bad_prm(increments_dynamic "Quasi-static/Load increments' = 4" "\\[1, 1\\]")
 demfe_coupled_bad_prm(increments_zero "Quasi-static/Load increments' = 0" "\\[1, 1000000\\]")
+demfe_coupled_bad_prm(adaptive "Time/Adaptive time step' = true of the DEM scene" "allowed: false")
+demfe_coupled_bad_prm(bonds "Contact law/Bonds' = true of the DEM scene" "not supported in a coupled run" "allowed: false")
+demfe_coupled_bad_prm(probe_outside "Coupling/Output/Probe point' = '5, 5' lies outside the FE mesh")
+demfe_coupled_bad_prm(probe_nan "Coupling/Output/Probe point' = 'nan' is not a finite number")
+demfe_coupled_bad_prm(boundary_fraction "Coupling/Boundary ids' lists 1.5, which is not a whole number")
 demfe_coupled_bad_prm(checkpoint "Output/Checkpoint interval' = 100 of the DEM scene" "does not hold the FE state" "\\[0, 0\\]")
 demfe_coupled_bad_prm(restart "Restart/File' = '.*checkpoint.bin' of the DEM scene" "cannot restart" "allowed: empty")
 

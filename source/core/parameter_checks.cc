@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
 namespace demfe::core
 {
@@ -70,6 +71,27 @@ namespace demfe::core
                    "parameter '" + key + "' = " + format_number (value) +
                    " is out of range; allowed range: " + range.to_string () +
                    (reason.empty () ? "" : " (" + reason + ")")));
+  }
+
+  double
+  parse_number (const std::string &key, const std::string &text)
+  {
+    std::size_t end   = 0;
+    double      value = 0.;
+    try
+    {
+      value = std::stod (text, &end);
+    }
+    catch (const std::exception &)
+    {
+      end = 0;
+    }
+    const bool rest_blank =
+      text.find_first_not_of (" \t", end) == std::string::npos;
+    AssertThrow (end > 0 && rest_blank && std::isfinite (value),
+                 dealii::ExcMessage ("parameter '" + key + "' = '" + text +
+                                     "' is not a finite number"));
+    return value;
   }
 
   std::string

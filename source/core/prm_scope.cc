@@ -80,11 +80,8 @@ namespace demfe::core
     dealii::Tensor<1, n> t;
     for (unsigned int d = 0; d < n; ++d)
     {
-      t[d] = dealii::Utilities::string_to_double (items[d]);
-      check_parameter (path (key) + "[" + std::to_string (d) + "]",
-                       t[d],
-                       Range::open (-std::numeric_limits<double>::infinity (),
-                                    std::numeric_limits<double>::infinity ()));
+      t[d] =
+        parse_number (path (key) + "[" + std::to_string (d) + "]", items[d]);
     }
     return t;
   }

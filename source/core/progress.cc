@@ -23,12 +23,18 @@ namespace demfe::core
       return;
     next_report       = elapsed + interval;
     const double done = end_time > 0. ? time / end_time : 1.;
+    // The caller's later output keeps its format: the flags and precision
+    // are restored after the line.
+    const std::ios_base::fmtflags flags     = std::cout.flags ();
+    const std::streamsize         precision = std::cout.precision ();
     std::cout << "  t = " << std::setprecision (4) << time << " s ("
               << std::fixed << std::setprecision (1) << 100. * done
               << " %), step " << step << ", " << elapsed << " s elapsed";
     if (done > 0.)
       std::cout << ", about " << elapsed * (1. - done) / done << " s left";
-    std::cout << std::defaultfloat << std::endl;
+    std::cout << std::endl;
+    std::cout.flags (flags);
+    std::cout.precision (precision);
   }
 
   double

@@ -6,6 +6,7 @@
 #include <demfe/core/prm_scope.h>
 #include <demfe/coupling/coupled_parameters.h>
 
+#include <cmath>
 #include <filesystem>
 
 namespace demfe::coupling
@@ -69,7 +70,8 @@ namespace demfe::coupling
         prm.declare_entry ("Max FE steps",
                            "1000000",
                            Integer (1),
-                           "Of the whole run (all increments).");
+                           "Quasi-static runs: FE steps of the whole run "
+                           "(all increments); a dynamic run ignores it.");
         prm.declare_entry ("Load increments",
                            "1",
                            Integer (),
@@ -169,11 +171,16 @@ namespace demfe::coupling
     for (const std::string &id :
          dealii::Utilities::split_string_list (c.get ("Boundary ids")))
     {
-      const double value = dealii::Utilities::string_to_double (id);
+      const double value = core::parse_number (c.path ("Boundary ids"), id);
       core::check_parameter (c.path ("Boundary ids"),
                              value,
                              Range::closed (0, 255),
                              "a boundary id");
+      AssertThrow (value == std::floor (value),
+                   dealii::ExcMessage (
+                     "parameter '" + c.path ("Boundary ids") + "' lists " + id +
+                     ", which is not a whole number; allowed: "
+                     "boundary ids 0 to 255"));
       p.boundary_ids.insert (static_cast<unsigned int> (value));
     }
     AssertThrow (!p.boundary_ids.empty (),
@@ -202,7 +209,8 @@ namespace demfe::coupling
       p.history_interval  = o.get_integer ("History interval");
       for (const std::string &x :
            dealii::Utilities::split_string_list (o.get ("Probe point")))
-        p.probe_point.push_back (dealii::Utilities::string_to_double (x));
+        p.probe_point.push_back (
+          core::parse_number (o.path ("Probe point"), x));
       AssertThrow (
         p.probe_point.empty () || p.probe_point.size () == p.dimension,
         dealii::ExcMessage ("parameter '" + o.path ("Probe point") + "' has " +

@@ -2,6 +2,7 @@
 #include <deal.II/dofs/dof_tools.h>
 
 #include <demfe/core/csv_writer.h>
+#include <demfe/core/error_handling.h>
 #include <demfe/core/json_output.h>
 #include <demfe/core/output_directory.h>
 #include <demfe/core/parameter_checks.h>
@@ -14,18 +15,43 @@
 #include <demfe/fem/explicit_dynamics.h>
 #include <demfe/fem/fem_parameters.h>
 #include <demfe/fem/heat_conduction.h>
+#include <demfe/fem/point_evaluation.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <optional>
+#include <tuple>
 
 namespace demfe::coupling
 {
   namespace
   {
+    /// More FE steps than a run could take: an end time that needs them is
+    /// a mistake (1e300 s, say), refused before the step count overflows.
+    constexpr double max_fe_steps_to_end = 1e12;
+
+    /// One of the coupled run's files read by @p read; an error in it
+    /// names the file, since the DEM and FE files share parameter names.
+    template <typename Read>
+    auto
+    read_named (const std::string &key, const std::string &file, Read &&read)
+    {
+      try
+      {
+        return read ();
+      }
+      catch (const std::exception &e)
+      {
+        throw dealii::ExcMessage ("in 'Coupling/" + key + "' = '" + file +
+                                  "': " + core::message_of (e));
+      }
+    }
+
     enum class Scheme
     {
       /// Explicit FE dynamics, DEM sub-steps.
@@ -108,6 +134,10 @@ namespace demfe::coupling
       void
       record (const unsigned long n, const double t);
 
+      /// Coupling/Output/Probe point (not empty).
+      dealii::Point<dim>
+      probe_point () const;
+
       void
       snapshot (const double t);
 
@@ -161,6 +191,10 @@ namespace demfe::coupling
       /// The signal that stopped the run (core::signal_name), or empty.
       std::string stopped_by;
 
+      /// Each FE file with its own Time/End time and Time step, which the
+      /// coupling replaces.
+      std::vector<std::tuple<std::string, double, double>> fe_file_times;
+
       // Quasi-static convergence, per load increment.
       double         fe_residual     = 1.;
       double         dem_residual    = 1.;
@@ -188,8 +222,14 @@ namespace demfe::coupling
       {
         Overrides o = cp.mechanics_overrides;
         o.emplace_back ("Output/Directory", dir + "/fem");
-        const fem::FemParameters fp =
-          fem::read_fem_parameters (cp.mechanics_file, o);
+        const fem::FemParameters fp = read_named (
+          "Mechanics parameter file",
+          cp.mechanics_file,
+          [&] { return fem::read_fem_parameters (cp.mechanics_file, o); });
+        // A static or relaxation problem has no time of its own.
+        if (fp.problem == fem::Problem::elastodynamics)
+          fe_file_times.push_back (
+            {cp.mechanics_file, fp.end_time, fp.time_step});
         AssertThrow (fp.dimension == dim && fp.problem != fem::Problem::heat,
                      dealii::ExcMessage (
                        "parameter 'Coupling/Mechanics parameter file' = '" +
@@ -219,8 +259,11 @@ namespace demfe::coupling
       {
         Overrides o = cp.heat_overrides;
         o.emplace_back ("Output/Directory", dir + "/heat");
-        const fem::FemParameters hp =
-          fem::read_fem_parameters (cp.heat_file, o);
+        const fem::FemParameters hp = read_named (
+          "Heat parameter file",
+          cp.heat_file,
+          [&] { return fem::read_fem_parameters (cp.heat_file, o); });
+        fe_file_times.push_back ({cp.heat_file, hp.end_time, hp.time_step});
         AssertThrow (
           hp.dimension == dim && hp.problem == fem::Problem::heat,
           dealii::ExcMessage ("parameter 'Coupling/Heat parameter file' = '" +
@@ -249,6 +292,30 @@ namespace demfe::coupling
       surface = std::make_unique<FeSurface<dim>> (
         mesh, cp.boundary_ids, cp.surface_material, comm);
 
+      // A probe outside the body is refused before anything is written.
+      if (!cp.probe_point.empty ())
+        try
+        {
+          if (elasticity)
+            fem::evaluate_at_point (elasticity->dof_handler (),
+                                    elasticity->solution (),
+                                    probe_point ());
+          else
+            fem::evaluate_at_point (
+              heat->dof_handler (), heat->solution (), probe_point ());
+        }
+        catch (const std::exception &)
+        {
+          std::string value;
+          for (const double x : cp.probe_point)
+            value += (value.empty () ? "" : ", ") + core::format_number (x);
+          AssertThrow (false,
+                       dealii::ExcMessage (
+                         "parameter 'Coupling/Output/Probe point' = '" + value +
+                         "' lies outside the FE mesh; allowed: a point of "
+                         "the body"));
+        }
+
       // The DEM, identical on every rank; only rank 0 keeps its output.
       Overrides o = cp.dem_overrides;
       o.emplace_back (
@@ -259,8 +326,10 @@ namespace demfe::coupling
               std::to_string (dealii::Utilities::MPI::this_mpi_process (comm)));
       if (cp.end_time > 0.)
         o.emplace_back ("Time/End time", core::format_number (cp.end_time));
-      dem::SceneParameters<dim> scene =
-        dem::read_scene_parameters<dim> (cp.dem_file, o);
+      dem::SceneParameters<dim> scene = read_named (
+        "DEM parameter file",
+        cp.dem_file,
+        [&] { return dem::read_scene_parameters<dim> (cp.dem_file, o); });
       core::check_parameter (
         "Coupling/Surface material",
         cp.surface_material,
@@ -299,6 +368,21 @@ namespace demfe::coupling
                      "' of the DEM scene '" + cp.dem_file +
                      "': a coupled run cannot restart, since a DEM "
                      "checkpoint does not hold the FE state; allowed: empty"));
+      AssertThrow (!scene.adaptive_time_step,
+                   dealii::ExcMessage (
+                     "parameter 'Time/Adaptive time step' = true of the DEM "
+                     "scene '" +
+                     cp.dem_file +
+                     "': a coupled run needs a fixed DEM step, since its FE "
+                     "step is a whole number of them (Coupling/Sub-steps); "
+                     "allowed: false"));
+      AssertThrow (!scene.contact_law.bonds,
+                   dealii::ExcMessage (
+                     "parameter 'Contact law/Bonds' = true of the DEM scene '" +
+                     cp.dem_file +
+                     "' is not supported in a coupled run (bonds to the FE "
+                     "surface, a surface mesh, are not implemented); "
+                     "allowed: false"));
       AssertThrow (scene.checkpoint_interval == 0,
                    dealii::ExcMessage (
                      "parameter 'Output/Checkpoint interval' = " +
@@ -363,14 +447,57 @@ namespace demfe::coupling
         sub_steps = cp.sub_steps > 0 ? cp.sub_steps : 100;
       dt     = sub_steps * dem_dt;
       weight = 1. / sub_steps;
+      // The run ends with a whole FE step, the first at or after the end
+      // time: DEM sub-steps after the last FE step would never hand their
+      // contact impulse to the body.
+      const double fe_steps_to_end =
+        std::max (1., std::ceil (scene.end_time / dt - 1e-9));
+      AssertThrow (fe_steps_to_end <= max_fe_steps_to_end,
+                   dealii::ExcMessage (
+                     "the coupled run's end time " +
+                     core::format_number (scene.end_time) +
+                     " s ('Coupling/End time' or the DEM scene's) takes " +
+                     core::format_number (fe_steps_to_end) + " FE steps of " +
+                     core::format_number (dt) + " s; allowed: at most " +
+                     core::format_number (max_fe_steps_to_end)));
+      scene.end_time = fe_steps_to_end * dt;
+      // An FE file can also run alone (demfe-fem); here its time settings
+      // are the coupling's.
+      for (const auto &[file, end_time, time_step] : fe_file_times)
+        if (root)
+        {
+          if (std::abs (end_time - scene.end_time) >= dt)
+            std::cerr << "demfe-coupled: note: 'Time/End time' = "
+                      << core::format_number (end_time) << " s of '" << file
+                      << "' is not used: the coupled run ends at "
+                      << core::format_number (scene.end_time)
+                      << " s (Coupling/End time or the DEM scene's, to a "
+                         "whole FE step)"
+                      << std::endl;
+          if (time_step > 0. && std::abs (time_step - dt) > 1e-12 * dt)
+            std::cerr << "demfe-coupled: note: 'Time/Time step' = "
+                      << core::format_number (time_step) << " s of '" << file
+                      << "' is not used: the FE step is Coupling/Sub-steps = "
+                      << sub_steps
+                      << " DEM steps = " << core::format_number (dt) << " s"
+                      << std::endl;
+        }
       // The DEM writes its snapshots at the coupled ones (first and last
       // only: every n_steps).
       const unsigned long dem_steps =
         static_cast<unsigned long> (std::ceil (scene.end_time / dem_dt - 1e-9));
-      scene.snapshot_interval = !root ? 0
-                                : cp.snapshot_interval > 0
-                                  ? sub_steps * cp.snapshot_interval
-                                  : std::max (1ul, dem_steps);
+      // An interval beyond the run's steps writes the first and the last
+      // snapshot, as one of dem_steps does (the product can exceed 2^32).
+      const unsigned long longest = std::clamp (
+        dem_steps,
+        1ul,
+        static_cast<unsigned long> (std::numeric_limits<unsigned int>::max ()));
+      const unsigned long every =
+        cp.snapshot_interval > 0
+          ? static_cast<unsigned long> (sub_steps) * cp.snapshot_interval
+          : longest;
+      scene.snapshot_interval =
+        !root ? 0 : static_cast<unsigned int> (std::min (every, longest));
       // The particles must sample the FE temperature and hand over their
       // heat in step with the FE: whole thermal updates per FE step (one by
       // default; the DEM refuses it if that exceeds its thermal limit).
@@ -517,7 +644,9 @@ namespace demfe::coupling
       if (step % sub_steps != 0)
         return true;
       fe_step (step / sub_steps, t);
-      return !converged && fe_steps <= cp.max_fe_steps &&
+      const bool quasi_static =
+        scheme == Scheme::relaxation || scheme == Scheme::static_iteration;
+      return !converged && (!quasi_static || fe_steps < cp.max_fe_steps) &&
              !stop_agreed (step, t);
     }
 
@@ -693,7 +822,7 @@ namespace demfe::coupling
           kinetic += 0.5 * omega.norm_square () / p.inverse_inertia[i];
         momentum += p.mass[i] * v;
       }
-      std::vector<double> row = {t, double (n)};
+      std::vector<std::optional<double>> row = {t, double (n)};
       for (unsigned int d = 0; d < dim; ++d)
         row.push_back (contact_force_sum[d]);
       for (unsigned int d = 0; d < dim; ++d)
@@ -719,10 +848,8 @@ namespace demfe::coupling
         }
         if (!cp.probe_point.empty ())
         {
-          dealii::Point<dim> x;
-          for (unsigned int d = 0; d < dim; ++d)
-            x[d] = cp.probe_point[d];
-          const dealii::Vector<double> value = elasticity->point_value (u, x);
+          const dealii::Vector<double> value =
+            elasticity->point_value (u, probe_point ());
           for (unsigned int d = 0; d < dim; ++d)
             row.push_back (value[d]);
         }
@@ -740,8 +867,14 @@ namespace demfe::coupling
         row.push_back (heat->heat_content ());
         for (const double q : heat->dirichlet_heat_flows ())
           row.push_back (q);
-        if (dem->thermal_model () != nullptr && p.size () > 0)
-          row.push_back (dem->thermal_model ()->temperature (0));
+        if (!cp.probe_point.empty ())
+          row.push_back (fem::evaluate_at_point (
+            heat->dof_handler (), heat->solution (), probe_point ())[0]);
+        // The particle with global id 0, an empty cell once removed.
+        const std::optional<unsigned int> first = p.index_of (0);
+        row.push_back (first ? std::optional<double> (
+                                 dem->thermal_model ()->temperature (*first))
+                             : std::nullopt);
       }
       if (scheme == Scheme::relaxation || scheme == Scheme::static_iteration)
       {
@@ -751,7 +884,17 @@ namespace demfe::coupling
         row.push_back (dem_residual);
       }
       if (history)
-        history->write_row (row);
+        history->write_row_with_gaps (row);
+    }
+
+    template <int dim>
+    dealii::Point<dim>
+    Problem<dim>::probe_point () const
+    {
+      dealii::Point<dim> x;
+      for (unsigned int d = 0; d < dim; ++d)
+        x[d] = cp.probe_point[d];
+      return x;
     }
 
     template <int dim>
@@ -799,6 +942,8 @@ namespace demfe::coupling
           c.push_back (q);
         for (unsigned int b = 0; b < n_heat_conditions; ++b)
           c.push_back ("fe_heat_flow_" + std::to_string (b));
+        if (probe)
+          c.push_back ("probe_T");
         c.push_back ("particle_0_temperature");
       }
       if (quasi_static)

@@ -297,11 +297,26 @@ namespace demfe::dem
       step[1] = a * std::sqrt (3.) / 2.;
       step[2] = a * std::sqrt (2. / 3.);
     }
+    // The sites are counted in doubles first: a region of many spacings
+    // would overflow the counts and the memory (about 1 kB per particle).
+    constexpr double            max_sites = 1e8;
+    std::array<double, 3>       extent{{1., 1., 1.}};
     std::array<unsigned int, 3> count{{1, 1, 1}};
     for (unsigned int d = 0; d < dim; ++d)
-      count[d] = static_cast<unsigned int> (
-                   std::floor ((region.upper[d] - region.lower[d]) / step[d])) +
-                 2;
+      extent[d] =
+        std::floor ((region.upper[d] - region.lower[d]) / step[d]) + 2.;
+    const double n_sites = extent[0] * extent[1] * extent[2];
+    AssertThrow (
+      n_sites <= max_sites,
+      dealii::ExcMessage (
+        "the lattice of spacing " + core::format_number (a) +
+        " m ('Insertion/Lattice spacing', 0: the largest diameter) has " +
+        core::format_number (n_sites) +
+        " sites in the insertion region; allowed: at most " +
+        core::format_number (max_sites) +
+        " (a larger spacing or a smaller region)"));
+    for (unsigned int d = 0; d < dim; ++d)
+      count[d] = static_cast<unsigned int> (extent[d]);
 
     std::vector<ParticleInput<dim>> added;
     const unsigned int              wanted = input.n_particles;

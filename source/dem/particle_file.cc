@@ -68,6 +68,9 @@ namespace demfe::dem
     while (std::getline (in, line))
     {
       ++line_number;
+      // Spreadsheets may save UTF-8 with a byte order mark before the header.
+      if (line_number == 1 && line.rfind ("\xEF\xBB\xBF", 0) == 0)
+        line.erase (0, 3);
       const std::string where = "parameter '" + key + "' = '" + file +
                                 "', line " + std::to_string (line_number);
       // Separators become blanks in a copy; messages quote the line.

@@ -36,6 +36,11 @@ namespace demfe::dem
   {
     const char *const axis[3] = {"x", "y", "z"};
 
+    /// More steps than a run could take (days at 1e7 steps per second): an
+    /// end time or a time step that needs them is a mistake, refused
+    /// before the step count overflows.
+    constexpr double max_steps = 1e12;
+
     template <int n>
     nlohmann::json
     to_json (const dealii::Tensor<1, n> &t)
@@ -413,6 +418,21 @@ namespace demfe::dem
                      in.material,
                      in.velocity,
                      in.angular_velocity);
+    // A mass or moment of inertia that under- or overflows a double (a
+    // radius of 1e-300 m, say) would make the first step non-finite.
+    for (unsigned int i = 0; i < particles.size (); ++i)
+      AssertThrow (
+        std::isfinite (particles.inverse_mass[i]) &&
+          std::isfinite (particles.mass[i]) &&
+          std::isfinite (particles.inverse_inertia[i]),
+        dealii::ExcMessage (
+          "particle " + std::to_string (i) + " (radius " +
+          core::format_number (particles.radius[i]) + " m, density " +
+          core::format_number (p.materials[particles.material[i]].density) +
+          " kg/m^3) has a mass of " + core::format_number (particles.mass[i]) +
+          " kg, and its mass or moment of inertia is out of the range of a "
+          "double or of its inverse; allowed: a radius and density whose "
+          "mass and inertia are finite and positive"));
     for (unsigned int i = 0; i < p.particles.size (); ++i)
       if (p.particles[i].fixed_rotation)
         particles.inverse_inertia[i] = 0.; // J = infinity
@@ -482,7 +502,16 @@ namespace demfe::dem
           "]; set 'Time/Allow time step above critical = true' to "
           "run anyway"));
     }
-    steps = static_cast<unsigned long> (std::ceil (p.end_time / dt - 1e-9));
+    const double n_steps = std::ceil (p.end_time / dt - 1e-9);
+    AssertThrow (
+      n_steps <= max_steps,
+      dealii::ExcMessage (
+        "parameter 'Time/End time' = " + core::format_number (p.end_time) +
+        " s takes " + core::format_number (n_steps) + " steps of " +
+        core::format_number (dt) + " s; allowed: at most " +
+        core::format_number (max_steps) +
+        " steps (a shorter run or a larger time step)"));
+    steps = static_cast<unsigned long> (n_steps);
 
     if (p.thermal.enabled)
     {

@@ -46,6 +46,11 @@ namespace demfe::core
                    const Range       &range,
                    const std::string &reason = "");
 
+  /// The number @p text of parameter @p key (a component of a list, say);
+  /// a clear error names both unless it is a finite number.
+  double
+  parse_number (const std::string &key, const std::string &text);
+
   /// Format a double the way messages and files print it (shortest exact).
   std::string
   format_number (const double value);
