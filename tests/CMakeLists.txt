@@ -131,6 +131,10 @@ add_test(NAME unit.stop_request
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_stop_request.sh $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/periodic_gas.prm)
 set_tests_properties(unit.stop_request PROPERTIES LABELS unit)
+add_test(NAME unit.parameter_listings
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_parameter_listings.sh $<TARGET_FILE:demfe-dem>
+          $<TARGET_FILE:demfe-coupled> $<TARGET_FILE:demfe-fem> ${CMAKE_SOURCE_DIR}/doc)
+set_tests_properties(unit.parameter_listings PROPERTIES LABELS unit)
 add_test(NAME unit.progress_format
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_progress_format.py $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/periodic_gas.prm ${TEST_OUTPUT}/progress_format)
