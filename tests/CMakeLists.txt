@@ -98,6 +98,7 @@ demfe_bad_prm(cylinder_wrong_side "Walls/Cylinder 0/Radius' = 0.05 \\(Side = ins
 demfe_bad_prm(cylinder_overlap "Walls/Cylinder 0/Radius' = 0.05 \\(Side = outside\\): particle 0" "overlap of 0.6 of its radius" "at most 0.5")
 demfe_bad_prm(end_time_steps "Time/End time' = 1e\\+16 s takes .* steps of" "allowed: at most 1000000000000 steps")
 demfe_bad_prm(lattice_sites "Lattice spacing', 0: the largest diameter\\) has .* sites" "allowed: at most 100000000 ")
+demfe_bad_prm(conductance_factor_negative "Thermal/Conductance factor' evaluates to -1 at T = 350" "allowed range: \\[0, inf\\)")
 demfe_bad_prm(impact_on_surface "radius 0.01 m and a wall or surface of material 0 would overlap by 1.46" "limit 0.5")
 demfe_bad_prm(insertion_beyond_period "Insertion/Box': the insertion region spans \\[-0.01, 0.04\\] m along the periodic x axis" "allowed: within the periodic extent \\[0, 0.04\\] m")
 demfe_bad_prm(periodic_extent "Walls/Box periodic axes': the periodic extent 0.03 m along x" "allowed: extent >= 0.04")
@@ -206,6 +207,13 @@ add_test(NAME mpi.fem.stress_vtu
           $<TARGET_FILE:demfe-fem> ${PRM_DIR}/fem_cantilever.prm
   WORKING_DIRECTORY ${TEST_OUTPUT}/fem_mpi/stress_vtu)
 set_tests_properties(mpi.fem.stress_vtu PROPERTIES LABELS mpi PROCESSORS ${DEMFE_MPI_RANKS})
+demfe_fem_bad_prm(triangle "Mesh/File' = '.*triangle.msh' has triangles or tetrahedra" "allowed: quadrilaterals")
+demfe_fem_bad_prm(garbage "Mesh/File' = '.*garbage.msh' is not a Gmsh mesh")
+demfe_fem_bad_prm(huge_modulus "element stiffness or mass is not finite: 'Material/Young's modulus' = 1e\\+308 Pa" "allowed: smaller values")
+demfe_fem_bad_prm(missing_boundary_id "Boundary condition 0/Boundary id' = 77 names no boundary of the mesh" "allowed: 0, 1, 2, 3")
+demfe_fem_bad_prm(step_count_wrap "Time/End time' = 1 s takes 10000000000000 steps of 1e-13 s" "at most 1000000000000 steps")
+demfe_fem_bad_prm(cell_count "the mesh would have 1000000000000 cells" "at most 10000000")
+demfe_fem_bad_prm(infinite_corner "Mesh/Lower corner\\[0\\]' = -inf")
 demfe_fem_bad_prm(no_dirichlet "Problem' = 'elasticity' needs at least one" "dirichlet")
 
 # Thermal (section 6): a thermal step above its limit is refused before the
@@ -227,6 +235,15 @@ add_test(NAME stability.contact_stiffens
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/contact_stiffens.prm
           "at t = .* the contact of particle 0 with particle 1 has the tangent stiffness .* its critical time step .* is below the time step")
+# Temperature factors of the laws must stay in range while the run goes.
+foreach(case "modulus_factor_zero;Thermal/Young modulus factor' evaluates to 0 at T = .*allowed range: \\(0, inf\\)")
+  list(GET case 0 name)
+  list(GET case 1 pattern)
+  add_test(NAME unit.bad_factor.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+            ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/${name}.prm "${pattern}")
+  set_tests_properties(unit.bad_factor.${name} PROPERTIES LABELS unit)
+endforeach()
 # The same monitors for a contact with an STL surface (flat_square.stl).
 add_test(NAME stability.surface_overlap
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>

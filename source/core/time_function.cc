@@ -57,6 +57,20 @@ namespace demfe::core
     return v;
   }
 
+  double
+  TimeFunction::value_in (const double       time,
+                          const unsigned int component,
+                          const Range       &range) const
+  {
+    const double v = value (time, component);
+    AssertThrow (range.contains (v),
+                 dealii::ExcMessage ("parameter '" + key + "' evaluates to " +
+                                     format_number (v) + " at " + variable +
+                                     " = " + format_number (time) +
+                                     "; allowed range: " + range.to_string ()));
+    return v;
+  }
+
   unsigned int
   TimeFunction::n_components () const
   {

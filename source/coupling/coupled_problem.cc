@@ -402,8 +402,24 @@ namespace demfe::coupling
       // Sub-steps and the FE step: the DEM step is the scene's (automatic
       // or given), the FE step a whole number of them.
       gravity = scene.gravity.norm ();
-      double dem_dt =
-        dem::Simulation<dim> (scene, {surface->mesh ()}).time_step ();
+      // The DEM's own checks at the coupling's end time (a message names
+      // the scene's Time/End time, which Coupling/End time sets).
+      const std::string dem_key =
+        "DEM parameter file" +
+        (cp.end_time > 0. ? "' with 'Time/End time' = 'Coupling/End time"
+                          : std::string ());
+      const auto make_dem = [&] ()
+      {
+        return read_named (
+          dem_key,
+          cp.dem_file,
+          [&]
+          {
+            return std::make_unique<dem::Simulation<dim>> (
+              scene, std::vector<dem::SurfaceMesh<dim>>{surface->mesh ()});
+          });
+      };
+      double dem_dt = make_dem ()->time_step ();
       if (scheme == Scheme::dynamic || scheme == Scheme::relaxation)
       {
         const double limit = elasticity->parameters ().courant_number *
@@ -422,8 +438,7 @@ namespace demfe::coupling
           if (scene.time_step == 0. && cp.sub_steps == 0 && dem_dt > limit)
           {
             scene.time_step = limit;
-            dem_dt =
-              dem::Simulation<dim> (scene, {surface->mesh ()}).time_step ();
+            dem_dt          = make_dem ()->time_step ();
           }
           sub_steps =
             cp.sub_steps > 0
@@ -515,8 +530,7 @@ namespace demfe::coupling
                        "coupled run with heat; allowed: a divisor of " +
                        std::to_string (sub_steps) + ", or 0"));
       }
-      dem = std::make_unique<dem::Simulation<dim>> (
-        scene, std::vector<dem::SurfaceMesh<dim>>{surface->mesh ()});
+      dem = make_dem ();
 
       surface_index = dem->surface_meshes ().size () - 1;
       AssertThrow (cp.load_increments == 1 || scheme == Scheme::relaxation ||

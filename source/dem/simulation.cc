@@ -10,6 +10,7 @@
 #include <demfe/core/point_output.h>
 #include <demfe/core/progress.h>
 #include <demfe/core/run_requests.h>
+#include <demfe/core/step_count.h>
 #include <demfe/core/surface_output.h>
 #include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_law_registry.h>
@@ -35,11 +36,6 @@ namespace demfe::dem
   namespace
   {
     const char *const axis[3] = {"x", "y", "z"};
-
-    /// More steps than a run could take (days at 1e7 steps per second): an
-    /// end time or a time step that needs them is a mistake, refused
-    /// before the step count overflows.
-    constexpr double max_steps = 1e12;
 
     template <int n>
     nlohmann::json
@@ -502,16 +498,7 @@ namespace demfe::dem
           "]; set 'Time/Allow time step above critical = true' to "
           "run anyway"));
     }
-    const double n_steps = std::ceil (p.end_time / dt - 1e-9);
-    AssertThrow (
-      n_steps <= max_steps,
-      dealii::ExcMessage (
-        "parameter 'Time/End time' = " + core::format_number (p.end_time) +
-        " s takes " + core::format_number (n_steps) + " steps of " +
-        core::format_number (dt) + " s; allowed: at most " +
-        core::format_number (max_steps) +
-        " steps (a shorter run or a larger time step)"));
-    steps = static_cast<unsigned long> (n_steps);
+    steps = core::step_count (p.end_time, dt);
 
     if (p.thermal.enabled)
     {

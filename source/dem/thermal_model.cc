@@ -97,7 +97,10 @@ namespace demfe::dem
                            input.contact_area_factor * effective_radius *
                            effective_radius         // eqs. 125-126
                        : input.contact_conductance; // eq. 127
-    return conductance_factor ? h * conductance_factor->value (theta_c, 0) : h;
+    // A negative factor made heat flow from cold to hot.
+    return conductance_factor ? h * conductance_factor->value_in (
+                                      theta_c, 0, core::Range::non_negative ())
+                              : h;
   }
 
   template <int dim>

@@ -12,6 +12,7 @@
 #include <deal.II/numerics/data_postprocessor.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <demfe/core/parameter_checks.h>
 #include <demfe/fem/elasticity.h>
 #include <demfe/fem/function_parsing.h>
 #include <demfe/fem/mesh.h>
@@ -19,6 +20,7 @@
 #include <demfe/fem/run_output.h>
 #include <demfe/fem/solution_errors.h>
 
+#include <cmath>
 #include <iostream>
 
 namespace demfe::fem
@@ -119,6 +121,9 @@ namespace demfe::fem
   Elasticity<dim>::setup ()
   {
     make_mesh (prm.mesh, triangulation);
+    check_boundary_ids (triangulation,
+                        prm.boundary_conditions,
+                        triangulation.get_communicator ());
     dofs.distribute_dofs (fe);
     owned = dofs.locally_owned_dofs ();
     dealii::DoFTools::extract_locally_relevant_dofs (dofs, relevant);
@@ -164,6 +169,18 @@ namespace demfe::fem
         mass.add (local_dofs, cell_mass);
         for (unsigned int i = 0; i < n; ++i)
           lumped[i] = cell_mass (i);
+        // LAPACK's eigenvalue routine ends the program on non-finite input.
+        AssertThrow (
+          std::isfinite (cell_matrix.frobenius_norm ()) &&
+            std::isfinite (cell_mass.l2_norm ()),
+          dealii::ExcMessage (
+            "the element stiffness or mass is not finite: "
+            "'Material/Young's modulus' = " +
+            core::format_number (prm.youngs_modulus) +
+            " Pa or 'Material/Density' = " + core::format_number (prm.density) +
+            " kg/m^3 overflows a double on cells of " +
+            core::format_number (cell->minimum_vertex_distance ()) +
+            " m; allowed: smaller values"));
         eigenvalue = std::max (
           eigenvalue, largest_element_eigenvalue (cell_matrix, lumped));
         h_min = std::min (h_min, cell->minimum_vertex_distance ());

@@ -3,6 +3,7 @@
 #include <deal.II/fe/mapping_q1.h>
 
 #include <demfe/core/parameter_checks.h>
+#include <demfe/core/step_count.h>
 #include <demfe/fem/elastodynamics.h>
 #include <demfe/fem/run_output.h>
 
@@ -128,9 +129,11 @@ namespace demfe::fem
     // Central difference with damping is stable for
     // dt <= (2 / omega)(sqrt(1 + xi^2) - xi), xi = alpha/(2 omega) + beta
     // omega/2.
-    const double omega    = 2 / elasticity.critical_time_step ();
-    const double xi       = alpha / (2 * omega) + beta * omega / 2;
-    const double critical = 2 / omega * (std::sqrt (1 + xi * xi) - xi);
+    const double omega = 2 / elasticity.critical_time_step ();
+    const double xi    = alpha / (2 * omega) + beta * omega / 2;
+    // 2/omega (sqrt(1 + xi^2) - xi), in a form without cancellation at
+    // large xi (it gave 0 at a stiffness coefficient of 1e6).
+    const double critical = 2 / omega / (std::sqrt (1 + xi * xi) + xi);
     double       dt       = prm.time_step;
     if (dt == 0)
       dt = prm.courant_number * critical;
@@ -139,8 +142,8 @@ namespace demfe::fem
                              dt,
                              core::Range::left_open (0, critical),
                              "the critical step of the mesh");
-    const unsigned int n_steps = std::ceil (prm.end_time / dt - 1e-9);
-    dt                         = prm.end_time / n_steps;
+    const unsigned long n_steps = core::step_count (prm.end_time, dt);
+    dt                          = prm.end_time / n_steps;
 
     RunOutput output (prm.output_directory, elasticity.communicator ());
     std::vector<std::string> columns = {"time",
@@ -261,7 +264,7 @@ namespace demfe::fem
     if (prm.write_vtu && prm.output_interval > 0)
       output.add_snapshot (
         0, elasticity.write_vtu (u, output.directory (), snapshot++));
-    for (unsigned int n = 1; n <= n_steps; ++n)
+    for (unsigned long n = 1; n <= n_steps; ++n)
     {
       const double time = n * dt;
       u_old             = u;

@@ -315,12 +315,31 @@ namespace demfe::fem
         m.lower_corner = get_list (s, "Lower corner", dim);
         m.upper_corner = get_list (s, "Upper corner", dim);
         for (unsigned int d = 0; d < dim; ++d)
+        {
+          const std::string index = "[" + std::to_string (d) + "]";
           core::check_parameter (
-            s.path ("Upper corner") + "[" + std::to_string (d) + "]",
+            s.path ("Lower corner") + index,
+            m.lower_corner[d],
+            Range::open (-std::numeric_limits<double>::infinity (),
+                         std::numeric_limits<double>::infinity ()));
+          core::check_parameter (
+            s.path ("Upper corner") + index,
             m.upper_corner[d],
             Range::open (m.lower_corner[d],
                          std::numeric_limits<double>::infinity ()),
             "above the lower corner");
+          // The cell sizes and their inverses (the stiffness) must stay
+          // finite: 1e-100 m to 1e100 m.
+          const double width = m.upper_corner[d] - m.lower_corner[d];
+          AssertThrow (width >= 1e-100 && width <= 1e100,
+                       dealii::ExcMessage (
+                         "the mesh width " + core::format_number (width) +
+                         " m along axis " + std::to_string (d) + " ('" +
+                         s.path ("Upper corner") + "' - '" +
+                         s.path ("Lower corner") +
+                         "') is out of range; allowed range: [1e-100, "
+                         "1e100]"));
+        }
         for (const double n : get_list (s, "Subdivisions", dim))
         {
           core::check_parameter (

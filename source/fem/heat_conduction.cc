@@ -9,6 +9,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <demfe/core/parameter_checks.h>
+#include <demfe/core/step_count.h>
 #include <demfe/fem/function_parsing.h>
 #include <demfe/fem/heat_conduction.h>
 #include <demfe/fem/mesh.h>
@@ -44,6 +45,7 @@ namespace demfe::fem
   HeatConduction<dim>::setup ()
   {
     make_mesh (prm.mesh, triangulation);
+    check_boundary_ids (triangulation, prm.boundary_conditions, comm);
     dofs.distribute_dofs (fe);
     owned = dofs.locally_owned_dofs ();
     dealii::DoFTools::extract_locally_relevant_dofs (dofs, relevant);
@@ -98,6 +100,20 @@ namespace demfe::fem
         stiffness.add (local_dofs, cell_k);
         capacity.add (local_dofs, cell_m);
         lumped.add (local_dofs, lumped_values);
+        // LAPACK's eigenvalue routine ends the program on non-finite input.
+        AssertThrow (std::isfinite (cell_k.frobenius_norm ()) &&
+                       std::isfinite (cell_m.frobenius_norm ()),
+                     dealii::ExcMessage (
+                       "the element conductance or capacity is not finite: "
+                       "'Material/Conductivity' = " +
+                       core::format_number (prm.conductivity) +
+                       " W/m/K, 'Material/Density' = " +
+                       core::format_number (prm.density) +
+                       " kg/m^3 or 'Material/Heat capacity' = " +
+                       core::format_number (prm.heat_capacity) +
+                       " J/kg/K overflows a double on cells of " +
+                       core::format_number (cell->minimum_vertex_distance ()) +
+                       " m; allowed: smaller values"));
         eigenvalue = std::max (
           eigenvalue, largest_element_eigenvalue (cell_k, cell_lumped));
       }
@@ -324,8 +340,8 @@ namespace demfe::fem
                                core::Range::left_open (0, critical_step),
                                "the critical step of the explicit scheme");
     }
-    const unsigned int n_steps =
-      steady ? 1 : std::ceil (prm.end_time / dt - 1e-9);
+    const unsigned long n_steps =
+      steady ? 1 : core::step_count (prm.end_time, dt);
     if (!steady)
       dt = prm.end_time / n_steps;
     const double theta = prm.theta;
@@ -393,7 +409,7 @@ namespace demfe::fem
       initial_content = lumped * T;
       if (prm.write_vtu && prm.output_interval > 0)
         output.add_snapshot (0, write_vtu (T, output.directory (), snapshot++));
-      for (unsigned int n = 1; n <= n_steps; ++n)
+      for (unsigned long n = 1; n <= n_steps; ++n)
       {
         const double time = n * dt;
         T_old             = T;
@@ -449,7 +465,7 @@ namespace demfe::fem
     summary["dofs"]          = dofs.n_dofs ();
     summary["ranks"]         = dealii::Utilities::MPI::n_mpi_processes (comm);
     summary["cg_iterations"] = iterations;
-    summary["steps"]         = steady ? 0u : n_steps;
+    summary["steps"]         = steady ? 0ul : n_steps;
     summary["time_step"]     = steady ? 0.0 : dt;
     summary["critical_time_step_explicit"] = critical_step;
     summary["heat_flows"]                  = nlohmann::json::object ();

@@ -3,6 +3,8 @@
 
 #include <deal.II/base/function_parser.h>
 
+#include <demfe/core/parameter_checks.h>
+
 #include <memory>
 #include <string>
 
@@ -26,6 +28,14 @@ namespace demfe::core
 
     double
     value (const double time, const unsigned int component) const;
+
+    /// value(), which must lie in @p range (a factor that must stay
+    /// positive, say): a clear error names the key, the argument and the
+    /// value otherwise.
+    double
+    value_in (const double       time,
+              const unsigned int component,
+              const Range       &range) const;
 
     unsigned int
     n_components () const;

@@ -646,12 +646,15 @@ namespace demfe::dem
                     const double       theta,
                     Parameters        &storage) const
     {
-      Material     a = materials[material_i], b = materials[material_j];
-      const double f = modulus_factor->value (theta, 0);
+      Material a = materials[material_i], b = materials[material_j];
+      // A factor of 0 gave NaN, a negative one attraction.
+      const double f =
+        modulus_factor->value_in (theta, 0, core::Range::positive ());
       a.youngs_modulus *= f;
       b.youngs_modulus *= f;
       ContactLawInput in = input;
-      in.friction *= mu_factor->value (theta, 0);
+      in.friction *=
+        mu_factor->value_in (theta, 0, core::Range::non_negative ());
       storage = Law::make_parameters (a, b, in);
       return storage;
     }

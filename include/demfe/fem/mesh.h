@@ -17,6 +17,14 @@ namespace demfe::fem
   void
   make_mesh (const MeshParameters                              &mesh,
              dealii::parallel::distributed::Triangulation<dim> &triangulation);
+
+  /// Refuses a boundary condition on an id that no boundary face of the
+  /// mesh carries (its load or constraint would be silently lost).
+  template <int dim>
+  void
+  check_boundary_ids (const dealii::Triangulation<dim>     &triangulation,
+                      const std::vector<BoundaryCondition> &conditions,
+                      MPI_Comm                              comm);
 } // namespace demfe::fem
 
 #endif

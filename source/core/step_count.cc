@@ -1,0 +1,23 @@
+#include <deal.II/base/exceptions.h>
+
+#include <demfe/core/parameter_checks.h>
+#include <demfe/core/step_count.h>
+
+#include <cmath>
+
+namespace demfe::core
+{
+  unsigned long
+  step_count (const double end_time, const double time_step)
+  {
+    const double n = std::ceil (end_time / time_step - 1e-9);
+    AssertThrow (time_step > 0. && n <= max_steps,
+                 dealii::ExcMessage (
+                   "parameter 'Time/End time' = " + format_number (end_time) +
+                   " s takes " + format_number (n) + " steps of " +
+                   format_number (time_step) + " s; allowed: at most " +
+                   format_number (max_steps) +
+                   " steps (a shorter run or a larger time step)"));
+    return static_cast<unsigned long> (n);
+  }
+} // namespace demfe::core
