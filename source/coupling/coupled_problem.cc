@@ -31,15 +31,15 @@ namespace demfe::coupling
 {
   namespace
   {
-    /// More FE steps than a run could take: an end time that needs them is
-    /// a mistake (1e300 s, say), refused before the step count overflows.
-    constexpr double max_fe_steps_to_end = 1e12;
-
     /// One of the coupled run's files read by @p read; an error in it
-    /// names the file, since the DEM and FE files share parameter names.
+    /// names the file (and @p note, when given), since the DEM and FE
+    /// files share parameter names.
     template <typename Read>
     auto
-    read_named (const std::string &key, const std::string &file, Read &&read)
+    read_named (const std::string &key,
+                const std::string &file,
+                Read             &&read,
+                const std::string &note = "")
     {
       try
       {
@@ -47,8 +47,9 @@ namespace demfe::coupling
       }
       catch (const std::exception &e)
       {
-        throw dealii::ExcMessage ("in 'Coupling/" + key + "' = '" + file +
-                                  "': " + core::message_of (e));
+        throw dealii::ExcMessage ("in 'Coupling/" + key + "' = '" + file + "'" +
+                                  (note.empty () ? "" : " (" + note + ")") +
+                                  ": " + core::message_of (e));
       }
     }
 
@@ -404,20 +405,19 @@ namespace demfe::coupling
       gravity = scene.gravity.norm ();
       // The DEM's own checks at the coupling's end time (a message names
       // the scene's Time/End time, which Coupling/End time sets).
-      const std::string dem_key =
-        "DEM parameter file" +
-        (cp.end_time > 0. ? "' with 'Time/End time' = 'Coupling/End time"
-                          : std::string ());
       const auto make_dem = [&] ()
       {
         return read_named (
-          dem_key,
+          "DEM parameter file",
           cp.dem_file,
           [&]
           {
             return std::make_unique<dem::Simulation<dim>> (
               scene, std::vector<dem::SurfaceMesh<dim>>{surface->mesh ()});
-          });
+          },
+          cp.end_time > 0. ? "its 'Time/End time' is 'Coupling/End time' = " +
+                               core::format_number (cp.end_time) + " s"
+                           : "");
       };
       double dem_dt = make_dem ()->time_step ();
       if (scheme == Scheme::dynamic || scheme == Scheme::relaxation)
@@ -464,17 +464,10 @@ namespace demfe::coupling
       weight = 1. / sub_steps;
       // The run ends with a whole FE step, the first at or after the end
       // time: DEM sub-steps after the last FE step would never hand their
-      // contact impulse to the body.
+      // contact impulse to the body. The count is at most the DEM's steps,
+      // which its constructor bounded above.
       const double fe_steps_to_end =
         std::max (1., std::ceil (scene.end_time / dt - 1e-9));
-      AssertThrow (fe_steps_to_end <= max_fe_steps_to_end,
-                   dealii::ExcMessage (
-                     "the coupled run's end time " +
-                     core::format_number (scene.end_time) +
-                     " s ('Coupling/End time' or the DEM scene's) takes " +
-                     core::format_number (fe_steps_to_end) + " FE steps of " +
-                     core::format_number (dt) + " s; allowed: at most " +
-                     core::format_number (max_fe_steps_to_end)));
       scene.end_time = fe_steps_to_end * dt;
       // An FE file can also run alone (demfe-fem); here its time settings
       // are the coupling's.
