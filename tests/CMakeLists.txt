@@ -214,6 +214,12 @@ demfe_fem_bad_prm(missing_boundary_id "Boundary condition 0/Boundary id' = 77 na
 demfe_fem_bad_prm(step_count_wrap "Time/End time' = 1 s takes 10000000000000 steps of 1e-13 s" "at most 1000000000000 steps")
 demfe_fem_bad_prm(cell_count "the mesh would have 1000000000000 cells" "at most 10000000")
 demfe_fem_bad_prm(infinite_corner "Mesh/Lower corner\\[0\\]' = -inf")
+# Bad input found while the run goes (a function singular at a node).
+add_test(NAME unit.bad_prm.fem_singular_boundary_function
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fem/check_stopped_run.sh $<TARGET_FILE:demfe-fem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/fem/bad_prm/singular_boundary_function.prm
+          "Boundary condition 0/Function' = '1/\\(x-0.5\\)' is not finite at x = \\(0.5, 0\\), t = 0")
+set_tests_properties(unit.bad_prm.fem_singular_boundary_function PROPERTIES LABELS unit)
 demfe_fem_bad_prm(no_dirichlet "Problem' = 'elasticity' needs at least one" "dirichlet")
 
 # Thermal (section 6): a thermal step above its limit is refused before the

@@ -3,6 +3,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/lapack_full_matrix.h>
 
+#include <demfe/core/parameter_checks.h>
 #include <demfe/fem/dirichlet_nodes.h>
 #include <demfe/fem/function_parsing.h>
 
@@ -26,6 +27,7 @@ namespace demfe::fem
       functions.push_back (parse_function<dim> ("Boundary condition/Function",
                                                 conditions[c].expression,
                                                 fe.n_components ()));
+      expressions.push_back (conditions[c].expression);
       if (conditions[c].type == BoundaryType::dirichlet)
       {
         condition_of.emplace (conditions[c].boundary_id, c);
@@ -80,14 +82,14 @@ namespace demfe::fem
     constraints.reinit (locally_relevant);
     for (const auto &f : functions)
       f->set_time (time);
+    std::optional<Node> bad;
     for (const Node &node : list)
     {
       constraints.add_line (node.dof);
       if (!homogeneous)
-        constraints.set_inhomogeneity (
-          node.dof,
-          functions[node.condition]->value (node.point, node.component));
+        constraints.set_inhomogeneity (node.dof, value_at (node, bad));
     }
+    check_finite (bad, time);
     constraints.close ();
   }
 
@@ -98,11 +100,54 @@ namespace demfe::fem
   {
     for (const auto &f : functions)
       f->set_time (time);
+    std::optional<Node> bad;
     for (const Node &node : list)
       if (node.owned)
-        u[node.dof] =
-          functions[node.condition]->value (node.point, node.component);
+        u[node.dof] = value_at (node, bad);
+    check_finite (bad, time);
     u.compress (dealii::VectorOperation::insert);
+  }
+
+  template <int dim>
+  double
+  DirichletNodes<dim>::value_at (const Node          &node,
+                                 std::optional<Node> &bad) const
+  {
+    const double v =
+      functions[node.condition]->value (node.point, node.component);
+    if (!std::isfinite (v) && !bad)
+      bad = node;
+    return v;
+  }
+
+  template <int dim>
+  void
+  DirichletNodes<dim>::check_finite (const std::optional<Node> &bad,
+                                     const double               time) const
+  {
+    // Every rank throws, or none: a rank alone would leave the others
+    // waiting in the next collective call.
+    const unsigned int any = dealii::Utilities::MPI::max (bad ? 1u : 0u, comm);
+    if (any == 0)
+      return;
+    std::string where = "a node of another rank";
+    if (bad)
+    {
+      where = "x = (";
+      for (unsigned int d = 0; d < dim; ++d)
+        where += (d > 0 ? ", " : "") + core::format_number (bad->point[d]);
+      where += ")";
+    }
+    const unsigned int c = bad ? bad->condition : 0;
+    AssertThrow (
+      false,
+      dealii::ExcMessage (
+        "parameter 'Boundary condition " +
+        (bad ? std::to_string (c) + "/Function' = '" + expressions[c] + "'"
+             : std::string ("/Function'")) +
+        " is not finite at " + where + ", t = " + core::format_number (time) +
+        " (functions are checked at the origin when read); "
+        "allowed: finite values on the boundary"));
   }
 
   template <int dim>

@@ -12,6 +12,8 @@
 #include <demfe/fem/fem_parameters.h>
 
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace demfe::fem
@@ -80,8 +82,19 @@ namespace demfe::fem
     depends_on_time () const;
 
   private:
+    /// The prescribed value of @p node at the time last set; a non-finite
+    /// one (a function parsed at the origin but singular at the node) is
+    /// noted in @p bad.
+    double
+    value_at (const Node &node, std::optional<Node> &bad) const;
+
+    /// Throws on every rank when any rank noted a non-finite value.
+    void
+    check_finite (const std::optional<Node> &bad, const double time) const;
+
     std::vector<Node>                                         list;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> functions;
+    std::vector<std::string>                                  expressions;
     MPI_Comm                                                  comm;
     bool                                                      time_dependent;
   };
