@@ -216,7 +216,7 @@ demfe_fem_bad_prm(cell_count "the mesh would have 1000000000000 cells" "at most 
 demfe_fem_bad_prm(infinite_corner "Mesh/Lower corner\\[0\\]' = -inf")
 # Bad input found while the run goes (a function singular at a node).
 add_test(NAME unit.bad_prm.fem_singular_boundary_function
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fem/check_stopped_run.sh $<TARGET_FILE:demfe-fem>
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh --while-running $<TARGET_FILE:demfe-fem>
           ${CMAKE_CURRENT_SOURCE_DIR}/fem/bad_prm/singular_boundary_function.prm
           "Boundary condition 0/Function' = '1/\\(x-0.5\\)' is not finite at x = \\(0.5, 0\\), t = 0")
 set_tests_properties(unit.bad_prm.fem_singular_boundary_function PROPERTIES LABELS unit)

@@ -2,8 +2,12 @@
 # A bad parameter file must stop the application before it runs: exit code 1
 # (not a crash), a message on stderr matching every given pattern (the key,
 # its value, the allowed range), and no output directory.
-#   check_bad_prm.sh <application> <prm file> <pattern>...
+# With --while-running first, the input is found bad while the run goes: an
+# output directory may exist, but nothing in it may hold NaN or inf.
+#   check_bad_prm.sh [--while-running] <application> <prm file> <pattern>...
 set -u
+running=no
+[[ $1 == --while-running ]] && { running=yes; shift; }
 exe=$1 prm=$2
 shift 2
 work=$(mktemp -d)
@@ -18,6 +22,10 @@ fail=0
 for pattern in "$@"; do
   grep -Eq -- "$pattern" stderr || { echo "FAIL: stderr does not match /$pattern/"; fail=1; }
 done
-[[ ! -e output ]] || { echo "FAIL: an output directory was written"; fail=1; }
+if [[ $running == no ]]; then
+  [[ ! -e output ]] || { echo "FAIL: an output directory was written"; fail=1; }
+elif grep -rEiq 'nan|inf' output 2>/dev/null; then
+  echo "FAIL: the output holds NaN or inf"; fail=1
+fi
 [[ $fail -eq 0 ]] && echo "PASS"
 exit $fail
