@@ -201,6 +201,11 @@ add_test(NAME verification.fem.stress_vtu
           output/fem_cantilever $<TARGET_FILE:demfe-fem> ${PRM_DIR}/fem_cantilever.prm
   WORKING_DIRECTORY ${TEST_OUTPUT}/fem/stress_vtu)
 set_tests_properties(verification.fem.stress_vtu PROPERTIES LABELS verification)
+# The damped critical step against the formula in 50-digit arithmetic.
+add_test(NAME verification.fem.rayleigh_step
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fem/check_rayleigh_step.py
+          $<TARGET_FILE:demfe-fem> ${PRM_DIR}/fem_bar_vibration.prm ${TEST_OUTPUT}/fem/rayleigh_step)
+set_tests_properties(verification.fem.rayleigh_step PROPERTIES LABELS verification)
 add_test(NAME mpi.fem.stress_vtu
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fem/check_stress_vtu.py
           output/fem_cantilever ${DEMFE_MPIEXEC} -np ${DEMFE_MPI_RANKS}
@@ -218,9 +223,32 @@ demfe_fem_bad_prm(infinite_corner "Mesh/Lower corner\\[0\\]' = -inf")
 add_test(NAME unit.bad_prm.fem_singular_boundary_function
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh --while-running $<TARGET_FILE:demfe-fem>
           ${CMAKE_CURRENT_SOURCE_DIR}/fem/bad_prm/singular_boundary_function.prm
-          "Boundary condition 0/Function' = '1/\\(x-0.5\\)' is not finite at x = \\(0.5, 0\\), t = 0")
+          "Boundary condition 0/Function' = '1/\\(x-0.5\\)' is not finite \\(-?inf\\) at x = \\(0.5, 0\\), t = 0")
 set_tests_properties(unit.bad_prm.fem_singular_boundary_function PROPERTIES LABELS unit)
 demfe_fem_bad_prm(no_dirichlet "Problem' = 'elasticity' needs at least one" "dirichlet")
+demfe_fem_bad_prm(free_translation "leave rigid-body motions free: translation in y;" "allowed: conditions that fix every translation and rotation")
+demfe_fem_bad_prm(free_rotation "leave rigid-body motions free: translation in y; translation in z; rotation about x \\(rotations about \\(0.3947368421[0-9]*, 0.3947368421[0-9]*, 0.3947368421[0-9]*\\)")
+# Input functions finite at the origin but not where they are evaluated: the
+# run stops once it has begun (its output may exist, none of it NaN).
+function(demfe_fem_bad_while_running name pattern)
+  add_test(NAME unit.bad_prm.fem_${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh --while-running $<TARGET_FILE:demfe-fem>
+            ${CMAKE_CURRENT_SOURCE_DIR}/fem/bad_prm/${name}.prm "${pattern}")
+  set_tests_properties(unit.bad_prm.fem_${name} PROPERTIES LABELS unit)
+endfunction()
+demfe_fem_bad_while_running(singular_body_force
+  "Loads/Body force' = '0; sqrt\\(0.5-x\\)' is not finite \\(-?nan\\) at x = \\(0.55283121635[0-9]*, 0.10566243270[0-9]*\\), t = 1")
+demfe_fem_bad_while_running(singular_heat_source
+  "Loads/Heat source' = '1/sqrt\\(0.7-x\\)' is not finite \\(-?nan\\) at x = \\(0.80283121635[0-9]*, 0.05283121635[0-9]*\\)")
+demfe_fem_bad_while_running(singular_initial_temperature
+  "Initial conditions/Temperature' = 'sqrt\\(0.5-x\\)' is not finite \\(-?nan\\) at x = \\(0.75, 0\\)")
+# Every rank stops on a value one rank found (none waits in a collective).
+string(REPLACE ";" " " demfe_mpi_launch "${DEMFE_MPIEXEC};-np;${DEMFE_MPI_RANKS}")
+add_test(NAME mpi.bad_prm.fem_singular_body_force
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh --while-running --launch "${demfe_mpi_launch}"
+          $<TARGET_FILE:demfe-fem> ${CMAKE_CURRENT_SOURCE_DIR}/fem/bad_prm/singular_body_force.prm
+          "Loads/Body force' = '0; sqrt\\(0.5-x\\)' is not finite")
+set_tests_properties(mpi.bad_prm.fem_singular_body_force PROPERTIES LABELS mpi PROCESSORS ${DEMFE_MPI_RANKS} TIMEOUT 120)
 
 # Thermal (section 6): a thermal step above its limit is refused before the
 # run, and with the override the run stops by itself.

@@ -5,8 +5,10 @@
 
 #include <demfe/core/parameter_checks.h>
 #include <demfe/fem/dirichlet_nodes.h>
+#include <demfe/fem/finite_values.h>
 #include <demfe/fem/function_parsing.h>
 
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -82,14 +84,14 @@ namespace demfe::fem
     constraints.reinit (locally_relevant);
     for (const auto &f : functions)
       f->set_time (time);
-    std::optional<Node> bad;
+    NonFiniteValue<dim> bad;
     for (const Node &node : list)
     {
       constraints.add_line (node.dof);
       if (!homogeneous)
         constraints.set_inhomogeneity (node.dof, value_at (node, bad));
     }
-    check_finite (bad, time);
+    bad.check (comm, time, "on the boundary");
     constraints.close ();
   }
 
@@ -100,54 +102,148 @@ namespace demfe::fem
   {
     for (const auto &f : functions)
       f->set_time (time);
-    std::optional<Node> bad;
+    NonFiniteValue<dim> bad;
     for (const Node &node : list)
       if (node.owned)
         u[node.dof] = value_at (node, bad);
-    check_finite (bad, time);
+    bad.check (comm, time, "on the boundary");
     u.compress (dealii::VectorOperation::insert);
   }
 
   template <int dim>
   double
   DirichletNodes<dim>::value_at (const Node          &node,
-                                 std::optional<Node> &bad) const
+                                 NonFiniteValue<dim> &bad) const
   {
-    const double v =
-      functions[node.condition]->value (node.point, node.component);
-    if (!std::isfinite (v) && !bad)
-      bad = node;
-    return v;
+    return bad.note (
+      functions[node.condition]->value (node.point, node.component),
+      "Boundary condition " + std::to_string (node.condition) + "/Function",
+      expressions[node.condition],
+      node.point);
   }
 
   template <int dim>
-  void
-  DirichletNodes<dim>::check_finite (const std::optional<Node> &bad,
-                                     const double               time) const
+  std::string
+  DirichletNodes<dim>::free_rigid_motion () const
   {
-    // Every rank throws, or none: a rank alone would leave the others
-    // waiting in the next collective call.
-    const unsigned int any = dealii::Utilities::MPI::max (bad ? 1u : 0u, comm);
-    if (any == 0)
-      return;
-    std::string where = "a node of another rank";
-    if (bad)
+    constexpr unsigned int n_modes = dim + dim * (dim - 1) / 2;
+    // Rotations about the centre of the prescribed nodes, scaled by their
+    // spread, weigh as much as the translations in the Gram matrix below.
+    std::vector<double> sums (dim + 1, 0.);
+    for (const Node &node : list)
+      if (node.owned)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          sums[d] += node.point[d];
+        sums[dim] += 1;
+      }
+    dealii::Utilities::MPI::sum (sums, comm, sums);
+    if (sums[dim] == 0)
+      return "every translation and rotation (no node is prescribed)";
+    dealii::Point<dim> centre;
+    for (unsigned int d = 0; d < dim; ++d)
+      centre[d] = sums[d] / sums[dim];
+    double spread = 0;
+    for (const Node &node : list)
+      if (node.owned)
+        spread = std::max (spread, node.point.distance (centre));
+    spread = dealii::Utilities::MPI::max (spread, comm);
+    if (spread == 0)
+      spread = 1;
+
+    // G = sum over prescribed dofs of r r^T, r the modes' values there: a
+    // mode is free exactly when G has it in its null space.
+    std::vector<double> gram (n_modes * n_modes, 0.);
+    for (const Node &node : list)
+      if (node.owned)
+      {
+        const dealii::Tensor<1, dim> p = (node.point - centre) / spread;
+        std::array<double, n_modes>  r{};
+        r[node.component] = 1;
+        if constexpr (dim == 2)
+          r[2] = node.component == 0 ? -p[1] : p[0];
+        else
+          // Rotation about axis a: (e_a x p)_c.
+          for (unsigned int a = 0; a < 3; ++a)
+            r[3 + a] = node.component == (a + 1) % 3 ? -p[(a + 2) % 3]
+                       : node.component == (a + 2) % 3 ? p[(a + 1) % 3]
+                                                       : 0.;
+        for (unsigned int i = 0; i < n_modes; ++i)
+          for (unsigned int j = 0; j < n_modes; ++j)
+            gram[i * n_modes + j] += r[i] * r[j];
+      }
+    dealii::Utilities::MPI::sum (gram, comm, gram);
+    dealii::LAPACKFullMatrix<double> g (n_modes);
+    double                           trace = 0;
+    for (unsigned int i = 0; i < n_modes; ++i)
     {
-      where = "x = (";
-      for (unsigned int d = 0; d < dim; ++d)
-        where += (d > 0 ? ", " : "") + core::format_number (bad->point[d]);
-      where += ")";
+      trace += gram[i * n_modes + i];
+      for (unsigned int j = 0; j < n_modes; ++j)
+        g (i, j) = gram[i * n_modes + j];
     }
-    const unsigned int c = bad ? bad->condition : 0;
-    AssertThrow (
-      false,
-      dealii::ExcMessage (
-        "parameter 'Boundary condition " +
-        (bad ? std::to_string (c) + "/Function' = '" + expressions[c] + "'"
-             : std::string ("/Function'")) +
-        " is not finite at " + where + ", t = " + core::format_number (time) +
-        " (functions are checked at the origin when read); "
-        "allowed: finite values on the boundary"));
+    dealii::Vector<double>     eigenvalues;
+    dealii::FullMatrix<double> eigenvectors;
+    g.compute_eigenvalues_symmetric (
+      -1., 2 * trace + 1, 0., eigenvalues, eigenvectors);
+    // Name the modes that carry each free motion.
+    const std::array<std::string, n_modes> names = [] {
+      if constexpr (dim == 2)
+        return std::array<std::string, 3>{
+          {"translation in x", "translation in y", "rotation in the x-y plane"}};
+      else
+        return std::array<std::string, 6>{{"translation in x",
+                                           "translation in y",
+                                           "translation in z",
+                                           "rotation about x",
+                                           "rotation about y",
+                                           "rotation about z"}};
+    }();
+    // The free unit modes when they span the null space (a deterministic
+    // answer), otherwise the null eigenvectors' dominant modes.
+    const double zero = 1e-10 * eigenvalues (n_modes - 1);
+    std::vector<unsigned int> unit_modes;
+    unsigned int              nullity = 0;
+    for (unsigned int m = 0; m < n_modes; ++m)
+    {
+      nullity += eigenvalues (m) <= zero;
+      if (gram[m * n_modes + m] <= zero)
+        unit_modes.push_back (m);
+    }
+    std::vector<std::vector<unsigned int>> free_motions;
+    if (unit_modes.size () == nullity)
+      for (const unsigned int k : unit_modes)
+        free_motions.push_back ({k});
+    else
+      for (unsigned int m = 0; m < nullity; ++m)
+      {
+        double largest = 0;
+        for (unsigned int k = 0; k < n_modes; ++k)
+          largest = std::max (largest, std::abs (eigenvectors (k, m)));
+        free_motions.emplace_back ();
+        for (unsigned int k = 0; k < n_modes; ++k)
+          if (std::abs (eigenvectors (k, m)) > 0.5 * largest)
+            free_motions.back ().push_back (k);
+      }
+    std::string motions;
+    bool        rotation = false;
+    for (const auto &modes : free_motions)
+    {
+      std::string motion;
+      for (const unsigned int k : modes)
+      {
+        motion += (motion.empty () ? "" : " with ") + names[k];
+        rotation = rotation || k >= dim;
+      }
+      motions += (motions.empty () ? "" : "; ") + motion;
+    }
+    if (rotation)
+    {
+      motions += " (rotations about (";
+      for (unsigned int d = 0; d < dim; ++d)
+        motions += (d > 0 ? ", " : "") + core::format_number (centre[d]);
+      motions += "), the centre of the prescribed nodes)";
+    }
+    return motions;
   }
 
   template <int dim>

@@ -14,6 +14,7 @@
 
 #include <demfe/core/parameter_checks.h>
 #include <demfe/fem/elasticity.h>
+#include <demfe/fem/finite_values.h>
 #include <demfe/fem/function_parsing.h>
 #include <demfe/fem/mesh.h>
 #include <demfe/fem/point_evaluation.h>
@@ -129,6 +130,23 @@ namespace demfe::fem
     dealii::DoFTools::extract_locally_relevant_dofs (dofs, relevant);
     dirichlet =
       std::make_unique<DirichletNodes<dim>> (dofs, prm.boundary_conditions);
+    // The implicit static solve needs K regular; dynamic relaxation and
+    // the dynamic schemes integrate M a = f - K u, which stays defined.
+    if (prm.problem == Problem::elasticity)
+    {
+      const std::string free = dirichlet->free_rigid_motion ();
+      AssertThrow (free.empty (),
+                   dealii::ExcMessage (
+                     "the Dirichlet conditions ('Boundary condition "
+                     "<i>/Boundary id' and '/Components') leave rigid-body "
+                     "motions free: " +
+                     free +
+                     "; the static problem 'Problem' = 'elasticity' is "
+                     "singular; allowed: conditions that fix every "
+                     "translation and rotation (or 'Problem' = "
+                     "'dynamic_relaxation' when no load drives the free "
+                     "motions)"));
+    }
 
     dealii::DynamicSparsityPattern dsp (relevant);
     dealii::DoFTools::make_sparsity_pattern (dofs, dsp);
@@ -251,6 +269,7 @@ namespace demfe::fem
     dealii::Vector<double>        cell_rhs (n), value (dim);
     std::vector<dealii::types::global_dof_index> local_dofs (n);
     std::vector<double> integrals (tractions.size () * dim, 0.0);
+    NonFiniteValue<dim> bad;
     for (const auto &cell : dofs.active_cell_iterators ())
       if (cell->is_locally_owned ())
       {
@@ -259,6 +278,11 @@ namespace demfe::fem
         for (unsigned int q = 0; q < quadrature.size (); ++q)
         {
           body_force->vector_value (fe_values.quadrature_point (q), value);
+          for (unsigned int d = 0; d < dim; ++d)
+            bad.note (value (d),
+                      "Loads/Body force",
+                      prm.body_force,
+                      fe_values.quadrature_point (q));
           for (unsigned int i = 0; i < n; ++i)
           {
             const unsigned int c = fe.system_to_component_index (i).first;
@@ -279,6 +303,12 @@ namespace demfe::fem
                   tractions[b]->vector_value (face_values.quadrature_point (q),
                                               value);
                   for (unsigned int d = 0; d < dim; ++d)
+                    bad.note (value (d),
+                              "Boundary condition " + std::to_string (b) +
+                                "/Function",
+                              prm.boundary_conditions[b].expression,
+                              face_values.quadrature_point (q));
+                  for (unsigned int d = 0; d < dim; ++d)
                     integrals[b * dim + d] += value (d) * face_values.JxW (q);
                   for (unsigned int i = 0; i < n; ++i)
                   {
@@ -294,6 +324,7 @@ namespace demfe::fem
         force.add (local_dofs, cell_rhs);
       }
     force.compress (dealii::VectorOperation::add);
+    bad.check (comm, time, "in the body and on its Neumann boundaries");
     force *= load_factor;
     dealii::Utilities::MPI::sum (integrals, comm, integrals);
     for (unsigned int b = 0; b < tractions.size (); ++b)
@@ -369,6 +400,11 @@ namespace demfe::fem
     dirichlet->apply (time, displacement);
     cg.solve (system, displacement, rhs, amg);
     constraints.distribute (displacement);
+    check_finite_solution (displacement,
+                           "the displacement",
+                           time,
+                           "the loads were finite, the solve failed "
+                           "(a stiffness of extreme contrast?)");
     return control.last_step ();
   }
 
@@ -618,6 +654,7 @@ namespace demfe::fem
     VectorType v (owned, comm);
     dealii::VectorTools::interpolate (
       dofs, *parse_function<dim> (key, expression, dim), v);
+    check_interpolated (dofs, v, key, expression);
     return v;
   }
 

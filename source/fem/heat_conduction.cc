@@ -11,6 +11,7 @@
 #include <demfe/core/parameter_checks.h>
 #include <demfe/core/step_count.h>
 #include <demfe/fem/function_parsing.h>
+#include <demfe/fem/finite_values.h>
 #include <demfe/fem/heat_conduction.h>
 #include <demfe/fem/mesh.h>
 #include <demfe/fem/point_evaluation.h>
@@ -156,6 +157,7 @@ namespace demfe::fem
     dealii::Vector<double>        cell_rhs (n);
     std::vector<dealii::types::global_dof_index> local_dofs (n);
     std::vector<double> integrals (fluxes.size (), 0.0);
+    NonFiniteValue<dim> bad;
     for (const auto &cell : dofs.active_cell_iterators ())
       if (cell->is_locally_owned ())
       {
@@ -163,7 +165,11 @@ namespace demfe::fem
         fe_values.reinit (cell);
         for (unsigned int q = 0; q < quadrature.size (); ++q)
         {
-          const double s = source->value (fe_values.quadrature_point (q));
+          const double s = bad.note (
+            source->value (fe_values.quadrature_point (q)),
+            "Loads/Heat source",
+            prm.heat_source,
+            fe_values.quadrature_point (q));
           for (unsigned int i = 0; i < n; ++i)
             cell_rhs (i) +=
               s * fe_values.shape_value (i, q) * fe_values.JxW (q);
@@ -177,8 +183,11 @@ namespace demfe::fem
                 face_values.reinit (cell, f);
                 for (unsigned int q = 0; q < face_quadrature.size (); ++q)
                 {
-                  const double flux =
-                    fluxes[b]->value (face_values.quadrature_point (q));
+                  const double flux = bad.note (
+                    fluxes[b]->value (face_values.quadrature_point (q)),
+                    "Boundary condition " + std::to_string (b) + "/Function",
+                    prm.boundary_conditions[b].expression,
+                    face_values.quadrature_point (q));
                   integrals[b] += flux * face_values.JxW (q);
                   for (unsigned int i = 0; i < n; ++i)
                     cell_rhs (i) += flux * face_values.shape_value (i, q) *
@@ -189,6 +198,7 @@ namespace demfe::fem
         f.add (local_dofs, cell_rhs);
       }
     f.compress (dealii::VectorOperation::add);
+    bad.check (comm, time, "in the body and on its Neumann boundaries");
     dealii::Utilities::MPI::sum (integrals, comm, applied_fluxes);
     if (nodal_heat)
     {
@@ -358,6 +368,10 @@ namespace demfe::fem
       auto initial = parse_function<dim> (
         "Initial conditions/Temperature", prm.initial_temperature, 1);
       dealii::VectorTools::interpolate (dofs, *initial, T);
+      check_interpolated (dofs,
+                          T,
+                          "Initial conditions/Temperature",
+                          prm.initial_temperature);
     }
     VectorType f_old, f_new, rhs (owned, comm), tmp (owned, comm),
       reaction (owned, comm), T_old (owned, comm);
@@ -381,6 +395,11 @@ namespace demfe::fem
         flows[b] = prm.boundary_conditions[b].type == BoundaryType::dirichlet
                      ? sums[b][0]
                      : applied_fluxes[b];
+      check_finite_solution (T,
+                             "the temperature",
+                             time,
+                             "the sources and boundary values were finite, "
+                             "the step failed (reduce Time/Time step)");
       std::vector<double> row = {time, lumped * T, T.linfty_norm ()};
       row.insert (row.end (), flows.begin (), flows.end ());
       output.history_row (row);
@@ -550,6 +569,10 @@ namespace demfe::fem
     auto initial = parse_function<dim> (
       "Initial conditions/Temperature", prm.initial_temperature, 1);
     dealii::VectorTools::interpolate (dofs, *initial, temperature);
+    check_interpolated (dofs,
+                        temperature,
+                        "Initial conditions/Temperature",
+                        prm.initial_temperature);
     dirichlet->apply (0, temperature);
     heat_input (0, step_input);
     step_reaction.reinit (owned, comm);

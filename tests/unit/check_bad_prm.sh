@@ -3,17 +3,21 @@
 # (not a crash), a message on stderr matching every given pattern (the key,
 # its value, the allowed range), and no output directory.
 # With --while-running first, the input is found bad while the run goes: an
-# output directory may exist, but nothing in it may hold NaN or inf.
-#   check_bad_prm.sh [--while-running] <application> <prm file> <pattern>...
+# output directory may exist, but nothing in it may hold NaN or inf. With
+# --launch "<launcher>" (e.g. "mpirun -np 2") the application runs under it:
+# every rank must stop, none may hang.
+#   check_bad_prm.sh [--while-running] [--launch <launcher>] <application>
+#                    <prm file> <pattern>...
 set -u
-running=no
+running=no launch=()
 [[ $1 == --while-running ]] && { running=yes; shift; }
+[[ $1 == --launch ]] && { read -ra launch <<<"$2"; shift 2; }
 exe=$1 prm=$2
 shift 2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
-"$exe" "$prm" >stdout 2>stderr
+"${launch[@]}" "$exe" "$prm" >stdout 2>stderr
 rc=$?
 echo "exit code $rc; stderr:"
 cat stderr

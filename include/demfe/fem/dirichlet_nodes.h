@@ -10,9 +10,9 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <demfe/fem/fem_parameters.h>
+#include <demfe/fem/finite_values.h>
 
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -81,16 +81,19 @@ namespace demfe::fem
     bool
     depends_on_time () const;
 
+    /// A rigid-body motion of a vector problem (dim translations, dim (dim -
+    /// 1) / 2 rotations) that vanishes at every prescribed node, so that
+    /// the static stiffness is singular: its description, or empty when
+    /// the conditions fix the body. Collective.
+    std::string
+    free_rigid_motion () const;
+
   private:
     /// The prescribed value of @p node at the time last set; a non-finite
     /// one (a function parsed at the origin but singular at the node) is
     /// noted in @p bad.
     double
-    value_at (const Node &node, std::optional<Node> &bad) const;
-
-    /// Throws on every rank when any rank noted a non-finite value.
-    void
-    check_finite (const std::optional<Node> &bad, const double time) const;
+    value_at (const Node &node, NonFiniteValue<dim> &bad) const;
 
     std::vector<Node>                                         list;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> functions;
