@@ -92,7 +92,12 @@ demfe_bad_prm(surface_material "Walls/Surface 0/Material' = 2" "\\[0, 0\\]")
 demfe_bad_prm(surface_bonds "Bonds' = true is not supported" "Number of surfaces' = 1")
 demfe_bad_prm(surface_polyline "Walls/Surface 0/Vertices' = '0, 0; 1': entry '1' must be 'x, y'")
 demfe_bad_prm(cylinder_radius "Walls/Cylinder 0/Radius' = -0.05" "\\(0, inf\\)")
-demfe_bad_prm(cylinder_axis_zero "Walls/Cylinder 0/Axis' = '0, 0, 0' must not be the zero vector")
+demfe_bad_prm(cylinder_axis_zero "Walls/Cylinder 0/Axis' = '0, 0, 0' must be a finite vector other than zero")
+# Axes of length 1e-170 and 1e300 are directions: the drum's wrong side found.
+demfe_bad_prm(cylinder_axis_tiny "Walls/Cylinder 0/Radius' = 0.05 \\(Side = inside\\): particle 0" "wrong side of the surface, at 0.02 m beyond it")
+demfe_bad_prm(cylinder_axis_huge "Walls/Cylinder 0/Radius' = 0.05 \\(Side = inside\\): particle 0" "wrong side of the surface, at 0.02 m beyond it")
+demfe_bad_prm(surface_scale "Walls/Surface 0/Scale' = 1e\\+300" "\\[1e-12, 1000000000000\\]")
+demfe_bad_prm(box_narrow "Walls/Box' = '-1, -0.0075, -1; 1, 0.0075, 1' is 0.015 m wide along y" "diameter 0.02 m")
 demfe_bad_prm(cylinder_axis_2d "Walls/Cylinder 0/Axis' = '0, 0, 1' is not used in 2D" "allowed: empty")
 demfe_bad_prm(cylinder_wrong_side "Walls/Cylinder 0/Radius' = 0.05 \\(Side = inside\\): particle 0" "wrong side" "allowed: centres on the inside")
 demfe_bad_prm(cylinder_overlap "Walls/Cylinder 0/Radius' = 0.05 \\(Side = outside\\): particle 0" "overlap of 0.6 of its radius" "at most 0.5")
@@ -140,6 +145,10 @@ add_test(NAME unit.progress_format
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_progress_format.py $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/periodic_gas.prm ${TEST_OUTPUT}/progress_format)
 set_tests_properties(unit.progress_format PROPERTIES LABELS unit)
+add_test(NAME unit.pour_truncated
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_pour_truncated.py $<TARGET_FILE:demfe-dem>
+          ${PRM_DIR}/pour_box.prm ${TEST_OUTPUT}/pour_truncated)
+set_tests_properties(unit.pour_truncated PROPERTIES LABELS unit)
 add_test(NAME unit.wall_snapshots
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_wall_snapshots.py $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes ${TEST_OUTPUT}/wall_snapshots)

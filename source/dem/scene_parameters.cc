@@ -151,11 +151,18 @@ namespace demfe::dem
     dealii::Tensor<1, dim>
     read_direction (const PrmScope &p, const std::string &key)
     {
-      const dealii::Tensor<1, dim> a = p.get_tensor<dim> (key);
-      AssertThrow (a.norm () > 0.,
+      dealii::Tensor<1, dim> a       = p.get_tensor<dim> (key);
+      double                 largest = 0.;
+      for (unsigned int d = 0; d < dim; ++d)
+        largest = std::max (largest, std::abs (a[d]));
+      AssertThrow (largest > 0. && std::isfinite (largest),
                    dealii::ExcMessage ("parameter '" + p.path (key) + "' = '" +
                                        p.get (key) +
-                                       "' must not be the zero vector"));
+                                       "' must be a finite vector other than "
+                                       "zero"));
+      // Scaled first: the norm of (1e300, 0, 0) overflows, that of
+      // (1e-170, 0, 0) underflows to 0.
+      a /= largest;
       return a / a.norm ();
     }
 
@@ -270,6 +277,38 @@ namespace demfe::dem
             core::format_number (least) +
             " m; allowed: extent >= " + core::format_number (least) +
             " m (a particle must not reach two images of another)"));
+    }
+
+    /// Refuse a Box narrower than a particle along an axis it closes with
+    /// two planes (walls from index @p first_box_wall on): such a particle
+    /// overlaps a plane from the start.
+    template <int dim>
+    void
+    check_box_width (const PrmScope             &walls,
+                     const SceneParameters<dim> &s,
+                     const std::size_t           first_box_wall)
+    {
+      double largest = 0.;
+      for (const ParticleInput<dim> &in : s.particles)
+        largest = std::max (largest, in.radius);
+      if (s.insertion.method != InsertionMethod::none)
+        largest = std::max (largest, s.insertion.radius.largest ());
+      for (unsigned int d = 0; d < dim; ++d)
+      {
+        unsigned int sides = 0;
+        for (std::size_t w = first_box_wall; w < s.walls.size (); ++w)
+          sides += s.walls[w].normal[d] != 0.;
+        AssertThrow (
+          sides < 2 || s.periodic.length[d] > 2. * largest,
+          dealii::ExcMessage (
+            "parameter '" + walls.path ("Box") + "' = '" + walls.get ("Box") +
+            "' is " + core::format_number (s.periodic.length[d]) +
+            " m wide along " + std::string (1, "xyz"[d]) +
+            ", not above the largest particle diameter " +
+            core::format_number (2. * largest) +
+            " m; allowed: a width above it along every axis closed by two "
+            "planes"));
+      }
     }
 
     /// Refuse an insertion region that reaches beyond the periodic extent
@@ -402,7 +441,10 @@ namespace demfe::dem
                        const std::string &prm_file,
                        const unsigned int material)
     {
-      const double scale = p.get_double ("Scale", Range::positive ());
+      // A unit conversion: beyond 12 orders of magnitude the facet normals
+      // (cross products of edges) overflow or underflow a double.
+      const double scale =
+        p.get_double ("Scale", Range::closed (1e-12, 1e12));
       const dealii::Tensor<1, dim> offset = p.get_tensor<dim> ("Offset");
       const std::string            file   = p.get ("File");
       const std::string            points = p.get ("Vertices");
@@ -1184,7 +1226,8 @@ namespace demfe::dem
       prm.declare_entry ("Scale",
                          "1",
                          Double (),
-                         "Factor on the coordinates (e.g. 1e-3 for mm), > 0.");
+                         "Factor on the coordinates (e.g. 1e-3 for mm), in "
+                         "[1e-12, 1e12].");
       prm.declare_entry ("Offset",
                          zero_vector,
                          Anything (),
@@ -1475,6 +1518,7 @@ namespace demfe::dem
                             std::make_move_iterator (from_file.end ()));
       }
     }
+    std::size_t first_box_wall = 0;
     {
       PrmScope ws (prm, "Walls");
       for (unsigned int w = 0; w < counts.n_walls; ++w)
@@ -1495,6 +1539,7 @@ namespace demfe::dem
         add_cylinder (
           PrmScope (ws, numbered ("Cylinder", k)), check_material, s);
       s.periodic.axis = parse_periodic_axes<dim> (ws);
+      first_box_wall = s.walls.size ();
       if (!ws.get ("Box").empty ())
         add_box_walls (ws, check_material (ws, "Box material"), s);
       AssertThrow (
@@ -1546,6 +1591,7 @@ namespace demfe::dem
     }
     check_particles_against_cylinders (counts, s);
     check_periodic_extent (s);
+    check_box_width (PrmScope (prm, "Walls"), s, first_box_wall);
     return s;
   }
 

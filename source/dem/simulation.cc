@@ -651,6 +651,26 @@ namespace demfe::dem
       << "\n  critical time step " << dt_critical
       << " s (eqs. 14-16), time step " << dt << " s = " << dt / dt_critical
       << " x critical, " << steps << " steps to t = " << steps * dt << " s";
+    if (pouring)
+    {
+      // Batch k is due at k x interval: say so when the run ends before
+      // the last one rather than pour fewer particles unannounced.
+      const InsertionInput<dim> &in = parameters.insertion;
+      const double batches = std::ceil (double (in.n_particles) /
+                                        in.particles_per_batch);
+      const double last    = (batches - 1) * in.interval;
+      const double end     = steps * dt + 0.5 * dt;
+      if (last > end)
+        s << "\n  note: pouring 'Insertion/Number of particles' = "
+          << in.n_particles << " in batches of 'Particles per insertion' = "
+          << in.particles_per_batch << " every 'Insertion interval' = "
+          << in.interval << " s ends at t = " << last
+          << " s, after the end of the run: it pours at most "
+          << std::min<double> (in.n_particles,
+                               (std::floor (end / in.interval) + 1) *
+                                 in.particles_per_batch)
+          << " of them (summary.json: inserted_particles)";
+    }
     return s.str ();
   }
 
@@ -1282,7 +1302,10 @@ namespace demfe::dem
 
     summary["number_of_particles"] = particles.size ();
     if (pouring)
-      summary["inserted_particles"] = pouring->n_inserted ();
+    {
+      summary["inserted_particles"]  = pouring->n_inserted ();
+      summary["particles_to_insert"] = parameters.insertion.n_particles;
+    }
     if (s.removal)
       summary["removed_particles"] = n_removed;
     summary["stability_monitor"] = monitor.summary ();
