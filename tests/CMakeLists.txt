@@ -74,6 +74,8 @@ demfe_bad_prm(probe_wall "Output/Probe walls' names wall 1" "\\[0, 1\\)")
 demfe_bad_prm(particle_file_column "Particle file' = '.*particle_file_column.csv', line 1: unknown column 'vq'" "allowed columns: x, y, z, r, vx, vy, vz, wx, wy, wz, material")
 demfe_bad_prm(particle_file_count "Particle file' = '.*particle_file_count.csv', line 3: expected 5 numbers, one per column of the header")
 demfe_bad_prm(particle_file_no_radius "Particle file' = '.*particle_file_no_radius.csv', line 1: the header lacks the column 'r'" "required: x, y, z, r")
+demfe_bad_prm(particle_file_empty_field "Particle file' = '.*particle_file_empty_field.csv', line 3: field 3 is empty" "allowed: a value in every field")
+demfe_bad_prm(walton_braun_unloading "Walton-Braun unloading stiffness' = 1 N/m is below the loading stiffness k_L = " "eq. 77" "allowed range: \\[")
 demfe_bad_prm(particle_file_bom "Particle file' = '.*particle_file_bom.csv', line 3: radius = 0 " "\\(0, inf\\)")
 demfe_bad_prm(tiny_radius "particle 0 \\(radius 1e-300 m, density .* has a mass of 0 kg" "allowed: a radius and density")
 demfe_bad_prm(insertion_deviation "Insertion/Radius standard deviation' = -0.0001" "\\(0, inf\\)")
@@ -84,7 +86,7 @@ demfe_bad_prm(insertion_count "asks for 5000 particles but only [0-9]+ could be 
 demfe_bad_prm(insertion_lattice_pour "Insertion/Insertion interval' = 0.01" "Method = random")
 demfe_bad_prm(box_malformed "Walls/Box' = '0, 0; 1, 1, 1'" "lower < upper")
 demfe_bad_prm(box_open_face "Walls/Box open faces' names the face 'roof'" "top, bottom")
-demfe_bad_prm(restart_missing "Restart/File' = '.*no_such_checkpoint.bin'" "cannot be read")
+demfe_bad_prm(restart_missing "Restart/File' = '.*no_such_checkpoint.bin': no such file")
 demfe_bad_prm(restart_foreign "Restart/File' = '.*negative_skin.prm'" "not a demfe checkpoint")
 demfe_bad_prm(surface_missing_file "Walls/Surface 0/File' = '.*no_such_file.stl': the file does not exist")
 demfe_bad_prm(surface_bad_stl "Walls/Surface 0/File' = '.*not_an_stl.stl' is not a readable STL file")
@@ -235,14 +237,16 @@ add_test(NAME unit.bad_prm.fem_singular_boundary_function
           "Boundary condition 0/Function' = '1/\\(x-0.5\\)' is not finite \\(-?inf\\) at x = \\(0.5, 0\\), t = 0")
 set_tests_properties(unit.bad_prm.fem_singular_boundary_function PROPERTIES LABELS unit)
 demfe_fem_bad_prm(no_dirichlet "Problem' = 'elasticity' needs at least one" "dirichlet")
+demfe_fem_bad_prm(output_directory "Output/Directory' = '/dev/null/demfe': cannot create the directory")
+demfe_fem_bad_prm(cylinder_radius "Mesh/Radius' = 1e-300" "\\[1e-100, 1e\\+100\\]")
 demfe_fem_bad_prm(free_translation "leave rigid-body motions free: translation in y;" "allowed: conditions that fix every translation and rotation")
 demfe_fem_bad_prm(free_rotation "leave rigid-body motions free: translation in y; translation in z; rotation about x \\(rotations about \\(0.3947368421[0-9]*, 0.3947368421[0-9]*, 0.3947368421[0-9]*\\)")
 # Input functions finite at the origin but not where they are evaluated: the
 # run stops once it has begun (its output may exist, none of it NaN).
-function(demfe_fem_bad_while_running name pattern)
+function(demfe_fem_bad_while_running name)
   add_test(NAME unit.bad_prm.fem_${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh --while-running $<TARGET_FILE:demfe-fem>
-            ${CMAKE_CURRENT_SOURCE_DIR}/fem/bad_prm/${name}.prm "${pattern}")
+            ${CMAKE_CURRENT_SOURCE_DIR}/fem/bad_prm/${name}.prm ${ARGN})
   set_tests_properties(unit.bad_prm.fem_${name} PROPERTIES LABELS unit)
 endfunction()
 demfe_fem_bad_while_running(singular_body_force
@@ -251,6 +255,25 @@ demfe_fem_bad_while_running(singular_heat_source
   "Loads/Heat source' = '1/sqrt\\(0.7-x\\)' is not finite \\(-?nan\\) at x = \\(0.80283121635[0-9]*, 0.05283121635[0-9]*\\)")
 demfe_fem_bad_while_running(singular_initial_temperature
   "Initial conditions/Temperature' = 'sqrt\\(0.5-x\\)' is not finite \\(-?nan\\) at x = \\(0.75, 0\\)")
+demfe_fem_bad_while_running(exact_solution_nan
+  "Verification/Exact solution' = 'sqrt\\(0.5-x\\)' is not finite everywhere in the domain")
+demfe_fem_bad_while_running(cg_max_iterations
+  "CG on the static elasticity system did not converge: residual .* after 1 iterations" "Solver/Tolerance' = 1e-12" "Solver/Max iterations' \\(= 1\\)")
+# Every rank stops on an output directory that rank 0 cannot make.
+add_test(NAME mpi.bad_prm.fem_output_directory
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh --launch "${demfe_mpi_launch}"
+          $<TARGET_FILE:demfe-fem> ${CMAKE_CURRENT_SOURCE_DIR}/fem/bad_prm/output_directory.prm
+          "Output/Directory' = '/dev/null/demfe': cannot create the directory")
+set_tests_properties(mpi.bad_prm.fem_output_directory PROPERTIES LABELS mpi PROCESSORS ${DEMFE_MPI_RANKS} TIMEOUT 120)
+# A run shorter than 1e-9 of its step takes one step.
+add_test(NAME unit.fem_short_run
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fem/check_short_run.py $<TARGET_FILE:demfe-fem>
+          ${PRM_DIR} ${TEST_OUTPUT}/fem/short_run)
+set_tests_properties(unit.fem_short_run PROPERTIES LABELS unit)
+# The entry script refuses bad arguments before it builds anything.
+add_test(NAME unit.demfe_script
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_demfe_script.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(unit.demfe_script PROPERTIES LABELS unit)
 # Every rank stops on a value one rank found (none waits in a collective).
 string(REPLACE ";" " " demfe_mpi_launch "${DEMFE_MPIEXEC};-np;${DEMFE_MPI_RANKS}")
 add_test(NAME mpi.bad_prm.fem_singular_body_force
@@ -287,6 +310,17 @@ foreach(case "modulus_factor_zero;Thermal/Young modulus factor' evaluates to 0 a
             ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/${name}.prm "${pattern}")
   set_tests_properties(unit.bad_factor.${name} PROPERTIES LABELS unit)
 endforeach()
+# A heat sink that drains a particle below 0 K stops the run.
+add_test(NAME stability.temperature_below_zero
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/temperature_below_zero.prm
+          "at t = .* s the temperature of particle 0 fell to .* K: its heat sinks .* allowed: temperatures above 0 K")
+set_tests_properties(stability.temperature_below_zero PROPERTIES LABELS stability)
+# The damped critical step against the formula in 50-digit arithmetic.
+add_test(NAME stability.damping_ratio_step
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_damping_ratio_step.py $<TARGET_FILE:demfe-dem>
+          ${PRM_DIR}/collision_linear.prm ${TEST_OUTPUT}/damping_ratio_step)
+set_tests_properties(stability.damping_ratio_step PROPERTIES LABELS stability)
 # The same monitors for a contact with an STL surface (flat_square.stl).
 add_test(NAME stability.surface_overlap
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
@@ -354,11 +388,12 @@ foreach(name impact beam heat)
     COMMAND test_coupling ${name} ${PRM_DIR} ${TEST_OUTPUT}/coupling)
   set_tests_properties(verification.coupling.${name} PROPERTIES LABELS "verification;coupling")
 endforeach()
-foreach(name impact beam)
+# heat: the run hung on 2 ranks (a collective call on rank 0 alone).
+foreach(name impact beam heat)
   add_test(NAME mpi.coupling.${name}
     COMMAND ${DEMFE_MPIEXEC} -np ${DEMFE_MPI_RANKS} $<TARGET_FILE:test_coupling> ${name}
             ${PRM_DIR} ${TEST_OUTPUT}/coupling_mpi --compare-serial)
-  set_tests_properties(mpi.coupling.${name} PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS})
+  set_tests_properties(mpi.coupling.${name} PROPERTIES LABELS "mpi;coupling" PROCESSORS ${DEMFE_MPI_RANKS} TIMEOUT 600)
 endforeach()
 
 # Stop requests to a coupled run, on one process and on 2 ranks (the ranks
@@ -389,6 +424,7 @@ function(demfe_coupled_bad_prm name)
             ${CMAKE_CURRENT_SOURCE_DIR}/coupling/bad_prm/${name}.prm ${ARGN})
   set_tests_properties(unit.bad_prm.coupled_${name} PROPERTIES LABELS "unit;coupling")
 endfunction()
+demfe_coupled_bad_prm(mesh_mismatch "meshes of 'Coupling/Mechanics parameter file' and 'Coupling/Heat parameter file' differ" "allowed: the same Mesh subsection")
 demfe_coupled_bad_prm(surface_material "Coupling/Surface material' = 3" "\\[0, 0\\]")
 demfe_coupled_bad_prm(missing_dem "DEM parameter file' = 'no_such_scene.prm'" "does not exist")
 demfe_coupled_bad_prm(sub_steps "exceeds the FE step limit" "Coupling/Sub-steps': \\[1, 8\\]")

@@ -1,5 +1,8 @@
 #include <deal.II/base/exceptions.h>
 
+#include <deal.II/base/mpi.h>
+
+#include <demfe/core/error_handling.h>
 #include <demfe/core/output_directory.h>
 
 #include <filesystem>
@@ -19,7 +22,29 @@ namespace demfe::core
     std::error_code error;
     std::filesystem::create_directories (directory, error);
     AssertThrow (!error,
-                 dealii::ExcMessage ("cannot create output directory '" +
-                                     directory + "': " + error.message ()));
+                 dealii::ExcMessage ("parameter 'Output/Directory' = '" +
+                                     directory +
+                                     "': cannot create the directory (" +
+                                     error.message () +
+                                     "); allowed: a directory this process "
+                                     "can create or write"));
+  }
+
+  void
+  prepare_output_on_root (const MPI_Comm                comm,
+                          const std::function<void ()> &prepare)
+  {
+    std::string error;
+    if (dealii::Utilities::MPI::this_mpi_process (comm) == 0)
+      try
+      {
+        prepare ();
+      }
+      catch (const std::exception &exc)
+      {
+        error = message_of (exc);
+      }
+    error = dealii::Utilities::MPI::broadcast (comm, error, 0);
+    AssertThrow (error.empty (), dealii::ExcMessage (error));
   }
 } // namespace demfe::core

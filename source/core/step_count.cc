@@ -3,6 +3,7 @@
 #include <demfe/core/parameter_checks.h>
 #include <demfe/core/step_count.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace demfe::core
@@ -18,6 +19,8 @@ namespace demfe::core
                    format_number (time_step) + " s; allowed: at most " +
                    format_number (max_steps) +
                    " steps (a shorter run or a larger time step)"));
-    return static_cast<unsigned long> (n);
+    // At least one step: an end time below 1e-9 steps gave 0 steps, and
+    // the FE loops an infinite step end / 0.
+    return std::max (1ul, static_cast<unsigned long> (n));
   }
 } // namespace demfe::core

@@ -285,11 +285,33 @@ namespace demfe::coupling
         elasticity ? elasticity->dof_handler ().get_triangulation ()
                    : heat->dof_handler ().get_triangulation ();
       if (elasticity && heat)
-        AssertThrow (
-          heat->dof_handler ().get_triangulation ().n_global_active_cells () ==
-            mesh.n_global_active_cells (),
-          dealii::ExcMessage ("the heat and the mechanics problem must use "
-                              "the same mesh (same Mesh subsection)"));
+      {
+        // The same cells in the same places: the boundary nodes of one are
+        // those of the other. The same description gives the same cells
+        // in the same order on every rank.
+        const dealii::Triangulation<dim> &other =
+          heat->dof_handler ().get_triangulation ();
+        bool same =
+          other.n_global_active_cells () == mesh.n_global_active_cells ();
+        if (same)
+        {
+          auto c = other.begin_active ();
+          for (auto m = mesh.begin_active (); m != mesh.end () && same;
+               ++m, ++c)
+            same = c != other.end () &&
+                   m->is_locally_owned () == c->is_locally_owned () &&
+                   (!m->is_locally_owned () ||
+                    m->center ().distance (c->center ()) <=
+                      1e-12 * m->diameter ());
+        }
+        same = dealii::Utilities::MPI::min (same ? 1u : 0u, comm) == 1u;
+        AssertThrow (same,
+                     dealii::ExcMessage (
+                       "the meshes of 'Coupling/Mechanics parameter file' "
+                       "and 'Coupling/Heat parameter file' differ (their "
+                       "cells do not coincide); allowed: the same Mesh "
+                       "subsection in both"));
+      }
       surface = std::make_unique<FeSurface<dim>> (
         mesh, cp.boundary_ids, cp.surface_material, comm);
 
@@ -1048,27 +1070,33 @@ namespace demfe::coupling
     Problem<dim>::run ()
     {
       const std::string &dir = cp.output_directory;
-      if (root)
-      {
-        core::create_output_directory (dir);
-        if (elasticity)
-          core::create_output_directory (dir + "/fem");
-        if (heat)
-          core::create_output_directory (dir + "/heat");
-        history = std::make_unique<core::CsvWriter> (
-          dir + "/history.csv",
-          history_columns<dim> (
-            static_cast<bool> (elasticity),
-            static_cast<bool> (dynamics),
-            !cp.probe_point.empty (),
-            elasticity ? elasticity->parameters ().boundary_conditions.size ()
-                       : 0,
-            static_cast<bool> (heat),
-            heat ? heat->dirichlet_heat_flows ().size () : 0,
-            scheme == Scheme::relaxation ||
-              scheme == Scheme::static_iteration));
-      }
-      MPI_Barrier (comm);
+      // Collective (a sum over ranks): on every rank, not in the root's
+      // block below, where it made the other ranks of a heat run wait.
+      const std::size_t heat_flows =
+        heat ? heat->dirichlet_heat_flows ().size () : 0;
+      core::prepare_output_on_root (
+        comm,
+        [&] ()
+        {
+          core::create_output_directory (dir);
+          if (elasticity)
+            core::create_output_directory (dir + "/fem");
+          if (heat)
+            core::create_output_directory (dir + "/heat");
+          history = std::make_unique<core::CsvWriter> (
+            dir + "/history.csv",
+            history_columns<dim> (
+              static_cast<bool> (elasticity),
+              static_cast<bool> (dynamics),
+              !cp.probe_point.empty (),
+              elasticity
+                ? elasticity->parameters ().boundary_conditions.size ()
+                : 0,
+              static_cast<bool> (heat),
+              heat_flows,
+              scheme == Scheme::relaxation ||
+                scheme == Scheme::static_iteration));
+        });
       const nlohmann::json dem_summary = dem->run ();
       const double         end         = dem_summary.value ("end_time", 0.);
       if (snapshots.back ().first < end * (1. - 1e-12))

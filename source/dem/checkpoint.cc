@@ -18,7 +18,7 @@ namespace demfe::dem
     // global ids. 5: contact histories without the empty slots' padding.
     // 6: records with padding (bonds, heat and surface contacts) written
     // member by member.
-    constexpr std::uint32_t version = 8;
+    constexpr std::uint32_t version = 9;
 
     struct Header
     {
@@ -101,6 +101,16 @@ namespace demfe::dem
   std::string
   read_checkpoint_file (const std::string &file, const unsigned int dimension)
   {
+    // A directory or a device (/dev/zero) is no checkpoint; reading one
+    // failed with a stream message or never ended.
+    std::error_code error;
+    AssertThrow (std::filesystem::is_regular_file (file, error),
+                 dealii::ExcMessage ("parameter 'Restart/File' = '" + file +
+                                     "': " +
+                                     (std::filesystem::exists (file, error)
+                                        ? "not a regular file"
+                                        : "no such file") +
+                                     "; allowed: a checkpoint.bin"));
     std::ifstream in (file, std::ios::binary);
     AssertThrow (in,
                  dealii::ExcMessage ("parameter 'Restart/File' = '" + file +

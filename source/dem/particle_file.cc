@@ -81,6 +81,32 @@ namespace demfe::dem
       const std::size_t first = text.find_first_not_of (' ');
       if (first == std::string::npos || text[first] == '#')
         continue;
+      {
+        // Commas and semicolons end fields: two with nothing between, or
+        // one at either end of the line, leave a field empty, which the
+        // blanks above would hide (the next values would shift columns).
+        bool         open   = false;
+        bool         empty  = false;
+        unsigned int column = 1;
+        for (const char c : line)
+          if (c == ',' || c == ';')
+          {
+            empty = empty || !open;
+            if (empty)
+              break;
+            open = false;
+            ++column;
+          }
+          else if (c != ' ' && c != '\t' && c != '\r')
+            open = true;
+        empty = empty || (column > 1 && !open);
+        AssertThrow (!empty,
+                     dealii::ExcMessage (where + ": field " +
+                                         std::to_string (column) +
+                                         " is empty ('" + line +
+                                         "'); allowed: a value in every "
+                                         "field"));
+      }
       // strtod: an order of magnitude faster than streams on 50,000 lines.
       values.clear ();
       const char *cursor  = text.c_str ();

@@ -8,6 +8,7 @@
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/insertion.h>
+#include <demfe/dem/laws/walton_braun.h>
 #include <demfe/dem/particle_file.h>
 #include <demfe/dem/scene_parameters.h>
 #include <demfe/dem/stl_reader.h>
@@ -309,6 +310,67 @@ namespace demfe::dem
             " m; allowed: a width above it along every axis closed by two "
             "planes"));
       }
+    }
+
+    /// Constant Walton-Braun unloading needs k_U >= k_L of every contact:
+    /// below it the residual overlap h0 = h_max (1 - k_L / k_U) of eq. 77
+    /// is negative and an unloading contact gains energy. k_L grows with the
+    /// radii (eqs. 52, 87), so the stiffest contact is that of the largest
+    /// particle of a material with a wall or surface (R_j infinite), or
+    /// with the largest particle of another material.
+    template <int dim>
+    void
+    check_walton_braun_unloading (const PrmScope             &law,
+                                  const SceneParameters<dim> &s)
+    {
+      const ContactLawInput &input = s.contact_law;
+      if (input.choice.normal != NormalForceModel::walton_braun ||
+          input.walton_braun_unloading != WaltonBraunUnloading::constant)
+        return;
+      std::vector<double> largest (s.materials.size (), 0.);
+      for (const ParticleInput<dim> &in : s.particles)
+        largest[in.material] = std::max (largest[in.material], in.radius);
+      if (s.insertion.method != InsertionMethod::none)
+        largest[s.insertion.material] =
+          std::max (largest[s.insertion.material],
+                    s.insertion.radius.largest ());
+      std::vector<bool> wall_material (s.materials.size (), false);
+      for (const Wall<dim> &w : s.walls)
+        wall_material[w.material] = true;
+      for (const SurfaceInput<dim> &surface : s.surfaces)
+        wall_material[surface.mesh.material] = true;
+      const double infinite = std::numeric_limits<double>::infinity ();
+      for (unsigned int a = 0; a < s.materials.size (); ++a)
+        for (unsigned int b = 0; b < s.materials.size (); ++b)
+        {
+          const laws::WaltonBraunSpring::Parameters p =
+            laws::WaltonBraunSpring::make (s.materials[a], s.materials[b], input);
+          const double r_a = largest[a];
+          double       k_l = 0.;
+          if (r_a > 0. && wall_material[b])
+            k_l = laws::WaltonBraunSpring::loading_stiffness (
+              r_a, infinite, r_a, p);
+          if (r_a > 0. && largest[b] > 0.)
+            k_l = std::max (k_l,
+                            laws::WaltonBraunSpring::loading_stiffness (
+                              r_a,
+                              largest[b],
+                              r_a * largest[b] / (r_a + largest[b]),
+                              p));
+          AssertThrow (
+            input.walton_braun_unloading_stiffness >= k_l,
+            dealii::ExcMessage (
+              "parameter '" + law.path ("Walton-Braun unloading stiffness") +
+              "' = " +
+              core::format_number (input.walton_braun_unloading_stiffness) +
+              " N/m is below the loading stiffness k_L = " +
+              core::format_number (k_l) + " N/m of a particle of material " +
+              std::to_string (a) + " and radius " + core::format_number (r_a) +
+              " m against material " + std::to_string (b) +
+              " (eqs. 52, 87): the residual overlap of eq. 77 would be "
+              "negative; allowed range: [" +
+              core::format_number (k_l) + ", inf)"));
+        }
     }
 
     /// Refuse an insertion region that reaches beyond the periodic extent
@@ -1434,7 +1496,7 @@ namespace demfe::dem
             "' = " +
             core::format_number (law.walton_braun_unloading_stiffness) +
             " is out of range for constant unloading; allowed range: "
-            "[k_L, inf)"));
+            "(0, inf), at least k_L of every contact"));
     }
     {
       PrmScope ms (prm, "Materials");
@@ -1592,6 +1654,7 @@ namespace demfe::dem
     check_particles_against_cylinders (counts, s);
     check_periodic_extent (s);
     check_box_width (PrmScope (prm, "Walls"), s, first_box_wall);
+    check_walton_braun_unloading (PrmScope (prm, "Contact law"), s);
     return s;
   }
 

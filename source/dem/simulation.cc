@@ -391,6 +391,21 @@ namespace demfe::dem
       out.write (
         t, index, points, cells, {velocity, temperature}, {surface, force});
     }
+
+    /// The scene lines of a checkpoint (Simulation::checkpoint_scene).
+    std::vector<std::string>
+    read_scene_lines (CheckpointReader &in)
+    {
+      std::uint64_t n = 0;
+      in.get (n);
+      AssertThrow (n <= 64,
+                   dealii::ExcMessage ("the checkpoint is inconsistent: " +
+                                       std::to_string (n) + " scene lines"));
+      std::vector<std::string> lines (n);
+      for (std::string &line : lines)
+        in.get (line);
+      return lines;
+    }
   } // namespace
 
   template <int dim>
@@ -433,6 +448,18 @@ namespace demfe::dem
       if (p.particles[i].fixed_rotation)
         particles.inverse_inertia[i] = 0.; // J = infinity
     prescribed.initialize (particles);
+    const ContactLawChoice &law = p.contact_law.choice;
+    checkpoint_scene            = {
+      "particles at t = 0 (prm, 'Particles/Particle file', 'Insertion') = " +
+        std::to_string (p.particles.size ()),
+      "'Materials/Number of materials' = " +
+        std::to_string (p.materials.size ()),
+      "'Contact law/Normal force' = " + name_of (law.normal),
+      "'Contact law/Normal damping' = " + name_of (law.damping),
+      "'Contact law/Tangential force' = " + name_of (law.tangential),
+      "'Contact law/Rolling resistance' = " + name_of (law.rolling),
+      std::string ("'Contact law/Bonds' = ") +
+        (p.contact_law.bonds ? "true" : "false")};
 
     impact_velocity = p.impact_velocity;
     if (impact_velocity == 0.)
@@ -563,6 +590,15 @@ namespace demfe::dem
       in.get (saved_step);
       const std::string key =
         "parameter 'Restart/File' = '" + p.restart_file + "': ";
+      const std::vector<std::string> saved_scene = read_scene_lines (in);
+      for (std::size_t k = 0; k < checkpoint_scene.size (); ++k)
+        AssertThrow (k < saved_scene.size () &&
+                       saved_scene[k] == checkpoint_scene[k],
+                     dealii::ExcMessage (
+                       key + "the checkpoint was written with " +
+                       (k < saved_scene.size () ? saved_scene[k] : "less") +
+                       ", this scene has " + checkpoint_scene[k] +
+                       "; restart with the scene that wrote it"));
       AssertThrow (saved_dt == dt,
                    dealii::ExcMessage (
                      key + "the checkpoint was written with the time step " +
@@ -819,6 +855,28 @@ namespace demfe::dem
 
     std::vector<ContactKinematics<dim>> probe_kinematics (
       s.probe_contacts.size ());
+    // A probed pair at the synchronized velocities, j at its minimum image.
+    const auto probe_pair_kinematics =
+      [&] (const unsigned int i, const unsigned int j)
+    {
+      const dealii::Point<dim> x_j =
+        particles.position[i] +
+        s.periodic.minimum_image (particles.position[j] -
+                                  particles.position[i]);
+      const double distance = x_j.distance (particles.position[i]);
+      return particle_kinematics (particles.position[i],
+                                  synchronized_velocity (i),
+                                  synchronized_angular_velocity (i),
+                                  particles.radius[i],
+                                  particles.mass[i],
+                                  x_j,
+                                  synchronized_velocity (j),
+                                  synchronized_angular_velocity (j),
+                                  particles.radius[j],
+                                  particles.mass[j],
+                                  distance,
+                                  1. / distance);
+    };
     std::vector<dealii::Tensor<1, dim>> synchronized_v;
     std::vector<AngularVector<dim>>     synchronized_omega;
     const auto observe = [&] (const unsigned long step, const double t)
@@ -858,19 +916,7 @@ namespace demfe::dem
                                particles.mass[i],
                                walls[j],
                                closest_point (walls[j], particles.position[i]))
-            : particle_kinematics (
-                particles.position[i],
-                synchronized_velocity (i),
-                synchronized_angular_velocity (i),
-                particles.radius[i],
-                particles.mass[i],
-                particles.position[i] +
-                  s.periodic.minimum_image (particles.position[j] -
-                                            particles.position[i]),
-                synchronized_velocity (j),
-                synchronized_angular_velocity (j),
-                particles.radius[j],
-                particles.mass[j]);
+            : probe_pair_kinematics (i, j);
         monitors[k].update (
           {t,
            probe_kinematics[k].gap,
@@ -1101,6 +1147,9 @@ namespace demfe::dem
       CheckpointWriter out;
       out.put (dt);
       out.put<std::uint64_t> (step);
+      out.put<std::uint64_t> (checkpoint_scene.size ());
+      for (const std::string &line : checkpoint_scene)
+        out.put (line);
       out.put (n_snapshots);
       save (out, particles);
       contacts.save (out);
@@ -1134,6 +1183,7 @@ namespace demfe::dem
       std::uint64_t    saved_step = 0;
       in.get (saved_dt);
       in.get (saved_step);
+      read_scene_lines (in); // compared in the constructor
       in.get (n_snapshots);
       load (in, particles);
       contacts.load (in);

@@ -213,7 +213,8 @@ namespace demfe::dem
   ThermalModel<dim>::wall_temperature (const unsigned int w,
                                        const double       time) const
   {
-    return wall_theta[w]->value (time, 0);
+    // Absolute temperatures: a wall at or below 0 K is an input error.
+    return wall_theta[w]->value_in (time, 0, core::Range::positive ());
   }
 
   template <int dim>
@@ -431,20 +432,47 @@ namespace demfe::dem
       else
         growing_oscillations[i] = 0;
       last_change[i] = change;
-      AssertThrow (growing_oscillations[i] < oscillation_limit,
+      // An unstable step can swing through 0 K before the oscillation
+      // count is reached: a swing below 0 K ends the run as the oscillation
+      // does; a steady fall below it is a heat sink's.
+      const bool swinging = growing_oscillations[i] > 0;
+      AssertThrow (growing_oscillations[i] < oscillation_limit &&
+                     (theta[i] > 0. || !swinging),
                    dealii::ExcMessage (
                      "at t = " + core::format_number (time) +
                      " s the temperature of particle " + std::to_string (i) +
                      " has oscillated with growing amplitude over " +
-                     std::to_string (oscillation_limit) +
-                     " thermal updates: the thermal step " +
-                     core::format_number (dt) + " s is above the bound " +
-                     core::format_number (limit) +
+                     std::to_string (growing_oscillations[i]) +
+                     " thermal updates (now " +
+                     core::format_number (theta[i]) +
+                     " K): the thermal step " + core::format_number (dt) +
+                     " s is above the bound " + core::format_number (limit) +
                      " s of the forward-Euler limit (eq. 128, Gershgorin)"));
+      AssertThrow (theta[i] > 0.,
+                   dealii::ExcMessage (
+                     "at t = " + core::format_number (time) +
+                     " s the temperature of particle " + std::to_string (i) +
+                     " fell to " + core::format_number (theta[i]) +
+                     " K: its heat sinks (a negative 'Heat source' or "
+                     "'Heat generation', colder walls, surfaces, convection "
+                     "or radiation) drew more heat than it held; allowed: "
+                     "temperatures above 0 K"));
       if (expansion[i] != 0.)
       {
         p.radius[i] =
           radius_0[i] * (1. + expansion[i] * (theta[i] - theta_0[i]));
+        AssertThrow (
+          p.radius[i] > 0.,
+          dealii::ExcMessage (
+            "at t = " + core::format_number (time) + " s particle " +
+            std::to_string (i) + " at " + core::format_number (theta[i]) +
+            " K (from " + core::format_number (theta_0[i]) +
+            " K) would have the radius " +
+            core::format_number (p.radius[i]) + " m: 'Materials/Material " +
+            std::to_string (p.material[i]) +
+            "/Thermal expansion coefficient' = " +
+            core::format_number (expansion[i]) +
+            " 1/K; allowed: 1 + alpha (T - T0) > 0"));
         if (p.inverse_inertia[i] > 0.) // mass conserved, J follows R^2
           p.inverse_inertia[i] =
             1. / (inertia_factor<dim> * p.mass[i] * p.radius[i] * p.radius[i]);

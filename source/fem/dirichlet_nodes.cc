@@ -11,6 +11,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace demfe::fem
@@ -316,10 +317,20 @@ namespace demfe::fem
   {
     const unsigned int               n = stiffness.m ();
     dealii::LAPACKFullMatrix<double> a (n, n);
+    // M^-1/2 K M^-1/2 with the roots taken apart: m_i m_j under- or
+    // overflowed at densities of 1e-160 or 1e160.
+    std::vector<double> scale (n);
+    for (unsigned int i = 0; i < n; ++i)
+      scale[i] = 1. / std::sqrt (lumped_mass[i]);
     for (unsigned int i = 0; i < n; ++i)
       for (unsigned int j = 0; j < n; ++j)
-        a (i, j) =
-          stiffness (i, j) / std::sqrt (lumped_mass[i] * lumped_mass[j]);
+      {
+        a (i, j) = scale[i] * stiffness (i, j) * scale[j];
+        // LAPACK ends the program on non-finite input: the caller names
+        // the material values instead.
+        if (!std::isfinite (a (i, j)))
+          return std::numeric_limits<double>::infinity ();
+      }
     dealii::FullMatrix<double> vectors;
     dealii::Vector<double>     values;
     a.compute_eigenvalues_symmetric (-1e300, 1e300, 0.0, values, vectors);

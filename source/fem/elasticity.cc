@@ -5,7 +5,6 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/numerics/data_out.h>
@@ -13,6 +12,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <demfe/core/parameter_checks.h>
+#include <demfe/fem/cg_solve.h>
 #include <demfe/fem/elasticity.h>
 #include <demfe/fem/finite_values.h>
 #include <demfe/fem/function_parsing.h>
@@ -205,7 +205,17 @@ namespace demfe::fem
       }
     stiffness.compress (dealii::VectorOperation::add);
     mass.compress (dealii::VectorOperation::add);
-    eigenvalue    = dealii::Utilities::MPI::max (eigenvalue, comm);
+    eigenvalue = dealii::Utilities::MPI::max (eigenvalue, comm);
+    AssertThrow (std::isfinite (eigenvalue) && eigenvalue > 0.,
+                 dealii::ExcMessage (
+                   "the largest element frequency^2 K/M is " +
+                   core::format_number (eigenvalue) +
+                   " 1/s^2: 'Material/Young's modulus' = " +
+                   core::format_number (prm.youngs_modulus) +
+                   " Pa over 'Material/Density' = " +
+                   core::format_number (prm.density) +
+                   " kg/m^3 leaves the range of a double; allowed: a ratio "
+                   "whose frequencies are finite and positive"));
     h_min         = dealii::Utilities::MPI::min (h_min, comm);
     critical_step = 2 / std::sqrt (eigenvalue);
     wave_step = h_min / fe.degree / std::sqrt ((lambda + 2 * mu) / prm.density);
@@ -394,18 +404,19 @@ namespace demfe::fem
     dealii::TrilinosWrappers::PreconditionAMG amg;
     amg.initialize (system, amg_data);
 
-    dealii::SolverControl        control (prm.solver_max_iterations,
-                                   prm.solver_tolerance * rhs.l2_norm ());
-    dealii::SolverCG<VectorType> cg (control);
     dirichlet->apply (time, displacement);
-    cg.solve (system, displacement, rhs, amg);
+    const unsigned int iterations = solve_cg (
+      system, displacement, rhs, amg, prm, "the static elasticity system");
     constraints.distribute (displacement);
     check_finite_solution (displacement,
                            "the displacement",
                            time,
-                           "the loads were finite, the solve failed "
-                           "(a stiffness of extreme contrast?)");
-    return control.last_step ();
+                           "the loads were finite and CG converged, so the "
+                           "displacements overflow a double: "
+                           "'Material/Young's modulus' = " +
+                             core::format_number (prm.youngs_modulus) +
+                             " Pa is too small for the loads");
+    return iterations;
   }
 
   template <int dim>
@@ -459,7 +470,8 @@ namespace demfe::fem
     exact->set_time (time);
     VectorType ghosted (owned, relevant, comm);
     ghosted = u;
-    return l2_h1_errors (dofs, ghosted, *exact, fe.degree);
+    return l2_h1_errors (
+      dofs, ghosted, *exact, fe.degree, prm.exact_solution);
   }
 
   template <int dim>

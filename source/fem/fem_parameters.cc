@@ -157,8 +157,9 @@ namespace demfe::fem
                        "1, 1",
                        Anything (),
                        "Cells per direction before refinement.");
-    prm.declare_entry ("Radius", "0.5", Double (), "cylinder or disc.");
-    prm.declare_entry ("Length", "1", Double (), "cylinder.");
+    prm.declare_entry (
+      "Radius", "0.5", Double (), "cylinder or disc, in [1e-100, 1e100].");
+    prm.declare_entry ("Length", "1", Double (), "cylinder, in [1e-100, 1e100].");
     prm.declare_entry (
       "File", "", Anything (), "Gmsh .msh file, relative to the prm file.");
     prm.declare_entry ("Global refinements", "0", Integer ());
@@ -351,8 +352,9 @@ namespace demfe::fem
           m.subdivisions.push_back (n);
         }
       }
-      m.radius = s.get_double ("Radius", Range::positive ());
-      m.length = s.get_double ("Length", Range::positive ());
+      // The box's widths' range: beyond it element integrals leave a double.
+      m.radius = s.get_double ("Radius", Range::closed (1e-100, 1e100));
+      m.length = s.get_double ("Length", Range::closed (1e-100, 1e100));
       m.file   = s.get ("File");
       if (m.shape == "gmsh")
       {

@@ -3,7 +3,6 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -11,6 +10,7 @@
 #include <demfe/core/parameter_checks.h>
 #include <demfe/core/step_count.h>
 #include <demfe/fem/function_parsing.h>
+#include <demfe/fem/cg_solve.h>
 #include <demfe/fem/finite_values.h>
 #include <demfe/fem/heat_conduction.h>
 #include <demfe/fem/mesh.h>
@@ -121,8 +121,19 @@ namespace demfe::fem
     stiffness.compress (dealii::VectorOperation::add);
     capacity.compress (dealii::VectorOperation::add);
     lumped.compress (dealii::VectorOperation::add);
+    eigenvalue = dealii::Utilities::MPI::max (eigenvalue, comm);
+    AssertThrow (std::isfinite (eigenvalue) && eigenvalue > 0.,
+                 dealii::ExcMessage (
+                   "the largest element rate K/M is " +
+                   core::format_number (eigenvalue) +
+                   " 1/s: 'Material/Conductivity' = " +
+                   core::format_number (prm.conductivity) +
+                   " W/m/K over 'Material/Density' x 'Heat capacity' = " +
+                   core::format_number (prm.density * prm.heat_capacity) +
+                   " J/m^3/K leaves the range of a double; allowed: a ratio "
+                   "whose rates are finite and positive"));
     // Forward Euler is stable for dt lambda_max <= 2.
-    critical_step = 2 / dealii::Utilities::MPI::max (eigenvalue, comm);
+    critical_step = 2 / eigenvalue;
   }
 
   template <int dim>
@@ -291,11 +302,7 @@ namespace demfe::fem
       x = 0;
       return 0;
     }
-    dealii::SolverControl        control (prm.solver_max_iterations,
-                                   prm.solver_tolerance * norm);
-    dealii::SolverCG<VectorType> cg (control);
-    cg.solve (matrix, x, rhs, *amg);
-    return control.last_step ();
+    return solve_cg (matrix, x, rhs, *amg, prm, "the heat system");
   }
 
   template <int dim>
@@ -310,7 +317,8 @@ namespace demfe::fem
     exact->set_time (time);
     VectorType ghosted (owned, relevant, comm);
     ghosted = T;
-    return l2_h1_errors (dofs, ghosted, *exact, fe.degree);
+    return l2_h1_errors (
+      dofs, ghosted, *exact, fe.degree, prm.exact_solution);
   }
 
   template <int dim>

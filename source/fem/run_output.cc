@@ -12,10 +12,10 @@ namespace demfe::fem
       : dir (directory)
       , comm (comm)
   {
-    if (is_root ())
-      core::create_output_directory (dir);
-    // Nobody writes before the directory exists.
-    MPI_Barrier (comm);
+    // Nobody writes before the directory exists; all ranks stop if it
+    // cannot be made.
+    core::prepare_output_on_root (
+      comm, [this] () { core::create_output_directory (dir); });
   }
 
   void

@@ -28,6 +28,7 @@
 
 #include "../test_tools.h"
 
+#include <array>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -44,7 +45,7 @@ namespace
   }
 
   /// The particle arrays of a 3D checkpoint (after the 32-byte header and
-  /// dt, step, snapshot count): positions, half-step velocities, angular
+  /// dt, step, the scene lines, snapshot count): positions, half-step velocities, angular
   /// velocities, forces, torques, radii, masses, inverse masses and
   /// inertias, materials, global ids, and the next id. The contact records that
   /// follow hold the laws' History structs, whose padding bytes (an empty
@@ -53,8 +54,22 @@ namespace
   std::string
   particle_section (const std::string &file)
   {
-    const std::string  bytes   = testing::file_bytes (file);
-    std::size_t        offset  = 32 + 8 + 8 + 4;
+    const std::string bytes  = testing::file_bytes (file);
+    std::size_t       offset = 32 + 8 + 8;
+    std::uint64_t     lines  = 0;
+    AssertThrow (offset + 8 <= bytes.size (),
+                 dealii::ExcMessage ("short checkpoint " + file));
+    std::memcpy (&lines, bytes.data () + offset, 8);
+    offset += 8;
+    for (std::uint64_t k = 0; k < lines; ++k)
+    {
+      std::uint64_t length = 0;
+      AssertThrow (offset + 8 <= bytes.size (),
+                   dealii::ExcMessage ("short checkpoint " + file));
+      std::memcpy (&length, bytes.data () + offset, 8);
+      offset += 8 + length;
+    }
+    offset += 4; // the snapshot count
     const std::size_t  begin   = offset;
     const unsigned int sizes[] = {24, 24, 24, 24, 24, 8, 8, 8, 8, 4, 8};
     for (const unsigned int size : sizes)
@@ -327,6 +342,46 @@ main (int argc, char **argv)
       check.is_true ("a checkpoint of another time step is refused",
                      e4.find ("written with the time step") !=
                        std::string::npos);
+      // A checkpoint of another scene is refused by what differs: the law
+      // (its Mindlin displacements would be read as Coulomb forces), the
+      // materials, the particles at t = 0 (they restarted silently before).
+      const std::vector<std::array<std::string, 3>> other_scenes = {
+        {{"Contact law/Tangential force",
+          "coulomb",
+          "written with 'Contact law/Tangential force' = mindlin, this scene "
+          "has 'Contact law/Tangential force' = coulomb"}},
+        {{"Insertion/Number of particles",
+          "160",
+          "'Insertion') = 150, this scene has particles at t = 0"}}};
+      for (const auto &[key, value, expected] : other_scenes)
+      {
+        const std::string e = restart_error (file,
+                                             dir + "/bad",
+                                             dir + "/half/checkpoint.bin",
+                                             {{"Time/End time", "0.04"},
+                                              {key, value}});
+        check.is_true ("a checkpoint restarted with '" + key + "' = " + value +
+                         " is refused: " + e.substr (0, 240),
+                       e.find (expected) != std::string::npos);
+      }
+      {
+        // The number of materials is read in the first pass, from the file.
+        const std::string two = dir + "/two_materials.prm";
+        write_bytes (two,
+                     "include " + file +
+                       "\nsubsection Materials\n  set Number of materials = "
+                       "2\nend\n");
+        const std::string e = restart_error (two,
+                                             dir + "/bad",
+                                             dir + "/half/checkpoint.bin",
+                                             {{"Time/End time", "0.04"}});
+        check.is_true ("a checkpoint restarted with two materials is "
+                       "refused: " +
+                         e.substr (0, 240),
+                       e.find ("written with 'Materials/Number of materials' "
+                               "= 1, this scene has 'Materials/Number of "
+                               "materials' = 2") != std::string::npos);
+      }
       // An older format (its header says version 1) is refused by number.
       std::string old = good;
       old[8]          = 1;

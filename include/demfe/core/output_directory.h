@@ -1,6 +1,9 @@
 #ifndef demfe_core_output_directory_h
 #define demfe_core_output_directory_h
 
+#include <mpi.h>
+
+#include <functional>
 #include <string>
 
 namespace demfe::core
@@ -12,6 +15,13 @@ namespace demfe::core
   /// Create @p directory (and parents); a clear error if that fails.
   void
   create_output_directory (const std::string &directory);
+
+  /// Run @p prepare (create the output directories, open the files) on
+  /// rank 0 of @p comm, and throw its error on every rank: the others would
+  /// wait for rank 0 in their next collective call otherwise. Collective.
+  void
+  prepare_output_on_root (const MPI_Comm                comm,
+                          const std::function<void ()> &prepare);
 } // namespace demfe::core
 
 #endif

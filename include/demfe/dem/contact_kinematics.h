@@ -92,35 +92,6 @@ namespace demfe::dem
     return k;
   }
 
-  /// Kinematics of two particles, their distance computed here (eq. 21).
-  template <int dim>
-  inline ContactKinematics<dim>
-  particle_kinematics (const dealii::Point<dim>     &x_i,
-                       const dealii::Tensor<1, dim> &v_i,
-                       const AngularVector<dim>     &omega_i,
-                       const double                  r_i,
-                       const double                  m_i,
-                       const dealii::Point<dim>     &x_j,
-                       const dealii::Tensor<1, dim> &v_j,
-                       const AngularVector<dim>     &omega_j,
-                       const double                  r_j,
-                       const double                  m_j)
-  {
-    const double distance = (x_j - x_i).norm ();
-    return particle_kinematics (x_i,
-                                v_i,
-                                omega_i,
-                                r_i,
-                                m_i,
-                                x_j,
-                                v_j,
-                                omega_j,
-                                r_j,
-                                m_j,
-                                distance,
-                                1. / distance);
-  }
-
   /**
    * Kinematics of a particle against a plane through @p p with unit normal
    * @p wall_normal pointing to the side of the particles. The contact point

@@ -168,7 +168,10 @@ namespace demfe::dem
       const double m_star  = effective_mass (i, j);
       const double zeta    = Damping::damping_ratio (p.damping);
       const double omega_n = std::sqrt (e.normal_stiffness / m_star);
-      double       dt = 2. / omega_n * (std::sqrt (1. + zeta * zeta) - zeta);
+      // 2/omega_n (sqrt(1 + zeta^2) - zeta) without its cancellation
+      // (exactly 0 from zeta = 1e8 on) or the overflow of zeta^2 (inf from
+      // 1.3e154 on, which left the tangential limit alone in charge).
+      double dt = 2. / omega_n / (std::hypot (1., zeta) + zeta);
       const double r_star = effective_radius (i, j);
       const double k_t    = Tangential::max_stiffness (e, r_star, p.tangential);
       if (k_t > 0.)

@@ -118,6 +118,11 @@ namespace demfe::dem
     std::unique_ptr<Insertion<dim>> pouring;
     /// The checked payload of Restart/File, read before anything is written.
     std::string restart_payload;
+    /// What a checkpoint must share with the scene that restarts from it,
+    /// as "key = value" lines: the particles at t = 0, the materials and the
+    /// law slots (two laws' histories may have the same bytes and another
+    /// meaning, a Coulomb force and a Mindlin displacement, say).
+    std::vector<std::string> checkpoint_scene;
   };
 } // namespace demfe::dem
 

@@ -105,7 +105,8 @@ namespace demfe::fem
   /**
    * @brief Largest eigenvalue of K phi = lambda M phi for one element with
    * the diagonal (lumped) M: an upper bound of the mesh's largest one, hence
-   * a safe base for the critical step of an explicit scheme.
+   * a safe base for the critical step of an explicit scheme; infinity when
+   * M^-1/2 K M^-1/2 overflows a double.
    */
   double
   largest_element_eigenvalue (const dealii::FullMatrix<double> &stiffness,
