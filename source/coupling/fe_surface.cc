@@ -3,6 +3,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <demfe/coupling/fe_surface.h>
+#include <demfe/fem/mesh.h>
 
 #include <algorithm>
 
@@ -118,11 +119,19 @@ namespace demfe::coupling
         }
         entries.push_back (e);
       }
-    AssertThrow (!entries.empty (),
-                 dealii::ExcMessage (
-                   "Coupling/Boundary ids: no boundary face of the FE mesh "
-                   "has one of these ids, so the particles have nothing to "
-                   "touch"));
+    if (entries.empty ())
+    {
+      std::string given;
+      for (const unsigned int id : boundary_ids)
+        given += (given.empty () ? "" : ", ") + std::to_string (id);
+      AssertThrow (false,
+                   dealii::ExcMessage (
+                     "parameter 'Coupling/Boundary ids' = '" + given +
+                     "': no boundary face of the FE mesh has one of these "
+                     "ids, so the particles have nothing to touch; allowed: "
+                     "ids among " +
+                     fem::boundary_id_list (triangulation, comm)));
+    }
     // An order that does not depend on the partition: every rank runs the
     // same DEM on the same surface.
     std::sort (entries.begin (),

@@ -104,25 +104,52 @@ namespace demfe::fem
     triangulation.refine_global (mesh.global_refinements);
   }
 
+  namespace
+  {
+    template <int dim>
+    std::vector<unsigned int>
+    boundary_ids_of (const dealii::Triangulation<dim> &triangulation,
+                     const MPI_Comm                    comm)
+    {
+      std::vector<unsigned int> present;
+      for (const auto &cell : triangulation.active_cell_iterators ())
+        if (cell->is_locally_owned ())
+          for (const auto &face : cell->face_iterators ())
+            if (face->at_boundary ())
+              present.push_back (face->boundary_id ());
+      std::sort (present.begin (), present.end ());
+      present.erase (std::unique (present.begin (), present.end ()),
+                     present.end ());
+      return dealii::Utilities::MPI::compute_set_union (present, comm);
+    }
+
+    std::string
+    joined (const std::vector<unsigned int> &ids)
+    {
+      std::string s;
+      for (const unsigned int id : ids)
+        s += (s.empty () ? "" : ", ") + std::to_string (id);
+      return s;
+    }
+  } // namespace
+
+  template <int dim>
+  std::string
+  boundary_id_list (const dealii::Triangulation<dim> &triangulation,
+                    const MPI_Comm                    comm)
+  {
+    return joined (boundary_ids_of (triangulation, comm));
+  }
+
   template <int dim>
   void
   check_boundary_ids (const dealii::Triangulation<dim>     &triangulation,
                       const std::vector<BoundaryCondition> &conditions,
                       const MPI_Comm                        comm)
   {
-    std::vector<unsigned int> present;
-    for (const auto &cell : triangulation.active_cell_iterators ())
-      if (cell->is_locally_owned ())
-        for (const auto &face : cell->face_iterators ())
-          if (face->at_boundary ())
-            present.push_back (face->boundary_id ());
-    std::sort (present.begin (), present.end ());
-    present.erase (std::unique (present.begin (), present.end ()),
-                   present.end ());
-    present = dealii::Utilities::MPI::compute_set_union (present, comm);
-    std::string ids;
-    for (const unsigned int id : present)
-      ids += (ids.empty () ? "" : ", ") + std::to_string (id);
+    const std::vector<unsigned int> present =
+      boundary_ids_of (triangulation, comm);
+    const std::string ids = joined (present);
     for (unsigned int b = 0; b < conditions.size (); ++b)
       AssertThrow (
         std::find (present.begin (),
@@ -140,6 +167,10 @@ namespace demfe::fem
   template void
   make_mesh<3> (const MeshParameters &,
                 dealii::parallel::distributed::Triangulation<3> &);
+  template std::string
+  boundary_id_list<2> (const dealii::Triangulation<2> &, MPI_Comm);
+  template std::string
+  boundary_id_list<3> (const dealii::Triangulation<3> &, MPI_Comm);
   template void
   check_boundary_ids<2> (const dealii::Triangulation<2> &,
                          const std::vector<BoundaryCondition> &,

@@ -5,6 +5,8 @@
 
 #include <demfe/fem/fem_parameters.h>
 
+#include <string>
+
 namespace demfe::fem
 {
   /**
@@ -17,6 +19,13 @@ namespace demfe::fem
   void
   make_mesh (const MeshParameters                              &mesh,
              dealii::parallel::distributed::Triangulation<dim> &triangulation);
+
+  /// The boundary ids of the faces of the whole (distributed) mesh, "0, 1,
+  /// 2" (sorted): what a message lists as allowed. Collective.
+  template <int dim>
+  std::string
+  boundary_id_list (const dealii::Triangulation<dim> &triangulation,
+                    MPI_Comm                          comm);
 
   /// Refuses a boundary condition on an id that no boundary face of the
   /// mesh carries (its load or constraint would be silently lost).
