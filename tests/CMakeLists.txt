@@ -310,6 +310,12 @@ foreach(case "modulus_factor_zero;Thermal/Young modulus factor' evaluates to 0 a
             ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/${name}.prm "${pattern}")
   set_tests_properties(unit.bad_factor.${name} PROPERTIES LABELS unit)
 endforeach()
+# Overlaps the input gives are named as such.
+add_test(NAME stability.initial_overlap
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/initial_overlap.prm
+          "at t = 0 s the contact of particle 0 with particle 1 overlaps by 1.6 of the smaller radius .*: the input places them so")
+set_tests_properties(stability.initial_overlap PROPERTIES LABELS stability)
 # A heat sink that drains a particle below 0 K stops the run.
 add_test(NAME stability.temperature_below_zero
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>

@@ -826,22 +826,27 @@ namespace demfe::dem
         steps = step;
     };
 
-    const auto check_state = [&] (const double t)
+    // @p initial: the state as the input gave it, before any step.
+    const auto check_state = [&] (const double t, const bool initial)
     {
       if (contacts.max_relative_overlap () > max_relative_overlap)
       {
         const auto [i, j, partner] = contacts.most_overlapping_contact ();
-        AssertThrow (false,
-                     dealii::ExcMessage (
-                       "at t = " + core::format_number (t) +
-                       " s the contact of particle " + std::to_string (i) +
-                       " with " + partner_name (partner) + " " +
-                       std::to_string (j) + " overlaps by " +
-                       core::format_number (contacts.max_relative_overlap ()) +
-                       " of the smaller radius (limit " +
-                       core::format_number (max_relative_overlap) +
-                       "): the contact is too soft for the load or impact "
-                       "speed, or the time step is too large"));
+        AssertThrow (
+          false,
+          dealii::ExcMessage (
+            "at t = " + core::format_number (t) + " s the contact of particle " +
+            std::to_string (i) + " with " + partner_name (partner) + " " +
+            std::to_string (j) + " overlaps by " +
+            core::format_number (contacts.max_relative_overlap ()) +
+            " of the smaller radius (limit " +
+            core::format_number (max_relative_overlap) + "): " +
+            (initial
+               ? "the input places them so (the prm's particles, "
+                 "'Particles/Particle file', the insertion, the walls); "
+                 "allowed: initial overlaps up to the limit"
+               : "the contact is too soft for the load or impact speed, or "
+                 "the time step is too large")));
       }
       for (unsigned int i = 0; i < particles.size (); ++i)
         AssertThrow (std::isfinite (particles.force[i].norm_square ()) &&
@@ -1283,7 +1288,7 @@ namespace demfe::dem
         insert_due (t);
         remove_escaped ();
         compute_forces (step, t);
-        check_state (t);
+        check_state (t, true);
         observe (step, t);
         update_temperatures (step, t);
         monitor_step ();
@@ -1311,7 +1316,7 @@ namespace demfe::dem
           steps      = step;
           stopped_by = core::signal_name (signal);
         }
-        check_state (t);
+        check_state (t, false);
         observe (step, t);
         update_temperatures (step, t);
         monitor_step ();
