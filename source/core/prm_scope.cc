@@ -55,13 +55,22 @@ namespace demfe::core
   double
   PrmScope::get_double (const std::string &key) const
   {
-    return prm.get_double (key);
+    try
+    {
+      return prm.get_double (key);
+    }
+    catch (const std::exception &)
+    {
+      // deal.II's "Can't convert" names neither the key nor why (a value
+      // below the smallest normal double, 1e-310, say): this does.
+      return parse_number (path (key), prm.get (key));
+    }
   }
 
   double
   PrmScope::get_double (const std::string &key, const Range &range) const
   {
-    const double value = prm.get_double (key);
+    const double value = get_double (key);
     check_parameter (path (key), value, range);
     return value;
   }
