@@ -1,5 +1,4 @@
 #include <deal.II/base/exceptions.h>
-
 #include <deal.II/base/mpi.h>
 
 #include <demfe/core/error_handling.h>
@@ -17,12 +16,13 @@ namespace demfe::core
   }
 
   void
-  create_output_directory (const std::string &directory)
+  create_output_directory (const std::string &directory,
+                           const std::string &key)
   {
     std::error_code error;
     std::filesystem::create_directories (directory, error);
     AssertThrow (!error,
-                 dealii::ExcMessage ("parameter 'Output/Directory' = '" +
+                 dealii::ExcMessage ("parameter '" + key + "' = '" +
                                      directory +
                                      "': cannot create the directory (" +
                                      error.message () +

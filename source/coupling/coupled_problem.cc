@@ -1078,11 +1078,12 @@ namespace demfe::coupling
         comm,
         [&] ()
         {
-          core::create_output_directory (dir);
+          const std::string key = "Coupling/Output/Directory";
+          core::create_output_directory (dir, key);
           if (elasticity)
-            core::create_output_directory (dir + "/fem");
+            core::create_output_directory (dir + "/fem", key);
           if (heat)
-            core::create_output_directory (dir + "/heat");
+            core::create_output_directory (dir + "/heat", key);
           history = std::make_unique<core::CsvWriter> (
             dir + "/history.csv",
             history_columns<dim> (

@@ -12,9 +12,11 @@ namespace demfe::core
   std::string
   default_output_directory (const std::string &prm_file);
 
-  /// Create @p directory (and parents); a clear error if that fails.
+  /// Create @p directory (and parents); a clear error, naming the prm
+  /// @p key it came from, if that fails.
   void
-  create_output_directory (const std::string &directory);
+  create_output_directory (const std::string &directory,
+                           const std::string &key = "Output/Directory");
 
   /// Run @p prepare (create the output directories, open the files) on
   /// rank 0 of @p comm, and throw its error on every rank: the others would
