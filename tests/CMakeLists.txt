@@ -323,7 +323,7 @@ add_test(NAME stability.temperature_below_zero
           ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/temperature_below_zero.prm
           "at t = .* s the temperature of particle 0 fell to .* K: its heat sinks .* allowed: temperatures above 0 K")
 set_tests_properties(stability.temperature_below_zero PROPERTIES LABELS stability)
-# The damped critical step against the formula in 50-digit arithmetic.
+# The damped critical step against the formula in 500-digit arithmetic.
 add_test(NAME stability.damping_ratio_step
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_damping_ratio_step.py $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/collision_linear.prm ${TEST_OUTPUT}/damping_ratio_step)

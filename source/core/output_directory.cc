@@ -16,14 +16,12 @@ namespace demfe::core
   }
 
   void
-  create_output_directory (const std::string &directory,
-                           const std::string &key)
+  create_output_directory (const std::string &directory, const std::string &key)
   {
     std::error_code error;
     std::filesystem::create_directories (directory, error);
     AssertThrow (!error,
-                 dealii::ExcMessage ("parameter '" + key + "' = '" +
-                                     directory +
+                 dealii::ExcMessage ("parameter '" + key + "' = '" + directory +
                                      "': cannot create the directory (" +
                                      error.message () +
                                      "); allowed: a directory this process "

@@ -85,12 +85,12 @@ namespace demfe::core
     }
     catch (const std::out_of_range &)
     {
-      AssertThrow (false,
-                   dealii::ExcMessage (
-                     "parameter '" + key + "' = '" + text +
-                     "' is outside the range of a double; allowed: 0 or "
-                     "magnitudes from 2.2250738585072014e-308 to "
-                     "1.7976931348623157e+308"));
+      AssertThrow (
+        false,
+        dealii::ExcMessage ("parameter '" + key + "' = '" + text +
+                            "' is outside the range of a double; allowed: 0 or "
+                            "magnitudes from 2.2250738585072014e-308 to "
+                            "1.7976931348623157e+308"));
     }
     catch (const std::exception &)
     {

@@ -151,14 +151,14 @@ namespace demfe::coupling
           ? directory / name
           : std::filesystem::path (name);
       std::error_code error;
-      AssertThrow (std::filesystem::is_regular_file (path, error),
-                   dealii::ExcMessage (
-                     "parameter '" + c.path (key) + "' = '" + name +
-                     "': file '" + path.string () + "' " +
-                     (std::filesystem::exists (path, error)
-                        ? "is not a regular file (a directory?)"
-                        : "does not exist") +
-                     "; allowed: a parameter file"));
+      AssertThrow (
+        std::filesystem::is_regular_file (path, error),
+        dealii::ExcMessage ("parameter '" + c.path (key) + "' = '" + name +
+                            "': file '" + path.string () + "' " +
+                            (std::filesystem::exists (path, error)
+                               ? "is not a regular file (a directory?)"
+                               : "does not exist") +
+                            "; allowed: a parameter file"));
       return path.string ();
     };
     p.dem_file       = file ("DEM parameter file");

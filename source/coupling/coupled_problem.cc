@@ -298,11 +298,11 @@ namespace demfe::coupling
           auto c = other.begin_active ();
           for (auto m = mesh.begin_active (); m != mesh.end () && same;
                ++m, ++c)
-            same = c != other.end () &&
-                   m->is_locally_owned () == c->is_locally_owned () &&
-                   (!m->is_locally_owned () ||
-                    m->center ().distance (c->center ()) <=
-                      1e-12 * m->diameter ());
+            same =
+              c != other.end () &&
+              m->is_locally_owned () == c->is_locally_owned () &&
+              (!m->is_locally_owned () ||
+               m->center ().distance (c->center ()) <= 1e-12 * m->diameter ());
         }
         same = dealii::Utilities::MPI::min (same ? 1u : 0u, comm) == 1u;
         AssertThrow (same,
@@ -1090,9 +1090,8 @@ namespace demfe::coupling
               static_cast<bool> (elasticity),
               static_cast<bool> (dynamics),
               !cp.probe_point.empty (),
-              elasticity
-                ? elasticity->parameters ().boundary_conditions.size ()
-                : 0,
+              elasticity ? elasticity->parameters ().boundary_conditions.size ()
+                         : 0,
               static_cast<bool> (heat),
               heat_flows,
               scheme == Scheme::relaxation ||

@@ -105,12 +105,11 @@ namespace demfe::dem
     // failed with a stream message or never ended.
     std::error_code error;
     AssertThrow (std::filesystem::is_regular_file (file, error),
-                 dealii::ExcMessage ("parameter 'Restart/File' = '" + file +
-                                     "': " +
-                                     (std::filesystem::exists (file, error)
-                                        ? "not a regular file"
-                                        : "no such file") +
-                                     "; allowed: a checkpoint.bin"));
+                 dealii::ExcMessage (
+                   "parameter 'Restart/File' = '" + file + "': " +
+                   (std::filesystem::exists (file, error) ? "not a regular file"
+                                                          : "no such file") +
+                   "; allowed: a checkpoint.bin"));
     std::ifstream in (file, std::ios::binary);
     AssertThrow (in,
                  dealii::ExcMessage ("parameter 'Restart/File' = '" + file +

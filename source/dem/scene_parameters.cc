@@ -331,9 +331,8 @@ namespace demfe::dem
       for (const ParticleInput<dim> &in : s.particles)
         largest[in.material] = std::max (largest[in.material], in.radius);
       if (s.insertion.method != InsertionMethod::none)
-        largest[s.insertion.material] =
-          std::max (largest[s.insertion.material],
-                    s.insertion.radius.largest ());
+        largest[s.insertion.material] = std::max (
+          largest[s.insertion.material], s.insertion.radius.largest ());
       std::vector<bool> wall_material (s.materials.size (), false);
       for (const Wall<dim> &w : s.walls)
         wall_material[w.material] = true;
@@ -344,19 +343,18 @@ namespace demfe::dem
         for (unsigned int b = 0; b < s.materials.size (); ++b)
         {
           const laws::WaltonBraunSpring::Parameters p =
-            laws::WaltonBraunSpring::make (s.materials[a], s.materials[b], input);
+            laws::WaltonBraunSpring::make (
+              s.materials[a], s.materials[b], input);
           const double r_a = largest[a];
           double       k_l = 0.;
           if (r_a > 0. && wall_material[b])
             k_l = laws::WaltonBraunSpring::loading_stiffness (
               r_a, infinite, r_a, p);
           if (r_a > 0. && largest[b] > 0.)
-            k_l = std::max (k_l,
-                            laws::WaltonBraunSpring::loading_stiffness (
-                              r_a,
-                              largest[b],
-                              r_a * largest[b] / (r_a + largest[b]),
-                              p));
+            k_l = std::max (
+              k_l,
+              laws::WaltonBraunSpring::loading_stiffness (
+                r_a, largest[b], r_a * largest[b] / (r_a + largest[b]), p));
           AssertThrow (
             input.walton_braun_unloading_stiffness >= k_l,
             dealii::ExcMessage (
@@ -505,8 +503,7 @@ namespace demfe::dem
     {
       // A unit conversion: beyond 12 orders of magnitude the facet normals
       // (cross products of edges) overflow or underflow a double.
-      const double scale =
-        p.get_double ("Scale", Range::closed (1e-12, 1e12));
+      const double scale = p.get_double ("Scale", Range::closed (1e-12, 1e12));
       const dealii::Tensor<1, dim> offset = p.get_tensor<dim> ("Offset");
       const std::string            file   = p.get ("File");
       const std::string            points = p.get ("Vertices");
@@ -1601,7 +1598,7 @@ namespace demfe::dem
         add_cylinder (
           PrmScope (ws, numbered ("Cylinder", k)), check_material, s);
       s.periodic.axis = parse_periodic_axes<dim> (ws);
-      first_box_wall = s.walls.size ();
+      first_box_wall  = s.walls.size ();
       if (!ws.get ("Box").empty ())
         add_box_walls (ws, check_material (ws, "Box material"), s);
       AssertThrow (

@@ -450,16 +450,16 @@ namespace demfe::dem
     prescribed.initialize (particles);
     const ContactLawChoice &law = p.contact_law.choice;
     checkpoint_scene            = {
-      "particles at t = 0 (prm, 'Particles/Particle file', 'Insertion') = " +
-        std::to_string (p.particles.size ()),
-      "'Materials/Number of materials' = " +
-        std::to_string (p.materials.size ()),
-      "'Contact law/Normal force' = " + name_of (law.normal),
-      "'Contact law/Normal damping' = " + name_of (law.damping),
-      "'Contact law/Tangential force' = " + name_of (law.tangential),
-      "'Contact law/Rolling resistance' = " + name_of (law.rolling),
-      std::string ("'Contact law/Bonds' = ") +
-        (p.contact_law.bonds ? "true" : "false")};
+                 "particles at t = 0 (prm, 'Particles/Particle file', 'Insertion') = " +
+                   std::to_string (p.particles.size ()),
+                 "'Materials/Number of materials' = " +
+                   std::to_string (p.materials.size ()),
+                 "'Contact law/Normal force' = " + name_of (law.normal),
+                 "'Contact law/Normal damping' = " + name_of (law.damping),
+                 "'Contact law/Tangential force' = " + name_of (law.tangential),
+                 "'Contact law/Rolling resistance' = " + name_of (law.rolling),
+                 std::string ("'Contact law/Bonds' = ") +
+                   (p.contact_law.bonds ? "true" : "false")};
 
     impact_velocity = p.impact_velocity;
     if (impact_velocity == 0.)
@@ -692,15 +692,16 @@ namespace demfe::dem
       // Batch k is due at k x interval: say so when the run ends before
       // the last one rather than pour fewer particles unannounced.
       const InsertionInput<dim> &in = parameters.insertion;
-      const double batches = std::ceil (double (in.n_particles) /
-                                        in.particles_per_batch);
-      const double last    = (batches - 1) * in.interval;
-      const double end     = steps * dt + 0.5 * dt;
+      const double               batches =
+        std::ceil (double (in.n_particles) / in.particles_per_batch);
+      const double last = (batches - 1) * in.interval;
+      const double end  = steps * dt + 0.5 * dt;
       if (last > end)
         s << "\n  note: pouring 'Insertion/Number of particles' = "
           << in.n_particles << " in batches of 'Particles per insertion' = "
-          << in.particles_per_batch << " every 'Insertion interval' = "
-          << in.interval << " s ends at t = " << last
+          << in.particles_per_batch
+          << " every 'Insertion interval' = " << in.interval
+          << " s ends at t = " << last
           << " s, after the end of the run: it pours at most "
           << std::min<double> (in.n_particles,
                                (std::floor (end / in.interval) + 1) *
@@ -835,9 +836,10 @@ namespace demfe::dem
         AssertThrow (
           false,
           dealii::ExcMessage (
-            "at t = " + core::format_number (t) + " s the contact of particle " +
-            std::to_string (i) + " with " + partner_name (partner) + " " +
-            std::to_string (j) + " overlaps by " +
+            "at t = " + core::format_number (t) +
+            " s the contact of particle " + std::to_string (i) + " with " +
+            partner_name (partner) + " " + std::to_string (j) +
+            " overlaps by " +
             core::format_number (contacts.max_relative_overlap ()) +
             " of the smaller radius (limit " +
             core::format_number (max_relative_overlap) + "): " +

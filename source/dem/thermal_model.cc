@@ -443,8 +443,7 @@ namespace demfe::dem
                      " s the temperature of particle " + std::to_string (i) +
                      " has oscillated with growing amplitude over " +
                      std::to_string (growing_oscillations[i]) +
-                     " thermal updates (now " +
-                     core::format_number (theta[i]) +
+                     " thermal updates (now " + core::format_number (theta[i]) +
                      " K): the thermal step " + core::format_number (dt) +
                      " s is above the bound " + core::format_number (limit) +
                      " s of the forward-Euler limit (eq. 128, Gershgorin)"));
@@ -467,9 +466,8 @@ namespace demfe::dem
             "at t = " + core::format_number (time) + " s particle " +
             std::to_string (i) + " at " + core::format_number (theta[i]) +
             " K (from " + core::format_number (theta_0[i]) +
-            " K) would have the radius " +
-            core::format_number (p.radius[i]) + " m: 'Materials/Material " +
-            std::to_string (p.material[i]) +
+            " K) would have the radius " + core::format_number (p.radius[i]) +
+            " m: 'Materials/Material " + std::to_string (p.material[i]) +
             "/Thermal expansion coefficient' = " +
             core::format_number (expansion[i]) +
             " 1/K; allowed: 1 + alpha (T - T0) > 0"));

@@ -166,7 +166,7 @@ namespace demfe::fem
         else
           // Rotation about axis a: (e_a x p)_c.
           for (unsigned int a = 0; a < 3; ++a)
-            r[3 + a] = node.component == (a + 1) % 3 ? -p[(a + 2) % 3]
+            r[3 + a] = node.component == (a + 1) % 3   ? -p[(a + 2) % 3]
                        : node.component == (a + 2) % 3 ? p[(a + 1) % 3]
                                                        : 0.;
         for (unsigned int i = 0; i < n_modes; ++i)
@@ -187,10 +187,12 @@ namespace demfe::fem
     g.compute_eigenvalues_symmetric (
       -1., 2 * trace + 1, 0., eigenvalues, eigenvectors);
     // Name the modes that carry each free motion.
-    const std::array<std::string, n_modes> names = [] {
+    const std::array<std::string, n_modes> names = []
+    {
       if constexpr (dim == 2)
-        return std::array<std::string, 3>{
-          {"translation in x", "translation in y", "rotation in the x-y plane"}};
+        return std::array<std::string, 3>{{"translation in x",
+                                           "translation in y",
+                                           "rotation in the x-y plane"}};
       else
         return std::array<std::string, 6>{{"translation in x",
                                            "translation in y",
@@ -201,7 +203,7 @@ namespace demfe::fem
     }();
     // The free unit modes when they span the null space (a deterministic
     // answer), otherwise the null eigenvectors' dominant modes.
-    const double zero = 1e-10 * eigenvalues (n_modes - 1);
+    const double              zero = 1e-10 * eigenvalues (n_modes - 1);
     std::vector<unsigned int> unit_modes;
     unsigned int              nullity = 0;
     for (unsigned int m = 0; m < n_modes; ++m)

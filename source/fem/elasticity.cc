@@ -206,16 +206,16 @@ namespace demfe::fem
     stiffness.compress (dealii::VectorOperation::add);
     mass.compress (dealii::VectorOperation::add);
     eigenvalue = dealii::Utilities::MPI::max (eigenvalue, comm);
-    AssertThrow (std::isfinite (eigenvalue) && eigenvalue > 0.,
-                 dealii::ExcMessage (
-                   "the largest element frequency^2 K/M is " +
-                   core::format_number (eigenvalue) +
-                   " 1/s^2: 'Material/Young's modulus' = " +
-                   core::format_number (prm.youngs_modulus) +
-                   " Pa over 'Material/Density' = " +
-                   core::format_number (prm.density) +
-                   " kg/m^3 leaves the range of a double; allowed: a ratio "
-                   "whose frequencies are finite and positive"));
+    AssertThrow (
+      std::isfinite (eigenvalue) && eigenvalue > 0.,
+      dealii::ExcMessage (
+        "the largest element frequency^2 K/M is " +
+        core::format_number (eigenvalue) +
+        " 1/s^2: 'Material/Young's modulus' = " +
+        core::format_number (prm.youngs_modulus) +
+        " Pa over 'Material/Density' = " + core::format_number (prm.density) +
+        " kg/m^3 leaves the range of a double; allowed: a ratio "
+        "whose frequencies are finite and positive"));
     h_min         = dealii::Utilities::MPI::min (h_min, comm);
     critical_step = 2 / std::sqrt (eigenvalue);
     wave_step = h_min / fe.degree / std::sqrt ((lambda + 2 * mu) / prm.density);
@@ -470,8 +470,7 @@ namespace demfe::fem
     exact->set_time (time);
     VectorType ghosted (owned, relevant, comm);
     ghosted = u;
-    return l2_h1_errors (
-      dofs, ghosted, *exact, fe.degree, prm.exact_solution);
+    return l2_h1_errors (dofs, ghosted, *exact, fe.degree, prm.exact_solution);
   }
 
   template <int dim>

@@ -159,7 +159,8 @@ namespace demfe::fem
                        "Cells per direction before refinement.");
     prm.declare_entry (
       "Radius", "0.5", Double (), "cylinder or disc, in [1e-100, 1e100].");
-    prm.declare_entry ("Length", "1", Double (), "cylinder, in [1e-100, 1e100].");
+    prm.declare_entry (
+      "Length", "1", Double (), "cylinder, in [1e-100, 1e100].");
     prm.declare_entry (
       "File", "", Anything (), "Gmsh .msh file, relative to the prm file.");
     prm.declare_entry ("Global refinements", "0", Integer ());

@@ -46,8 +46,9 @@ namespace demfe::fem
                              const dealii::Point<dim> &point)
   {
     if (!std::isfinite (value) && message.empty ())
-      message = "parameter '" + key + "' = '" + expression + "' is not finite (" +
-                core::format_number (value) + ") at " + format_point (point);
+      message = "parameter '" + key + "' = '" + expression +
+                "' is not finite (" + core::format_number (value) + ") at " +
+                format_point (point);
     return value;
   }
 
@@ -59,12 +60,12 @@ namespace demfe::fem
   {
     const std::string agreed = agreed_message (comm, message);
     message.clear ();
-    AssertThrow (agreed.empty (),
-                 dealii::ExcMessage (
-                   agreed + ", t = " + core::format_number (time) +
-                   " (functions are checked at the origin when read); "
-                   "allowed: finite values " +
-                   where));
+    AssertThrow (
+      agreed.empty (),
+      dealii::ExcMessage (agreed + ", t = " + core::format_number (time) +
+                          " (functions are checked at the origin when read); "
+                          "allowed: finite values " +
+                          where));
   }
 
   template <int dim>
@@ -82,8 +83,8 @@ namespace demfe::fem
         std::map<dealii::types::global_dof_index, dealii::Point<dim>> points;
         dealii::DoFTools::map_dofs_to_support_points (
           dealii::MappingQ1<dim> (), dofs, points);
-        local = "parameter '" + key + "' = '" + expression + "' is not finite (" +
-                core::format_number (u (i)) + ") at " +
+        local = "parameter '" + key + "' = '" + expression +
+                "' is not finite (" + core::format_number (u (i)) + ") at " +
                 format_point (points[i]);
         break;
       }

@@ -9,9 +9,9 @@
 
 #include <demfe/core/parameter_checks.h>
 #include <demfe/core/step_count.h>
-#include <demfe/fem/function_parsing.h>
 #include <demfe/fem/cg_solve.h>
 #include <demfe/fem/finite_values.h>
+#include <demfe/fem/function_parsing.h>
 #include <demfe/fem/heat_conduction.h>
 #include <demfe/fem/mesh.h>
 #include <demfe/fem/point_evaluation.h>
@@ -176,11 +176,11 @@ namespace demfe::fem
         fe_values.reinit (cell);
         for (unsigned int q = 0; q < quadrature.size (); ++q)
         {
-          const double s = bad.note (
-            source->value (fe_values.quadrature_point (q)),
-            "Loads/Heat source",
-            prm.heat_source,
-            fe_values.quadrature_point (q));
+          const double s =
+            bad.note (source->value (fe_values.quadrature_point (q)),
+                      "Loads/Heat source",
+                      prm.heat_source,
+                      fe_values.quadrature_point (q));
           for (unsigned int i = 0; i < n; ++i)
             cell_rhs (i) +=
               s * fe_values.shape_value (i, q) * fe_values.JxW (q);
@@ -317,8 +317,7 @@ namespace demfe::fem
     exact->set_time (time);
     VectorType ghosted (owned, relevant, comm);
     ghosted = T;
-    return l2_h1_errors (
-      dofs, ghosted, *exact, fe.degree, prm.exact_solution);
+    return l2_h1_errors (dofs, ghosted, *exact, fe.degree, prm.exact_solution);
   }
 
   template <int dim>
@@ -376,10 +375,8 @@ namespace demfe::fem
       auto initial = parse_function<dim> (
         "Initial conditions/Temperature", prm.initial_temperature, 1);
       dealii::VectorTools::interpolate (dofs, *initial, T);
-      check_interpolated (dofs,
-                          T,
-                          "Initial conditions/Temperature",
-                          prm.initial_temperature);
+      check_interpolated (
+        dofs, T, "Initial conditions/Temperature", prm.initial_temperature);
     }
     VectorType f_old, f_new, rhs (owned, comm), tmp (owned, comm),
       reaction (owned, comm), T_old (owned, comm);

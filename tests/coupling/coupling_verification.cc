@@ -309,13 +309,13 @@ namespace
   {
     // heat: the column of heat_column.prm, which hung on 2 ranks (a sum
     // over ranks called by rank 0 alone).
-    const std::string prm    = which == "beam"   ? "beam_row.prm"
-                               : which == "heat" ? "heat_column.prm"
-                                                 : "impact_bar.prm";
-    const std::string column = which == "beam"   ? "probe_uy"
-                               : which == "heat" ? "particle_0_temperature"
-                                                 : "fe_momentum_x";
-    coupling::Overrides o    = {{"Coupling/Output/Snapshot interval", "0"}};
+    const std::string   prm    = which == "beam"   ? "beam_row.prm"
+                                 : which == "heat" ? "heat_column.prm"
+                                                   : "impact_bar.prm";
+    const std::string   column = which == "beam"   ? "probe_uy"
+                                 : which == "heat" ? "particle_0_temperature"
+                                                   : "fe_momentum_x";
+    coupling::Overrides o      = {{"Coupling/Output/Snapshot interval", "0"}};
     MPI_Comm            self;
     MPI_Comm_split (MPI_COMM_WORLD, c.root ? 0 : 1, 0, &self);
     double serial = 0.;

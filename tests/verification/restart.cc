@@ -45,12 +45,13 @@ namespace
   }
 
   /// The particle arrays of a 3D checkpoint (after the 32-byte header and
-  /// dt, step, the scene lines, snapshot count): positions, half-step velocities, angular
-  /// velocities, forces, torques, radii, masses, inverse masses and
-  /// inertias, materials, global ids, and the next id. The contact records that
-  /// follow hold the laws' History structs, whose padding bytes (an empty
-  /// slot's byte and its alignment) are indeterminate and never read, so the
-  /// records are compared through their effect (the forces) and the balances.
+  /// dt, step, the scene lines, snapshot count): positions, half-step
+  /// velocities, angular velocities, forces, torques, radii, masses, inverse
+  /// masses and inertias, materials, global ids, and the next id. The contact
+  /// records that follow hold the laws' History structs, whose padding bytes
+  /// (an empty slot's byte and its alignment) are indeterminate and never read,
+  /// so the records are compared through their effect (the forces) and the
+  /// balances.
   std::string
   particle_section (const std::string &file)
   {
@@ -355,11 +356,11 @@ main (int argc, char **argv)
           "'Insertion') = 150, this scene has particles at t = 0"}}};
       for (const auto &[key, value, expected] : other_scenes)
       {
-        const std::string e = restart_error (file,
-                                             dir + "/bad",
-                                             dir + "/half/checkpoint.bin",
-                                             {{"Time/End time", "0.04"},
-                                              {key, value}});
+        const std::string e =
+          restart_error (file,
+                         dir + "/bad",
+                         dir + "/half/checkpoint.bin",
+                         {{"Time/End time", "0.04"}, {key, value}});
         check.is_true ("a checkpoint restarted with '" + key + "' = " + value +
                          " is refused: " + e.substr (0, 240),
                        e.find (expected) != std::string::npos);

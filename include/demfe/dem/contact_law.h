@@ -171,7 +171,7 @@ namespace demfe::dem
       // 2/omega_n (sqrt(1 + zeta^2) - zeta) without its cancellation
       // (exactly 0 from zeta = 1e8 on) or the overflow of zeta^2 (inf from
       // 1.3e154 on, which left the tangential limit alone in charge).
-      double dt = 2. / omega_n / (std::hypot (1., zeta) + zeta);
+      double       dt     = 2. / omega_n / (std::hypot (1., zeta) + zeta);
       const double r_star = effective_radius (i, j);
       const double k_t    = Tangential::max_stiffness (e, r_star, p.tangential);
       if (k_t > 0.)

@@ -37,18 +37,17 @@ namespace demfe::fem
     }
     catch (const dealii::SolverControl::NoConvergence &e)
     {
-      AssertThrow (
-        false,
-        dealii::ExcMessage (
-          "CG on " + what + " did not converge: residual " +
-          core::format_number (e.last_residual) + " after " +
-          std::to_string (e.last_step) + " iterations, target " +
-          core::format_number (target) + " ('Solver/Tolerance' = " +
-          core::format_number (prm.solver_tolerance) +
-          " times the right-hand side); allowed: more 'Solver/Max "
-          "iterations' (= " +
-          std::to_string (prm.solver_max_iterations) +
-          "), a looser tolerance, or a better conditioned problem"));
+      AssertThrow (false,
+                   dealii::ExcMessage (
+                     "CG on " + what + " did not converge: residual " +
+                     core::format_number (e.last_residual) + " after " +
+                     std::to_string (e.last_step) + " iterations, target " +
+                     core::format_number (target) + " ('Solver/Tolerance' = " +
+                     core::format_number (prm.solver_tolerance) +
+                     " times the right-hand side); allowed: more 'Solver/Max "
+                     "iterations' (= " +
+                     std::to_string (prm.solver_max_iterations) +
+                     "), a looser tolerance, or a better conditioned problem"));
     }
     return control.last_step ();
   }
