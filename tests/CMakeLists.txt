@@ -323,6 +323,12 @@ add_test(NAME stability.temperature_below_zero
           ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/temperature_below_zero.prm
           "at t = .* s the temperature of particle 0 fell to .* K: its heat sinks .* allowed: temperatures above 0 K")
 set_tests_properties(stability.temperature_below_zero PROPERTIES LABELS stability)
+# A surface temperature must stay above 0 K while the run goes.
+add_test(NAME unit.bad_prm.surface_temperature_below_zero
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/surface_temperature_below_zero.prm
+          "parameter 'Walls/Surface 0/Temperature' evaluates to -.* at t = 0.0029.*; allowed range: \\(0, inf\\)")
+set_tests_properties(unit.bad_prm.surface_temperature_below_zero PROPERTIES LABELS unit)
 # The damped critical step against the formula in 500-digit arithmetic.
 add_test(NAME stability.damping_ratio_step
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_damping_ratio_step.py $<TARGET_FILE:demfe-dem>
@@ -437,6 +443,8 @@ demfe_coupled_bad_prm(mesh_mismatch "meshes of 'Coupling/Mechanics parameter fil
 demfe_coupled_bad_prm(surface_material "Coupling/Surface material' = 3" "\\[0, 0\\]")
 demfe_coupled_bad_prm(missing_dem "DEM parameter file' = 'no_such_scene.prm'" "does not exist")
 demfe_coupled_bad_prm(sub_steps "exceeds the FE step limit" "Coupling/Sub-steps': \\[1, 8\\]")
+demfe_coupled_bad_prm(thermal_sub_steps "parameter 'Coupling/Sub-steps' = 4000 \\(thermal step .* exceeds the thermal critical step" "allowed range of 'Coupling/Sub-steps': \\[1, [0-9]+\\]")
+demfe_coupled_bad_prm(empty_dem "DEM parameter file' = '.*empty_dem_scene.prm'.*'Dimension' = 3 \\(its default: the file does not set it\\) but a 2D scene was requested")
 demfe_coupled_bad_prm(increments_dynamic "Quasi-static/Load increments' = 4" "\\[1, 1\\]")
 demfe_coupled_bad_prm(increments_zero "Quasi-static/Load increments' = 0" "\\[1, 1000000\\]")
 demfe_coupled_bad_prm(adaptive "Time/Adaptive time step' = true of the DEM scene" "allowed: false")

@@ -2,6 +2,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <demfe/core/error_handling.h>
+#include <demfe/core/held_back_stderr.h>
 #include <demfe/core/time_function.h>
 
 #include <cmath>
@@ -29,6 +30,7 @@ namespace demfe::core
     parser = std::make_unique<dealii::FunctionParser<1>> (n_components);
     try
     {
+      const HeldBackStderr quiet;
       // FunctionParser<1> names its space variable; only the time-like
       // argument is meant to be used.
       parser->initialize ("unused_x," + variable, components, {}, true);

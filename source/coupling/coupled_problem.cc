@@ -23,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <tuple>
@@ -163,11 +164,15 @@ namespace demfe::coupling
       dealii::IndexSet                            heat_relevant;
       Scheme                                      scheme;
       unsigned int                                surface_index = 0;
-      unsigned int                                sub_steps     = 1;
-      double                                      dt            = 0.;
-      double                                      mass_scale    = 1.;
-      double                                      weight        = 0.;
-      double                                      gravity       = 0.;
+      /// DEM steps x surface contacts on each of 'Coupling/Boundary ids':
+      /// an id no particle touched is named at the end (a wrong id ran
+      /// silently before).
+      std::map<unsigned int, unsigned long> contact_steps;
+      unsigned int                          sub_steps  = 1;
+      double                                dt         = 0.;
+      double                                mass_scale = 1.;
+      double                                weight     = 0.;
+      double                                gravity    = 0.;
 
       /// Contact load of the last coupling step and its nodal heat [W].
       VectorType contact_load;
@@ -314,6 +319,8 @@ namespace demfe::coupling
       }
       surface = std::make_unique<FeSurface<dim>> (
         mesh, cp.boundary_ids, cp.surface_material, comm);
+      for (const unsigned int id : cp.boundary_ids)
+        contact_steps[id] = 0;
 
       // A probe outside the body is refused before anything is written.
       if (!cp.probe_point.empty ())
@@ -534,7 +541,10 @@ namespace demfe::coupling
       if (heat)
       {
         if (scene.thermal.update_interval == 0)
-          scene.thermal.update_interval = sub_steps;
+        {
+          scene.thermal.update_interval     = sub_steps;
+          scene.thermal.update_interval_key = "Coupling/Sub-steps";
+        }
         AssertThrow (sub_steps % scene.thermal.update_interval == 0,
                      dealii::ExcMessage (
                        "parameter 'Thermal/Update interval' = " +
@@ -544,6 +554,21 @@ namespace demfe::coupling
                        " DEM steps of an FE step (Coupling/Sub-steps) in a "
                        "coupled run with heat; allowed: a divisor of " +
                        std::to_string (sub_steps) + ", or 0"));
+      }
+      // The surface carries the FE temperatures before the DEM is made: its
+      // start-up thermal limit then counts the contacts with the body
+      // (without them a too long thermal step was found only at the first
+      // update, after the output was written).
+      if (heat)
+      {
+        heat_input =
+          std::make_unique<NodalTransfer<dim>> (*surface, heat->dof_handler ());
+        heat->start_transient (dt);
+        contact_heat.reinit (heat->dof_handler ().locally_owned_dofs (), comm);
+        heat->set_nodal_heat ([this] (const double, VectorType &q)
+                              { q += contact_heat; });
+        surface->set_temperatures (heat->dof_handler (),
+                                   ghosted (heat->solution (), heat_relevant));
       }
       dem = make_dem ();
 
@@ -582,17 +607,6 @@ namespace demfe::coupling
             *elasticity, dt, mass_scale);
           dynamics->set_damping (fp.rayleigh_mass);
         }
-      }
-      if (heat)
-      {
-        heat_input =
-          std::make_unique<NodalTransfer<dim>> (*surface, heat->dof_handler ());
-        heat->start_transient (dt);
-        contact_heat.reinit (heat->dof_handler ().locally_owned_dofs (), comm);
-        heat->set_nodal_heat ([this] (const double, VectorType &q)
-                              { q += contact_heat; });
-        surface->set_temperatures (heat->dof_handler (),
-                                   ghosted (heat->solution (), heat_relevant));
       }
       copy_surface ();
       start_increment (1);
@@ -659,6 +673,7 @@ namespace demfe::coupling
       for (const auto &c : contacts)
         if (c.surface == surface_index)
         {
+          ++contact_steps[surface->boundary_id (c.facet)];
           contact_force_sum += w * c.force;
           dealii::Tensor<1, dim> v;
           for (unsigned int k = 0; k < dim; ++k)
@@ -1124,6 +1139,17 @@ namespace demfe::coupling
       if (!stopped_by.empty ())
         summary["stopped_by"] = stopped_by;
       summary["max_force_balance_error"] = max_force_mismatch;
+      nlohmann::json &touched = summary["contact_steps_per_boundary_id"];
+      touched                 = nlohmann::json::object ();
+      for (const auto &[id, n] : contact_steps)
+      {
+        touched[std::to_string (id)] = n;
+        if (n == 0 && root)
+          std::cerr << "demfe-coupled: note: boundary id " << id
+                    << " of 'Coupling/Boundary ids' had no particle contact "
+                       "during the run (summary.json: "
+                       "contact_steps_per_boundary_id)\n";
+      }
       if (elasticity)
       {
         summary["fe_dofs"]               = elasticity->dof_handler ().n_dofs ();

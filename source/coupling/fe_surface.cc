@@ -66,8 +66,9 @@ namespace demfe::coupling
       , rank (dealii::Utilities::MPI::this_mpi_process (comm))
   {
     surface.material = material;
-    // Per owned facet: owner, local cell, dim cell vertices, dim points.
-    constexpr unsigned int record = 2 + dim + dim * dim;
+    // Per owned facet: owner, local cell, boundary id, dim cell vertices,
+    // dim points.
+    constexpr unsigned int record = 3 + dim + dim * dim;
     std::vector<double>    mine;
     for (const auto &cell : triangulation.active_cell_iterators ())
       if (cell->is_locally_owned ())
@@ -87,6 +88,7 @@ namespace demfe::coupling
             {
               mine.push_back (rank);
               mine.push_back (owned_cells.size ());
+              mine.push_back (face->boundary_id ());
               for (const unsigned int k : corners)
                 mine.push_back (cell_vertex[k]);
               for (const unsigned int k : corners)
@@ -108,13 +110,14 @@ namespace demfe::coupling
       for (std::size_t r = 0; r < from.size (); r += record)
       {
         Entry e;
-        e.facet.owner = static_cast<unsigned int> (from[r]);
-        e.facet.local = static_cast<unsigned int> (from[r + 1]);
+        e.facet.owner       = static_cast<unsigned int> (from[r]);
+        e.facet.local       = static_cast<unsigned int> (from[r + 1]);
+        e.facet.boundary_id = static_cast<unsigned int> (from[r + 2]);
         for (unsigned int k = 0; k < dim; ++k)
         {
-          e.facet.cell_vertex[k] = static_cast<unsigned int> (from[r + 2 + k]);
+          e.facet.cell_vertex[k] = static_cast<unsigned int> (from[r + 3 + k]);
           for (unsigned int d = 0; d < dim; ++d)
-            e.corner[k][d] = from[r + 2 + dim + k * dim + d];
+            e.corner[k][d] = from[r + 3 + dim + k * dim + d];
           e.centre += e.corner[k] / double (dim);
         }
         entries.push_back (e);
@@ -188,6 +191,13 @@ namespace demfe::coupling
   FeSurface<dim>::n_facets () const
   {
     return facets.size ();
+  }
+
+  template <int dim>
+  unsigned int
+  FeSurface<dim>::boundary_id (const unsigned int facet) const
+  {
+    return facets[facet].boundary_id;
   }
 
   template <int dim>

@@ -583,7 +583,8 @@ namespace demfe::dem
   {
     ParameterHandler prm;
     prm.declare_entry ("Application", "dem", Anything ());
-    prm.declare_entry (dimension_key, "3", Integer (2, 3));
+    // Declared as "to be set" only to learn whether the file sets it.
+    prm.declare_entry (dimension_key, "3", Integer (2, 3), "", true);
     prm.enter_subsection ("Materials");
     prm.declare_entry ("Number of materials", "1", Integer (1));
     prm.leave_subsection ();
@@ -598,7 +599,8 @@ namespace demfe::dem
     core::read_parameter_file (prm, prm_file, true);
 
     SceneCounts c;
-    c.dimension = prm.get_integer (dimension_key);
+    c.dimension     = prm.get_integer (dimension_key);
+    c.dimension_set = prm.get_entries_wrongly_not_set ().empty ();
     prm.enter_subsection ("Materials");
     c.n_materials = prm.get_integer ("Number of materials");
     prm.leave_subsection ();
@@ -1666,6 +1668,8 @@ namespace demfe::dem
       counts.dimension == dim,
       dealii::ExcMessage (
         "parameter 'Dimension' = " + std::to_string (counts.dimension) +
+        (counts.dimension_set ? std::string ()
+                              : " (its default: the file does not set it)") +
         " but a " + std::to_string (dim) + "D scene was requested"));
     ParameterHandler prm;
     declare_scene_parameters (prm, counts);

@@ -392,6 +392,27 @@ namespace demfe::dem
         t, index, points, cells, {velocity, temperature}, {surface, force});
     }
 
+    /// Runs @p read on the checkpoint @p file; an error that does not say
+    /// where it came from (a crafted or damaged file whose checksum holds:
+    /// "the checkpoint is inconsistent") is prefixed with the parameter.
+    template <typename Read>
+    auto
+    reading_restart_file (const std::string &file, Read &&read)
+    {
+      try
+      {
+        return read ();
+      }
+      catch (const std::exception &e)
+      {
+        const std::string message = core::message_of (e);
+        throw dealii::ExcMessage (
+          message.rfind ("parameter 'Restart/File'", 0) == 0
+            ? message
+            : "parameter 'Restart/File' = '" + file + "': " + message);
+      }
+    }
+
     /// The scene lines of a checkpoint (Simulation::checkpoint_scene).
     std::vector<std::string>
     read_scene_lines (CheckpointReader &in)
@@ -561,14 +582,15 @@ namespace demfe::dem
           (p.thermal.update_interval == 0
              ? std::string ("the mechanical time step ") +
                  core::format_number (dt) + " s"
-             : "parameter 'Thermal/Update interval' = " +
+             : "parameter '" + p.thermal.update_interval_key + "' = " +
                  std::to_string (thermal_interval) + " (thermal step " +
                  core::format_number (thermal_interval * dt) + " s)") +
           " exceeds the thermal critical step " +
           core::format_number (thermal_critical) + " s of particle " +
           std::to_string (worst) + " (forward Euler, eq. 128); " +
           (thermal_critical >= dt
-             ? "allowed range of 'Thermal/Update interval': [1, " +
+             ? "allowed range of '" + p.thermal.update_interval_key +
+                 "': [1, " +
                  std::to_string (static_cast<unsigned long> (
                    std::floor (thermal_critical / dt))) +
                  "]"
@@ -581,36 +603,40 @@ namespace demfe::dem
     }
 
     if (!p.restart_file.empty ())
-    {
-      restart_payload = read_checkpoint_file (p.restart_file, dim);
-      CheckpointReader in (restart_payload);
-      double           saved_dt   = 0.;
-      std::uint64_t    saved_step = 0;
-      in.get (saved_dt);
-      in.get (saved_step);
-      const std::string key =
-        "parameter 'Restart/File' = '" + p.restart_file + "': ";
-      const std::vector<std::string> saved_scene = read_scene_lines (in);
-      for (std::size_t k = 0; k < checkpoint_scene.size (); ++k)
-        AssertThrow (k < saved_scene.size () &&
-                       saved_scene[k] == checkpoint_scene[k],
-                     dealii::ExcMessage (
-                       key + "the checkpoint was written with " +
-                       (k < saved_scene.size () ? saved_scene[k] : "less") +
-                       ", this scene has " + checkpoint_scene[k] +
-                       "; restart with the scene that wrote it"));
-      AssertThrow (saved_dt == dt,
-                   dealii::ExcMessage (
-                     key + "the checkpoint was written with the time step " +
-                     core::format_number (saved_dt) + " s, this scene has " +
-                     core::format_number (dt) +
-                     " s; restart with the scene that wrote it"));
-      AssertThrow (
-        saved_step < steps,
-        dealii::ExcMessage (key + "the checkpoint is at t = " +
-                            core::format_number (saved_step * dt) +
-                            " s; allowed 'Time/End time': beyond that"));
-    }
+      reading_restart_file (
+        p.restart_file,
+        [&]
+        {
+          restart_payload = read_checkpoint_file (p.restart_file, dim);
+          CheckpointReader in (restart_payload);
+          double           saved_dt   = 0.;
+          std::uint64_t    saved_step = 0;
+          in.get (saved_dt);
+          in.get (saved_step);
+          const std::string key =
+            "parameter 'Restart/File' = '" + p.restart_file + "': ";
+          const std::vector<std::string> saved_scene = read_scene_lines (in);
+          for (std::size_t k = 0; k < checkpoint_scene.size (); ++k)
+            AssertThrow (k < saved_scene.size () &&
+                           saved_scene[k] == checkpoint_scene[k],
+                         dealii::ExcMessage (
+                           key + "the checkpoint was written with " +
+                           (k < saved_scene.size () ? saved_scene[k] : "less") +
+                           ", this scene has " + checkpoint_scene[k] +
+                           "; restart with the scene that wrote it"));
+          AssertThrow (saved_dt == dt,
+                       dealii::ExcMessage (
+                         key +
+                         "the checkpoint was written with the time step " +
+                         core::format_number (saved_dt) +
+                         " s, this scene has " + core::format_number (dt) +
+                         " s; restart with the scene that wrote it"));
+          AssertThrow (
+            saved_step < steps,
+            dealii::ExcMessage (key + "the checkpoint is at t = " +
+                                core::format_number (saved_step * dt) +
+                                " s; allowed 'Time/End time': beyond that"));
+        });
     // From here on the particles live in `particles`: the input list (a
     // few hundred bytes per particle) is not read again.
     parameters.particles.clear ();
@@ -1281,7 +1307,7 @@ namespace demfe::dem
     {
       if (restart)
       {
-        step = restore ();
+        step = reading_restart_file (s.restart_file, restore);
         t    = t_base + (step - step_base) * dt;
         now  = t;
       }

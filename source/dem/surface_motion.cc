@@ -54,8 +54,9 @@ namespace demfe::dem
       const Motion     &m    = motions[k];
       SurfaceMesh<dim> &mesh = s[k];
       if (m.temperature)
-        mesh.temperatures.assign (mesh.vertices.size (),
-                                  m.temperature->value (time, 0));
+        mesh.temperatures.assign (
+          mesh.vertices.size (),
+          m.temperature->value_in (time, 0, core::Range::positive ()));
       if (!m.velocity)
         continue;
       const dealii::Tensor<1, dim> v = value<dim> (*m.velocity, time);

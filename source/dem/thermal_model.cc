@@ -353,9 +353,10 @@ namespace demfe::dem
         core::format_number (dt) + " s exceeds the thermal critical step " +
         core::format_number (limit) + " s of particle " +
         std::to_string (worst) +
-        " (its contacts conduct more than when the run started); lower "
-        "'Thermal/Update interval' or the time step, or set 'Thermal/Allow "
-        "time step above critical'"));
+        " (its contacts conduct more than when the run started); lower '" +
+        input.update_interval_key +
+        "' or the time step, or set 'Thermal/Allow time step above "
+        "critical'"));
 
     const unsigned int  n = p.size ();
     std::vector<double> q (n, 0.);

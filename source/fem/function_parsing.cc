@@ -3,6 +3,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <demfe/core/error_handling.h>
+#include <demfe/core/held_back_stderr.h>
 #include <demfe/fem/function_parsing.h>
 
 #include <map>
@@ -29,6 +30,7 @@ namespace demfe::fem
       std::make_unique<dealii::FunctionParser<dim>> (n_components, 0.0, 1e-7);
     try
     {
+      const core::HeldBackStderr quiet;
       function->initialize (
         variables,
         parts,

@@ -12,6 +12,9 @@
   (1 W into its top, bottom at 300 K, k = 50 W/m/K, A = 1e-3 m^2) is
   steady at 0.4 s (slowest mode e^-19), so at y = L/2 = 0.025 m
   probe_T = 300 + Q (L/2) / (k A) = 300.5 K.
+- A boundary id no particle touches is named: the heat column's side (id 1)
+  next to its top (id 3) gets 0 contact steps and a note on stderr, the
+  top one contact at every DEM step (the particle rests on it).
 - particle_0_temperature follows the particle of global id 0: once it is
   removed its cells are empty, not another particle's temperature, and
   every row has the header's number of cells.
@@ -25,6 +28,7 @@ import sys
 exe, scenes, work = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(work, exist_ok=True)
 failed = []
+LAST_STDERR = [""]
 
 
 def check(what, good):
@@ -52,6 +56,7 @@ def run(name, coupling, dem_extra="", base="impact_bar", dem_file=None):
         f.write("subsection Coupling\n  set %s parameter file = %s\nend\n"
                 % (fe, os.path.join(scenes, base + "_fem.prm")))
     result = subprocess.run([exe, prm], capture_output=True, text=True, timeout=600)
+    LAST_STDERR[0] = result.stderr
     print("%s: exit code %d%s" % (name, result.returncode,
                                   ("; " + result.stderr.strip()) if result.stderr else ""))
     summary = json.load(open(os.path.join(directory, "out", "summary.json")))
@@ -105,6 +110,18 @@ check("removed particle 0: %d rows, each with the header's %d cells"
       rc == 0 and len(rows) > 2 and all(len(row) == len(header) for row in rows))
 check("removed particle 0: its temperature cells are empty (never particle 1's 500 K)",
       all(cell == "" for cell in column))
+
+rc, s, _ = run("untouched_id", "  set End time = 0.02\n  set Boundary ids = 1, 3",
+               base="heat_column")
+steps = s.get("contact_steps_per_boundary_id", {})
+check("heat column, Boundary ids 1, 3: the particle on the top (id 3) touches it "
+      "at every one of the %d DEM steps, the side (id 1) never: %s"
+      % (s["fe_steps"] * s["sub_steps"] + 1, steps),
+      rc == 0 and steps.get("1") == 0
+      and steps.get("3") == s["fe_steps"] * s["sub_steps"] + 1)
+check("heat column, Boundary ids 1, 3: stderr names id 1 as untouched",
+      "boundary id 1 of 'Coupling/Boundary ids' had no particle contact" in LAST_STDERR[0]
+      and "boundary id 3" not in LAST_STDERR[0])
 
 print("PASS" if not failed else "FAILED: %d checks" % len(failed))
 sys.exit(1 if failed else 0)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A bad parameter file must stop the application before it runs: exit code 1
 # (not a crash), a message on stderr matching every given pattern (the key,
-# its value, the allowed range), and no output directory.
+# its value, the allowed range) and nothing else of a library's, and no
+# output directory.
 # With --while-running first, the input is found bad while the run goes: an
 # output directory may exist, but nothing in it may hold NaN or inf. With
 # --launch "<launcher>" (e.g. "mpirun -np 2") the application runs under it:
@@ -26,6 +27,9 @@ fail=0
 for pattern in "$@"; do
   grep -Eq -- "$pattern" stderr || { echo "FAIL: stderr does not match /$pattern/"; fail=1; }
 done
+# deal.II's FunctionParser prints muParser's diagnostics before it throws;
+# the application's own message must be the only one.
+grep -q '^Formula:  <' stderr && { echo "FAIL: stderr holds muParser's diagnostics"; fail=1; }
 if [[ $running == no ]]; then
   [[ ! -e output ]] || { echo "FAIL: an output directory was written"; fail=1; }
 elif grep -rEiq 'nan|inf' output 2>/dev/null; then

@@ -30,6 +30,7 @@
 
 #include <array>
 #include <csignal>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 
@@ -394,6 +395,44 @@ main (int argc, char **argv)
                        std::string::npos);
       check.is_true ("a refused restart writes nothing",
                      !std::filesystem::exists (dir + "/bad"));
+      // Crafted checkpoints whose checksums hold: what is inconsistent in
+      // them is named with the parameter (it was named alone before).
+      const auto crafted = [&good] (const std::string &payload)
+      {
+        std::uint64_t length = payload.size (), h = 14695981039346656037ull;
+        for (const char c : payload)
+        {
+          h ^= static_cast<unsigned char> (c);
+          h *= 1099511628211ull; // FNV-1a, as checkpoint.cc
+        }
+        std::string bytes = good.substr (0, 32) + payload;
+        std::memcpy (&bytes[16], &length, 8);
+        std::memcpy (&bytes[24], &h, 8);
+        return bytes;
+      };
+      const std::string   payload = good.substr (32);
+      std::string         lines   = payload;
+      const std::uint64_t n_lines = 1000; // after dt and the step
+      std::memcpy (&lines[16], &n_lines, 8);
+      write_bytes (bad, crafted (lines));
+      const std::string e_lines =
+        restart_error (file, dir + "/bad_crafted", bad, base);
+      check.is_true (
+        "a crafted count of scene lines is refused naming "
+        "'Restart/File': " +
+          e_lines.substr (0, 200),
+        e_lines.find ("parameter 'Restart/File' = '" + bad +
+                      "': the checkpoint is inconsistent: 1000 scene "
+                      "lines") == 0);
+      write_bytes (bad, crafted (payload.substr (0, payload.size () - 8)));
+      const std::string e_short =
+        restart_error (file, dir + "/bad_crafted", bad, base);
+      check.is_true ("a crafted checkpoint that ends early is refused naming "
+                     "'Restart/File': " +
+                       e_short.substr (0, 200),
+                     e_short.find ("parameter 'Restart/File' = '" + bad +
+                                   "': the checkpoint is inconsistent: it ends "
+                                   "early") == 0);
       // The hopper's checkpoint, with the hopper at rest in the scene.
       const std::string e6 =
         restart_error (prm + "/pour_hopper.prm",

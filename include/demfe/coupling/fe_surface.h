@@ -49,6 +49,10 @@ namespace demfe::coupling
     std::size_t
     n_facets () const;
 
+    /// The FE boundary id of the face @p facet lies on.
+    unsigned int
+    boundary_id (const unsigned int facet) const;
+
     /// Vertex displacement @p u and velocity @p v of a vector-valued field
     /// on @p dofs (ghosted vectors), gathered on every rank; then the
     /// surface at interpolate (0).
@@ -93,6 +97,7 @@ namespace demfe::coupling
       unsigned int owner;
       /// Index into owned_cells on the owner.
       unsigned int                  local;
+      unsigned int                  boundary_id;
       std::array<unsigned int, dim> cell_vertex;
     };
 

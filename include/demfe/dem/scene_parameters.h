@@ -25,12 +25,14 @@ namespace demfe::dem
    */
   struct SceneCounts
   {
-    unsigned int dimension   = 3;
-    unsigned int n_materials = 1;
-    unsigned int n_particles = 0;
-    unsigned int n_walls     = 0;
-    unsigned int n_cylinders = 0;
-    unsigned int n_surfaces  = 0;
+    unsigned int dimension = 3;
+    /// False when the file leaves 'Dimension' at its default.
+    bool         dimension_set = false;
+    unsigned int n_materials   = 1;
+    unsigned int n_particles   = 0;
+    unsigned int n_walls       = 0;
+    unsigned int n_cylinders   = 0;
+    unsigned int n_surfaces    = 0;
 
     static SceneCounts
     read (const std::string &prm_file);
@@ -118,9 +120,12 @@ namespace demfe::dem
     double emissivity             = 0.;
     bool   thermal_expansion      = false;
     /// Mechanical steps per thermal update; 0: the largest stable one.
-    unsigned int update_interval           = 0;
-    double       safety_factor             = 0.5;
-    bool         allow_step_above_critical = false;
+    unsigned int update_interval = 0;
+    /// The parameter the messages name for update_interval: a coupled run
+    /// with heat sets the interval to its sub-steps when the prm gives 0.
+    std::string update_interval_key       = "Thermal/Update interval";
+    double      safety_factor             = 0.5;
+    bool        allow_step_above_critical = false;
     /// Factors on E, mu and H as muparser functions of the contact's
     /// temperature T; "1": no temperature dependence.
     std::string youngs_modulus_factor = "1";
