@@ -95,9 +95,22 @@ namespace demfe::dem
   void
   ExternalLoads<dim>::apply (const double time, Particles<dim> &p) const
   {
-    if (gravity.norm_square () > 0.)
-      for (unsigned int i = 0; i < p.size (); ++i)
-        p.force[i] += p.mass[i] * gravity;
+    // One pass on the threads; 0 + m g, the bits of a reset and an add.
+    const bool weighed = gravity.norm_square () > 0.;
+    dealii::parallel::apply_to_subranges (
+      0u,
+      p.size (),
+      [&] (const unsigned int begin, const unsigned int end)
+      {
+        for (unsigned int i = begin; i < end; ++i)
+        {
+          p.force[i]  = 0;
+          p.torque[i] = 0;
+          if (weighed)
+            p.force[i] += p.mass[i] * gravity;
+        }
+      },
+      4096);
     for (const Load &l : loads)
     {
       if (l.force)
@@ -271,16 +284,29 @@ namespace demfe::dem
         },
         4096);
     };
-    each_particle (
-      [&] (const unsigned int i)
-      {
-        p.velocity[i] += kick * p.inverse_mass[i] * p.force[i]; // eqs. 8-9
-        p.angular_velocity[i] +=
-          kick * p.inverse_inertia[i] * p.torque[i]; // eqs. 11-12
-      });
-    prescribed.set_velocities (time, dt, p);
-    each_particle ([&] (const unsigned int i)
-                   { p.position[i] += dt * p.velocity[i]; }); // eq. 10
+    const auto kick_particle = [&] (const unsigned int i)
+    {
+      p.velocity[i] += kick * p.inverse_mass[i] * p.force[i]; // eqs. 8-9
+      p.angular_velocity[i] +=
+        kick * p.inverse_inertia[i] * p.torque[i]; // eqs. 11-12
+    };
+    const auto drift_particle = [&] (const unsigned int i)
+    { p.position[i] += dt * p.velocity[i]; }; // eq. 10
+    // Driven velocities replace the kicked ones before the drift; without
+    // them both halves go in one pass over the particles.
+    if (prescribed.any ())
+    {
+      each_particle (kick_particle);
+      prescribed.set_velocities (time, dt, p);
+      each_particle (drift_particle);
+    }
+    else
+      each_particle (
+        [&] (const unsigned int i)
+        {
+          kick_particle (i);
+          drift_particle (i);
+        });
   }
 
   template class ExternalLoads<2>;

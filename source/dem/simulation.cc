@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/multithread_info.h>
+#include <deal.II/base/parallel.h>
 #include <deal.II/base/timer.h>
 
 #include <demfe/core/csv_writer.h>
@@ -822,11 +823,6 @@ namespace demfe::dem
       wall_motions.set_state (t, walls);
       if (before_forces)
         before_forces (step, t);
-      for (unsigned int i = 0; i < particles.size (); ++i)
-      {
-        particles.force[i]  = 0;
-        particles.torque[i] = 0;
-      }
       loads.apply (t, particles);
       if (s.energy_balance)
       {
@@ -876,9 +872,26 @@ namespace demfe::dem
                : "the contact is too soft for the load or impact speed, or "
                  "the time step is too large")));
       }
-      for (unsigned int i = 0; i < particles.size (); ++i)
-        AssertThrow (std::isfinite (particles.force[i].norm_square ()) &&
-                       std::isfinite (particles.position[i].norm_square ()),
+      // Counted on the threads; the first one is named in order.
+      const auto non_finite = [&] (const unsigned int i)
+      {
+        return !std::isfinite (particles.force[i].norm_square ()) ||
+               !std::isfinite (particles.position[i].norm_square ());
+      };
+      const unsigned int n_non_finite =
+        dealii::parallel::accumulate_from_subranges<unsigned int> (
+          [&] (const unsigned int begin, const unsigned int end)
+          {
+            unsigned int n = 0;
+            for (unsigned int i = begin; i < end; ++i)
+              n += non_finite (i);
+            return n;
+          },
+          0u,
+          particles.size (),
+          4096);
+      for (unsigned int i = 0; n_non_finite > 0 && i < particles.size (); ++i)
+        AssertThrow (!non_finite (i),
                      dealii::ExcMessage (
                        "at t = " + core::format_number (t) + " s particle " +
                        std::to_string (i) +

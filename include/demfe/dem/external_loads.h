@@ -21,7 +21,8 @@ namespace demfe::dem
   public:
     explicit ExternalLoads (const SceneParameters<dim> &scene);
 
-    /// Add F_i^ext (with gravity) and T_i^ext at time @p time.
+    /// Start the resultants of a step: F_i = F_i^ext (with gravity) and
+    /// T_i = T_i^ext at time @p time; the contacts add to them.
     void
     apply (const double time, Particles<dim> &p) const;
 
