@@ -302,18 +302,19 @@ add_test(NAME stability.contact_stiffens
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/contact_stiffens.prm
           "at t = .* the contact of particle 0 with particle 1 has the tangent stiffness .* its critical time step .* is below the time step")
-# Temperature factors of the laws must stay in range while the run goes.
+# Temperature factors of the laws must stay in range; one out of range at
+# the contacts of t = 0 is refused before any output.
 foreach(case "modulus_factor_zero;Thermal/Young modulus factor' evaluates to 0 at T = .*allowed range: \\(0, inf\\)")
   list(GET case 0 name)
   list(GET case 1 pattern)
   add_test(NAME unit.bad_factor.${name}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
             ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/${name}.prm "${pattern}")
   set_tests_properties(unit.bad_factor.${name} PROPERTIES LABELS unit)
 endforeach()
-# Overlaps the input gives are named as such.
+# Overlaps the input gives are named as such, before any output.
 add_test(NAME stability.initial_overlap
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/check_caught_blowup.sh $<TARGET_FILE:demfe-dem>
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
           ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/initial_overlap.prm
           "at t = 0 s the contact of particle 0 with particle 1 overlaps by 1.6 of the smaller radius .*: the input places them so")
 set_tests_properties(stability.initial_overlap PROPERTIES LABELS stability)

@@ -742,7 +742,6 @@ namespace demfe::dem
   nlohmann::json
   Simulation<dim>::run ()
   {
-    core::create_output_directory (parameters.output_directory);
     return run_engine ();
   }
 
@@ -763,26 +762,36 @@ namespace demfe::dem
       probe_ids.push_back (contacts.add_probe (c.first, c.second, c.with_wall));
     std::vector<ContactMonitor<dim>> monitors (s.probe_contacts.size ());
 
-    core::CsvWriter history (s.output_directory + "/history.csv",
-                             history_columns (s));
+    std::unique_ptr<core::CsvWriter>             history;
     std::unique_ptr<core::PointCloudOutput<dim>> snapshots;
     std::unique_ptr<core::SurfaceOutput<dim>>    surface_snapshots;
     std::unique_ptr<core::SurfaceOutput<dim>>    network_snapshots;
     std::unique_ptr<core::SurfaceOutput<dim>>    wall_snapshots;
-    if (s.snapshot_interval > 0)
+    // The output is made once the state the run starts from passed its
+    // checks: an input that overlaps beyond the limit, or a checkpoint that
+    // does not fit the scene, leaves no directory behind.
+    bool       output_open = false;
+    const auto open_output = [&] ()
     {
-      if (!walls.empty ())
-        wall_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
-          s.output_directory, "walls");
-      snapshots = std::make_unique<core::PointCloudOutput<dim>> (
-        s.output_directory, "particles");
-      if (!surfaces.empty ())
-        surface_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
-          s.output_directory, "surfaces");
-      if (s.contact_network)
-        network_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
-          s.output_directory, "contacts", 2);
-    }
+      core::create_output_directory (s.output_directory);
+      history = std::make_unique<core::CsvWriter> (
+        s.output_directory + "/history.csv", history_columns (s));
+      if (s.snapshot_interval > 0)
+      {
+        if (!walls.empty ())
+          wall_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
+            s.output_directory, "walls");
+        snapshots = std::make_unique<core::PointCloudOutput<dim>> (
+          s.output_directory, "particles");
+        if (!surfaces.empty ())
+          surface_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
+            s.output_directory, "surfaces");
+        if (s.contact_network)
+          network_snapshots = std::make_unique<core::SurfaceOutput<dim>> (
+            s.output_directory, "contacts", 2);
+      }
+      output_open = true;
+    };
     core::ProgressReporter progress (steps * dt, s.progress_interval);
     unsigned int           n_snapshots = 0;
 
@@ -1040,7 +1049,7 @@ namespace demfe::dem
         if (thermal)
           for (const double e : thermal->row ())
             row.push_back (e);
-        history.write_row_with_gaps (row);
+        history->write_row_with_gaps (row);
       }
       if (snapshots && (step % s.snapshot_interval == 0 || step == steps))
       {
@@ -1323,6 +1332,7 @@ namespace demfe::dem
         step = reading_restart_file (s.restart_file, restore);
         t    = t_base + (step - step_base) * dt;
         now  = t;
+        open_output ();
       }
       else
       {
@@ -1330,6 +1340,7 @@ namespace demfe::dem
         remove_escaped ();
         compute_forces (step, t);
         check_state (t, true);
+        open_output ();
         observe (step, t);
         update_temperatures (step, t);
         monitor_step ();
@@ -1372,6 +1383,8 @@ namespace demfe::dem
     }
     catch (...)
     {
+      if (!output_open)
+        throw;
       summary["status"]            = "failed";
       summary["failed_at_time"]    = t;
       summary["steps"]             = step;

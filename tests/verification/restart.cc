@@ -433,6 +433,9 @@ main (int argc, char **argv)
                      e_short.find ("parameter 'Restart/File' = '" + bad +
                                    "': the checkpoint is inconsistent: it ends "
                                    "early") == 0);
+      check.is_true ("a checkpoint refused while its state is read writes "
+                     "nothing either (the output comes after the restore)",
+                     !std::filesystem::exists (dir + "/bad_crafted"));
       // The hopper's checkpoint, with the hopper at rest in the scene.
       const std::string e6 =
         restart_error (prm + "/pour_hopper.prm",
