@@ -742,13 +742,6 @@ namespace demfe::dem
   nlohmann::json
   Simulation<dim>::run ()
   {
-    return run_engine ();
-  }
-
-  template <int dim>
-  nlohmann::json
-  Simulation<dim>::run_engine ()
-  {
     const SceneParameters<dim> &s  = parameters;
     const std::string summary_file = s.output_directory + "/summary.json";
     dealii::Timer     timer;

@@ -1,4 +1,5 @@
-#pragma once
+#ifndef demfe_core_held_back_stderr_h
+#define demfe_core_held_back_stderr_h
 
 #include <iostream>
 #include <sstream>
@@ -32,3 +33,5 @@ namespace demfe::core
     std::streambuf    *saved;
   };
 } // namespace demfe::core
+
+#endif

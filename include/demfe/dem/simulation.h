@@ -41,7 +41,8 @@ namespace demfe::dem
       const SceneParameters<dim>          &parameters,
       const std::vector<SurfaceMesh<dim>> &extra_surfaces = {});
 
-    /// Run; returns the content of summary.json.
+    /// Run; returns the content of summary.json. The output directory is
+    /// made once the state at t = 0 (or the restored one) passed its checks.
     nlohmann::json
     run ();
 
@@ -88,9 +89,6 @@ namespace demfe::dem
     bool answer_run_requests = true;
 
   private:
-    nlohmann::json
-    run_engine ();
-
     SceneParameters<dim>          parameters;
     Particles<dim>                particles;
     ExternalLoads<dim>            loads;
