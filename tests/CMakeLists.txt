@@ -78,6 +78,7 @@ demfe_bad_prm(subnormal_modulus "Materials/Material 0/Young modulus' = '1e-310' 
 demfe_bad_prm(particle_file_empty_field "Particle file' = '.*particle_file_empty_field.csv', line 3: field 3 is empty" "allowed: a value in every field")
 demfe_bad_prm(walton_braun_unloading "Walton-Braun unloading stiffness' = 1 N/m is below the loading stiffness k_L = " "eq. 77" "allowed range: \\[")
 demfe_bad_prm(particle_file_bom "Particle file' = '.*particle_file_bom.csv', line 3: radius = 0 " "\\(0, inf\\)")
+demfe_bad_prm(huge_force "at t = 0 s particle 0 has a position, velocity or force .*F = \\(1e\\+300, 0, 0\\) N\\) that is not finite or whose square is not" "magnitudes below 1.3e154" "the input gives it")
 demfe_bad_prm(tiny_radius "particle 0 \\(radius 1e-300 m, density .* has a mass of 0 kg" "allowed: a radius and density")
 demfe_bad_prm(insertion_deviation "Insertion/Radius standard deviation' = -0.0001" "\\(0, inf\\)")
 demfe_bad_prm(insertion_window "Insertion/Radius minimum' = 0.0009999" "keep only" "at least 0.001")

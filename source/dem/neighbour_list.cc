@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/parallel.h>
 
+#include <demfe/core/parameter_checks.h>
 #include <demfe/dem/neighbour_list.h>
 
 #include <algorithm>
@@ -130,8 +131,16 @@ namespace demfe::dem
       }
       largest_radius = std::max (largest_radius, p.radius[i]);
     }
-    AssertThrow (std::isfinite ((upper - lower).norm ()),
-                 dealii::ExcMessage ("a particle position is not finite"));
+    // Component by component: the norm of a finite span overflowed for
+    // particles 1e154 m apart.
+    for (unsigned int d = 0; d < dim; ++d)
+      AssertThrow (std::isfinite (upper[d] - lower[d]),
+                   dealii::ExcMessage (
+                     "the particles span [" + core::format_number (lower[d]) +
+                     ", " + core::format_number (upper[d]) + "] m along axis " +
+                     std::to_string (d) +
+                     ", beyond the range of a double (a position that is "
+                     "not finite, or loads that threw a particle that far)"));
 
     // Any pair in reach is within one cell edge of each other.
     double edge = 2. * largest_radius + skin_distance;

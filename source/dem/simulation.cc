@@ -414,6 +414,17 @@ namespace demfe::dem
       }
     }
 
+    /// "(a, b, c)" of a point or vector, for messages.
+    template <int dim>
+    std::string
+    vector_text (const dealii::Tensor<1, dim> &v)
+    {
+      std::string text = "(";
+      for (unsigned int d = 0; d < dim; ++d)
+        text += (d > 0 ? ", " : "") + core::format_number (v[d]);
+      return text + ")";
+    }
+
     /// The scene lines of a checkpoint (Simulation::checkpoint_scene).
     std::vector<std::string>
     read_scene_lines (CheckpointReader &in)
@@ -875,30 +886,42 @@ namespace demfe::dem
                  "the time step is too large")));
       }
       // Counted on the threads; the first one is named in order.
-      const auto non_finite = [&] (const unsigned int i)
+      // The squares must be finite too: the energies and contact norms take
+      // them (a load of 1e300 N ran on to an infinite kinetic energy in
+      // history.csv when only the values were checked).
+      const auto out_of_range = [&] (const unsigned int i)
       {
-        return !std::isfinite (particles.force[i].norm_square ()) ||
-               !std::isfinite (particles.position[i].norm_square ());
+        return !std::isfinite (particles.position[i].norm_square ()) ||
+               !std::isfinite (particles.velocity[i].norm_square ()) ||
+               !std::isfinite (particles.force[i].norm_square ());
       };
-      const unsigned int n_non_finite =
+      const unsigned int n_out_of_range =
         dealii::parallel::accumulate_from_subranges<unsigned int> (
           [&] (const unsigned int begin, const unsigned int end)
           {
             unsigned int n = 0;
             for (unsigned int i = begin; i < end; ++i)
-              n += non_finite (i);
+              n += out_of_range (i);
             return n;
           },
           0u,
           particles.size (),
           4096);
-      for (unsigned int i = 0; n_non_finite > 0 && i < particles.size (); ++i)
-        AssertThrow (!non_finite (i),
-                     dealii::ExcMessage (
-                       "at t = " + core::format_number (t) + " s particle " +
-                       std::to_string (i) +
-                       " has a non-finite position or force: the run "
-                       "became unstable (time step above the critical one?)"));
+      for (unsigned int i = 0; n_out_of_range > 0 && i < particles.size (); ++i)
+        AssertThrow (
+          !out_of_range (i),
+          dealii::ExcMessage (
+            "at t = " + core::format_number (t) + " s particle " +
+            std::to_string (i) + " has a position, velocity or force (x = " +
+            vector_text (particles.position[i]) +
+            " m, v = " + vector_text (particles.velocity[i]) +
+            " m/s, F = " + vector_text (particles.force[i]) +
+            " N) that is not finite or whose square is not (allowed: "
+            "magnitudes below 1.3e154): " +
+            (initial ? "the input gives it (positions, velocities, 'Force' "
+                       "and 'Moment' loads, gravity)"
+                     : "the run became unstable (time step above the "
+                       "critical one?), or a load grew beyond that range")));
     };
 
     std::vector<ContactKinematics<dim>> probe_kinematics (
