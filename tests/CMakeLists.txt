@@ -447,6 +447,7 @@ demfe_coupled_bad_prm(missing_dem "DEM parameter file' = 'no_such_scene.prm'" "d
 demfe_coupled_bad_prm(sub_steps "exceeds the FE step limit" "Coupling/Sub-steps': \\[1, 8\\]")
 demfe_coupled_bad_prm(thermal_sub_steps "parameter 'Coupling/Sub-steps' = 4000 \\(thermal step .* exceeds the thermal critical step" "allowed range of 'Coupling/Sub-steps': \\[1, [0-9]+\\]")
 demfe_coupled_bad_prm(empty_dem "DEM parameter file' = '.*empty_dem_scene.prm'.*'Dimension' = 3 \\(its default: the file does not set it\\) but a 2D scene was requested")
+demfe_coupled_bad_prm(negative_surface_temperature "at t = 0 s the FE temperature at the coupling surface vertex \\(0, 0.05\\) is -10 K" "allowed: above 0 K")
 demfe_coupled_bad_prm(increments_dynamic "Quasi-static/Load increments' = 4" "\\[1, 1\\]")
 demfe_coupled_bad_prm(increments_zero "Quasi-static/Load increments' = 0" "\\[1, 1000000\\]")
 demfe_coupled_bad_prm(adaptive "Time/Adaptive time step' = true of the DEM scene" "allowed: false")

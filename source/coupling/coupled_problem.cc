@@ -567,8 +567,8 @@ namespace demfe::coupling
         contact_heat.reinit (heat->dof_handler ().locally_owned_dofs (), comm);
         heat->set_nodal_heat ([this] (const double, VectorType &q)
                               { q += contact_heat; });
-        surface->set_temperatures (heat->dof_handler (),
-                                   ghosted (heat->solution (), heat_relevant));
+        surface->set_temperatures (
+          heat->dof_handler (), ghosted (heat->solution (), heat_relevant), 0.);
       }
       dem = make_dem ();
 
@@ -753,8 +753,8 @@ namespace demfe::coupling
         heat_input->take (contact_heat);
         if (n > 0)
           heat->advance (t - dt);
-        surface->set_temperatures (heat->dof_handler (),
-                                   ghosted (heat->solution (), heat_relevant));
+        surface->set_temperatures (
+          heat->dof_handler (), ghosted (heat->solution (), heat_relevant), t);
       }
 
       if (dynamics)

@@ -2,6 +2,7 @@
 #include <deal.II/base/geometry_info.h>
 #include <deal.II/base/mpi.h>
 
+#include <demfe/core/parameter_checks.h>
 #include <demfe/coupling/fe_surface.h>
 #include <demfe/fem/mesh.h>
 
@@ -269,9 +270,27 @@ namespace demfe::coupling
   template <int dim>
   void
   FeSurface<dim>::set_temperatures (const dealii::DoFHandler<dim> &dofs,
-                                    const VectorType              &temperature)
+                                    const VectorType              &temperature,
+                                    const double                   time)
   {
     surface.temperatures = gather_vertex_values (dofs, temperature, 1);
+    // Every rank holds every vertex, so all stop alike.
+    for (std::size_t a = 0; a < surface.temperatures.size (); ++a)
+    {
+      std::string at = "(";
+      for (unsigned int d = 0; d < dim; ++d)
+        at += (d > 0 ? ", " : "") + core::format_number (reference[a][d]);
+      AssertThrow (surface.temperatures[a] > 0.,
+                   dealii::ExcMessage (
+                     "at t = " + core::format_number (time) +
+                     " s the FE temperature at the coupling surface vertex " +
+                     at + ") is " +
+                     core::format_number (surface.temperatures[a]) +
+                     " K; the particles' contact heat needs absolute "
+                     "temperatures, allowed: above 0 K (the heat problem's "
+                     "'Initial conditions/Temperature' and boundary "
+                     "conditions)"));
+    }
   }
 
   template <int dim>

@@ -67,10 +67,12 @@ namespace demfe::coupling
     void
     interpolate (const double s);
 
-    /// Vertex temperatures of a scalar field on @p dofs (ghosted vector).
+    /// Vertex temperatures of a scalar field on @p dofs (ghosted vector)
+    /// at @p time; each must be above 0 K (absolute, as the DEM's).
     void
     set_temperatures (const dealii::DoFHandler<dim> &dofs,
-                      const VectorType              &temperature);
+                      const VectorType              &temperature,
+                      const double                   time);
 
     /// Where a facet point lies in the FE mesh.
     struct Location
