@@ -275,22 +275,24 @@ namespace demfe::coupling
   {
     surface.temperatures = gather_vertex_values (dofs, temperature, 1);
     // Every rank holds every vertex, so all stop alike.
-    for (std::size_t a = 0; a < surface.temperatures.size (); ++a)
+    const auto at = [this] (const std::size_t a)
     {
-      std::string at = "(";
+      std::string text = "(";
       for (unsigned int d = 0; d < dim; ++d)
-        at += (d > 0 ? ", " : "") + core::format_number (reference[a][d]);
+        text += (d > 0 ? ", " : "") + core::format_number (reference[a][d]);
+      return text + ")";
+    };
+    for (std::size_t a = 0; a < surface.temperatures.size (); ++a)
       AssertThrow (surface.temperatures[a] > 0.,
                    dealii::ExcMessage (
                      "at t = " + core::format_number (time) +
                      " s the FE temperature at the coupling surface vertex " +
-                     at + ") is " +
+                     at (a) + " is " +
                      core::format_number (surface.temperatures[a]) +
                      " K; the particles' contact heat needs absolute "
                      "temperatures, allowed: above 0 K (the heat problem's "
                      "'Initial conditions/Temperature' and boundary "
                      "conditions)"));
-    }
   }
 
   template <int dim>
