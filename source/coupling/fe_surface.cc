@@ -3,6 +3,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <demfe/core/parameter_checks.h>
+#include <demfe/core/vector_text.h>
 #include <demfe/coupling/fe_surface.h>
 #include <demfe/fem/mesh.h>
 
@@ -275,19 +276,12 @@ namespace demfe::coupling
   {
     surface.temperatures = gather_vertex_values (dofs, temperature, 1);
     // Every rank holds every vertex, so all stop alike.
-    const auto at = [this] (const std::size_t a)
-    {
-      std::string text = "(";
-      for (unsigned int d = 0; d < dim; ++d)
-        text += (d > 0 ? ", " : "") + core::format_number (reference[a][d]);
-      return text + ")";
-    };
     for (std::size_t a = 0; a < surface.temperatures.size (); ++a)
       AssertThrow (surface.temperatures[a] > 0.,
                    dealii::ExcMessage (
                      "at t = " + core::format_number (time) +
                      " s the FE temperature at the coupling surface vertex " +
-                     at (a) + " is " +
+                     core::vector_text (reference[a]) + " is " +
                      core::format_number (surface.temperatures[a]) +
                      " K; the particles' contact heat needs absolute "
                      "temperatures, allowed: above 0 K (the heat problem's "

@@ -13,6 +13,7 @@
 #include <demfe/core/run_requests.h>
 #include <demfe/core/step_count.h>
 #include <demfe/core/surface_output.h>
+#include <demfe/core/vector_text.h>
 #include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_law_registry.h>
 #include <demfe/dem/contact_model.h>
@@ -412,17 +413,6 @@ namespace demfe::dem
             ? message
             : "parameter 'Restart/File' = '" + file + "': " + message);
       }
-    }
-
-    /// "(a, b, c)" of a point or vector, for messages.
-    template <int dim>
-    std::string
-    vector_text (const dealii::Tensor<1, dim> &v)
-    {
-      std::string text = "(";
-      for (unsigned int d = 0; d < dim; ++d)
-        text += (d > 0 ? ", " : "") + core::format_number (v[d]);
-      return text + ")";
     }
 
     /// The scene lines of a checkpoint (Simulation::checkpoint_scene).
@@ -913,9 +903,9 @@ namespace demfe::dem
           dealii::ExcMessage (
             "at t = " + core::format_number (t) + " s particle " +
             std::to_string (i) + " has a position, velocity or force (x = " +
-            vector_text (particles.position[i]) +
-            " m, v = " + vector_text (particles.velocity[i]) +
-            " m/s, F = " + vector_text (particles.force[i]) +
+            core::vector_text (particles.position[i]) +
+            " m, v = " + core::vector_text (particles.velocity[i]) +
+            " m/s, F = " + core::vector_text (particles.force[i]) +
             " N) that is not finite or whose square is not (allowed: "
             "magnitudes below 1.3e154): " +
             (initial ? "the input gives it (positions, velocities, 'Force' "

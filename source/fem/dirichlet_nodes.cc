@@ -4,6 +4,7 @@
 #include <deal.II/lac/lapack_full_matrix.h>
 
 #include <demfe/core/parameter_checks.h>
+#include <demfe/core/vector_text.h>
 #include <demfe/fem/dirichlet_nodes.h>
 #include <demfe/fem/finite_values.h>
 #include <demfe/fem/function_parsing.h>
@@ -241,10 +242,8 @@ namespace demfe::fem
     }
     if (rotation)
     {
-      motions += " (rotations about (";
-      for (unsigned int d = 0; d < dim; ++d)
-        motions += (d > 0 ? ", " : "") + core::format_number (centre[d]);
-      motions += "), the centre of the prescribed nodes)";
+      motions += " (rotations about " + core::vector_text (centre) +
+                 ", the centre of the prescribed nodes)";
     }
     return motions;
   }

@@ -3,6 +3,7 @@
 #include <deal.II/fe/mapping_q1.h>
 
 #include <demfe/core/parameter_checks.h>
+#include <demfe/core/vector_text.h>
 #include <demfe/fem/finite_values.h>
 
 #include <cmath>
@@ -13,16 +14,6 @@ namespace demfe::fem
 {
   namespace
   {
-    template <int dim>
-    std::string
-    format_point (const dealii::Point<dim> &x)
-    {
-      std::string s = "x = (";
-      for (unsigned int d = 0; d < dim; ++d)
-        s += (d > 0 ? ", " : "") + core::format_number (x[d]);
-      return s + ")";
-    }
-
     /// The message of the lowest rank that has one, on every rank; empty
     /// when no rank has one.
     std::string
@@ -48,7 +39,7 @@ namespace demfe::fem
     if (!std::isfinite (value) && message.empty ())
       message = "parameter '" + key + "' = '" + expression +
                 "' is not finite (" + core::format_number (value) + ") at " +
-                format_point (point);
+                "x = " + core::vector_text (point);
     return value;
   }
 
@@ -85,7 +76,7 @@ namespace demfe::fem
           dealii::MappingQ1<dim> (), dofs, points);
         local = "parameter '" + key + "' = '" + expression +
                 "' is not finite (" + core::format_number (u (i)) + ") at " +
-                format_point (points[i]);
+                "x = " + core::vector_text (points[i]);
         break;
       }
     const std::string agreed = agreed_message (dofs.get_communicator (), local);
