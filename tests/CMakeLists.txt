@@ -40,7 +40,8 @@ set_tests_properties(unit.impact_overlap PROPERTIES LABELS "unit;stability")
 demfe_add_test_program(central_difference unit/central_difference.cc)
 add_test(NAME unit.central_difference
   COMMAND test_central_difference ${CMAKE_CURRENT_SOURCE_DIR}/unit/free_flight.prm
-          ${CMAKE_CURRENT_SOURCE_DIR}/unit/drivers.prm ${TEST_OUTPUT}/central_difference)
+          ${CMAKE_CURRENT_SOURCE_DIR}/unit/drivers.prm
+          ${CMAKE_CURRENT_SOURCE_DIR}/unit/driven_sweep.prm ${TEST_OUTPUT}/central_difference)
 set_tests_properties(unit.central_difference PROPERTIES LABELS unit)
 
 add_test(NAME unit.print_parameters

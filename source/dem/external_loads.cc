@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace demfe::dem
 {
@@ -263,7 +264,7 @@ namespace demfe::dem
   }
 
   template <int dim>
-  void
+  double
   central_difference_step (Particles<dim>               &p,
                            const PrescribedMotions<dim> &prescribed,
                            const double                  time,
@@ -271,18 +272,25 @@ namespace demfe::dem
                            const bool                    first_step)
   {
     const double kick = first_step ? 0.5 * dt : dt;
-    // Each particle on its own: threads do not change the arithmetic.
-    const auto each_particle = [&p] (const auto &update)
+    // Blocks of particles, each on its own: threads do not change the
+    // arithmetic, and the blocks' fastest speeds merge exactly.
+    constexpr unsigned int block    = 4096;
+    const unsigned int     n_blocks = (p.size () + block - 1) / block;
+    std::vector<double>    fastest (n_blocks, 0.); // squared speeds
+    const auto             each_particle = [&] (const auto &update)
     {
       dealii::parallel::apply_to_subranges (
         0u,
-        p.size (),
+        n_blocks,
         [&] (const unsigned int begin, const unsigned int end)
         {
-          for (unsigned int i = begin; i < end; ++i)
-            update (i);
+          for (unsigned int b = begin; b < end; ++b)
+            for (unsigned int i = b * block;
+                 i < std::min<unsigned int> ((b + 1) * block, p.size ());
+                 ++i)
+              update (i, fastest[b]);
         },
-        4096);
+        1);
     };
     const auto kick_particle = [&] (const unsigned int i)
     {
@@ -290,33 +298,40 @@ namespace demfe::dem
       p.angular_velocity[i] +=
         kick * p.inverse_inertia[i] * p.torque[i]; // eqs. 11-12
     };
-    const auto drift_particle = [&] (const unsigned int i)
-    { p.position[i] += dt * p.velocity[i]; }; // eq. 10
+    const auto drift_particle = [&] (const unsigned int i, double &v2)
+    {
+      p.position[i] += dt * p.velocity[i]; // eq. 10
+      v2 = std::max (v2, p.velocity[i].norm_square ());
+    };
     // Driven velocities replace the kicked ones before the drift; without
     // them both halves go in one pass over the particles.
     if (prescribed.any ())
     {
-      each_particle (kick_particle);
+      each_particle ([&] (const unsigned int i, double &)
+                     { kick_particle (i); });
       prescribed.set_velocities (time, dt, p);
       each_particle (drift_particle);
     }
     else
       each_particle (
-        [&] (const unsigned int i)
+        [&] (const unsigned int i, double &v2)
         {
           kick_particle (i);
-          drift_particle (i);
+          drift_particle (i, v2);
         });
+    return fastest.empty ()
+             ? 0.
+             : std::sqrt (*std::max_element (fastest.begin (), fastest.end ()));
   }
 
   template class ExternalLoads<2>;
   template class ExternalLoads<3>;
   template class PrescribedMotions<2>;
   template class PrescribedMotions<3>;
-  template void
+  template double
   central_difference_step<2> (
     Particles<2> &, const PrescribedMotions<2> &, double, double, bool);
-  template void
+  template double
   central_difference_step<3> (
     Particles<3> &, const PrescribedMotions<3> &, double, double, bool);
 } // namespace demfe::dem

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace demfe::dem
 {
@@ -32,12 +33,14 @@ namespace demfe::dem
   {
     periodic = b;
     builds   = 0; // rebuild at the next update
+    bounded  = false;
     built_position.clear ();
   }
 
   template <int dim>
   bool
-  NeighbourList<dim>::needs_rebuild (const Particles<dim> &p) const
+  NeighbourList<dim>::needs_rebuild (const Particles<dim> &p,
+                                     double               &largest_share) const
   {
     if (stale || p.size () != built_position.size () || builds == 0)
       return true;
@@ -83,9 +86,35 @@ namespace demfe::dem
       all.add (l.second);
     }
     const double first = all.first, second = all.second;
+    largest_share = first;
     // A relative margin for the round-off of the distances; with a zero
     // skin any motion rebuilds.
     return first + second > skin_distance * (1. - 1e-10);
+  }
+
+  template <int dim>
+  void
+  NeighbourList<dim>::bound_motion (const double distance)
+  {
+    AssertThrow (distance >= 0.,
+                 dealii::ExcMessage ("internal: negative motion bound"));
+    motion_bound += distance;
+    ++bounded_steps;
+    bound_given = true;
+  }
+
+  template <int dim>
+  bool
+  NeighbourList<dim>::within_motion_bound () const
+  {
+    // A drift rounds each coordinate by up to half an ulp of its value,
+    // which the bound of the speeds does not see; the sum of the bounds
+    // rounds too.
+    const double eps = std::numeric_limits<double>::epsilon ();
+    const double round_off =
+      4. * eps * bounded_steps * (coordinate_scale + motion_bound) +
+      1e-9 * motion_bound;
+    return 2. * (motion_bound + round_off) < skin_distance * (1. - 1e-10);
   }
 
   template <int dim>
@@ -94,8 +123,26 @@ namespace demfe::dem
     const Particles<dim>                                     &p,
     const std::vector<std::pair<unsigned int, unsigned int>> &extra_pairs)
   {
-    if (!needs_rebuild (p))
+    // A settled bed moves far less than the skin between builds: the
+    // bound then spares the pass over every particle.
+    bounded     = bounded && bound_given;
+    bound_given = false;
+    if (bounded && !stale && p.size () == built_position.size () &&
+        within_motion_bound ())
+    {
+      ++spared_checks;
       return false;
+    }
+    double largest_share = 0.;
+    if (!needs_rebuild (p, largest_share))
+    {
+      // The pass measured every share: the largest bounds every
+      // displacement from now on (its own round-off is in the 1e-9).
+      motion_bound  = largest_share;
+      bounded_steps = 0;
+      bounded       = true;
+      return false;
+    }
     build (p, extra_pairs);
     return true;
   }
@@ -108,6 +155,10 @@ namespace demfe::dem
   {
     ++builds;
     stale                = false;
+    motion_bound         = 0.;
+    bounded_steps        = 0;
+    bounded              = true;
+    bound_given          = false;
     const unsigned int n = p.size ();
     built_position       = p.position;
     built_radius         = p.radius;
@@ -141,6 +192,15 @@ namespace demfe::dem
                      std::to_string (d) +
                      ", beyond the range of a double (a position that is "
                      "not finite, or loads that threw a particle that far)"));
+
+    coordinate_scale = 0.;
+    for (unsigned int d = 0; d < dim; ++d)
+      coordinate_scale = std::max (
+        {coordinate_scale,
+         std::abs (lower[d]),
+         std::abs (upper[d]),
+         periodic.axis[d] ? std::abs (periodic.lower[d]) + periodic.length[d]
+                          : 0.});
 
     // Any pair in reach is within one cell edge of each other.
     double edge = 2. * largest_radius + skin_distance;

@@ -1306,6 +1306,9 @@ namespace demfe::dem
       return static_cast<unsigned long> (saved_step);
     };
 
+    // Thermal expansion changes radii, which a bound of the centres'
+    // motion does not cover.
+    const bool    fixed_radii = !thermal || !s.thermal.thermal_expansion;
     dealii::Timer stepping;
     // The particles each step of this run moved (pouring and removal
     // change their number; a restart starts counting at its step).
@@ -1355,7 +1358,10 @@ namespace demfe::dem
       for (++step; step <= steps; ++step)
       {
         particle_steps += particles.size ();
-        central_difference_step (particles, prescribed, t, dt, step == 1);
+        const double speed =
+          central_difference_step (particles, prescribed, t, dt, step == 1);
+        if (fixed_radii)
+          contacts.bound_motion (dt * speed);
         if (s.periodic.any ())
           for (dealii::Point<dim> &x : particles.position)
             s.periodic.wrap (x);
@@ -1457,12 +1463,14 @@ namespace demfe::dem
     summary["threads"]                = threads;
     summary["threaded_pair_steps"]    = contacts.n_threaded_steps ();
     summary["threaded_surface_steps"] = contacts.n_threaded_surface_steps ();
-    summary["neighbour_list"]         = {{"skin", s.neighbour_skin},
-                                         {"builds", contacts.n_neighbour_builds ()}};
-    summary["final_contacts"]         = {
-              {"particle_particle", contacts.n_pair_contacts ()},
-              {"particle_wall", contacts.n_wall_contacts ()},
-              {"particle_surface", contacts.surface_contacts ().size ()}};
+    summary["neighbour_list"]         = {
+              {"skin", s.neighbour_skin},
+              {"builds", contacts.n_neighbour_builds ()},
+              {"checks_spared_by_motion_bound", contacts.n_spared_neighbour_checks ()}};
+    summary["final_contacts"] = {
+      {"particle_particle", contacts.n_pair_contacts ()},
+      {"particle_wall", contacts.n_wall_contacts ()},
+      {"particle_surface", contacts.surface_contacts ().size ()}};
 
     nlohmann::json probes;
     for (unsigned int k = 0; k < s.probe_contacts.size (); ++k)

@@ -3,7 +3,10 @@
 // and omega = omega0 + T t / J exactly (to round-off); the velocity
 // reported at t is the synchronized u'^n, equal to v0 + a t. Particles with
 // a prescribed displacement or velocity follow it, and viscous background
-// damping decays the velocity as exp(-c t) (first order in dt).
+// damping decays the velocity as exp(-c t) (first order in dt). A driven
+// sphere striking a free one at rest elastically sends it off at 2 V: the
+// step's bound of the motion, which spares the neighbour list its check, must
+// include the driven velocity.
 #include "../test_tools.h"
 
 using namespace demfe;
@@ -14,12 +17,13 @@ main (int argc, char **argv)
   return testing::guarded_main (
     [&] ()
     {
-      AssertThrow (argc == 4,
+      AssertThrow (argc == 5,
                    dealii::ExcMessage ("usage: central_difference <free flight "
-                                       "prm> <drivers prm> <output dir>"));
+                                       "prm> <drivers prm> <driven sweep prm> "
+                                       "<output dir>"));
       testing::Checker     check;
       const nlohmann::json s =
-        testing::run_scene<3> (argv[1], std::string (argv[3]) + "/free_flight");
+        testing::run_scene<3> (argv[1], std::string (argv[4]) + "/free_flight");
       const double m = 8000. * 4. / 3. * M_PI * 1e-6, J = 0.4 * m * 1e-4,
                    t           = s["end_time"].get<double> ();
       const double          ax = 0.1 / m, az = -9.81;
@@ -45,7 +49,7 @@ main (int argc, char **argv)
                       1e-12);
 
       const nlohmann::json d =
-        testing::run_scene<3> (argv[2], std::string (argv[3]) + "/drivers");
+        testing::run_scene<3> (argv[2], std::string (argv[4]) + "/drivers");
       const nlohmann::json &q = d["particles"];
       const double          T = d["end_time"].get<double> ();
       check.relative ("prescribed displacement: x = u(T)",
@@ -65,6 +69,27 @@ main (int argc, char **argv)
                       q["2"]["velocity"][0].get<double> (),
                       std::exp (-10. * T),
                       1e-4);
+
+      const nlohmann::json w =
+        testing::run_scene<3> (argv[3], std::string (argv[4]) + "/sweep");
+      const double v = w["particles"]["1"]["velocity"][0].get<double> ();
+      const nlohmann::json &list = w["neighbour_list"];
+      std::cout << "  driven sweep: free sphere leaves at " << v
+                << " m/s; neighbour list " << list << std::endl;
+      // Undamped Hertz returns a COR of 1 to about 1e-7 at fine steps
+      // (doc/laws/hertz_mindlin.md); this step is 1.4 % of the critical.
+      check.relative ("driven sweep: free sphere leaves at 2 V (elastic "
+                      "strike by a driver)",
+                      v,
+                      2.,
+                      1e-4);
+      // The path under test ran: steps spared by the bound, and rebuilds
+      // as the driver closed the gap.
+      check.is_true ("driven sweep: the motion bound spared checks and the "
+                     "list was rebuilt",
+                     list["checks_spared_by_motion_bound"].get<unsigned> () >
+                         0 &&
+                       list["builds"].get<unsigned> () > 1);
       return check.exit_code ();
     });
 }

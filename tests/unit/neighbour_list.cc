@@ -9,6 +9,10 @@
 // With periodic boundaries (periodic.h; all axes, or x only with the other
 // axes bounded) the reference is the same search over minimum images,
 // particles that leave the box re-entering at the opposite face.
+// A second list told each step's largest displacement (bound_motion) must
+// rebuild at exactly the same steps as the one that checks every particle,
+// while most of its checks are spared; every 50th step it is told nothing
+// and must fall back to the check until its next build.
 // The walls in reach (wall_reach.h) must, at every step, include every wall
 // a particle touches (reference: all particle-wall pairs with
 // closest_point distance < r; tolerance: none) for the box faces, an
@@ -21,6 +25,7 @@
 
 #include "../test_tools.h"
 
+#include <algorithm>
 #include <random>
 
 using namespace demfe;
@@ -226,7 +231,12 @@ namespace
     NeighbourList<dim> list (skin);
     list.set_periodic (periodic);
     list.keep_first_rows (true);
-    std::vector<Wall<dim>> walls = test_walls<dim> (side);
+    // Radii that grow are outside what a motion bound covers.
+    const bool         bounded = c.growth == 0.;
+    NeighbourList<dim> bounded_list (skin);
+    bounded_list.set_periodic (periodic);
+    unsigned int           different_builds = 0;
+    std::vector<Wall<dim>> walls            = test_walls<dim> (side);
     WallReach<dim>         reach;
     WallTally              wall_tally;
     unsigned int           mismatched_steps = 0;
@@ -237,6 +247,8 @@ namespace
     for (unsigned int step = 0; step < c.steps; ++step)
     {
       const bool rebuilt = list.update (p, {});
+      if (bounded && bounded_list.update (p, {}) != rebuilt)
+        ++different_builds;
       reach.update (p, walls, skin, rebuilt, periodic, false);
       tally_walls (p, walls, reach, rebuilt, wall_tally);
       walls.back ().point[0] += 0.01 * skin;
@@ -249,8 +261,10 @@ namespace
       for (const auto &[i, j] : reference)
         if ((p.position[j] - p.position[i]).norm () > 0.5 * side)
           ++across;
+      double fastest = 0.;
       for (unsigned int i = 0; i < p.size (); ++i)
       {
+        fastest = std::max (fastest, p.velocity[i].norm ());
         p.radius[i] *= 1. + c.growth;
         for (unsigned int d = 0; d < dim; ++d)
         {
@@ -261,6 +275,8 @@ namespace
         }
         periodic.wrap (p.position[i]);
       }
+      if (bounded && step % 50 != 49)
+        bounded_list.bound_motion (fastest);
     }
     std::ostringstream name;
     name << dim << "D, N = " << c.n << ", size ratio 1:" << c.size_ratio
@@ -305,6 +321,18 @@ namespace
     if (n_periodic_axes == 0)
       check.is_true (name.str () + ": more than half the wall tests left out",
                      2 * wall_tally.skipped > wall_tally.tests);
+    if (bounded)
+    {
+      std::cout << "    motion bound: " << bounded_list.n_spared_checks ()
+                << " of " << c.steps << " checks spared" << std::endl;
+      check.absolute (name.str () + ": steps where the list told the motion "
+                                    "bound rebuilt differently",
+                      different_builds,
+                      0.,
+                      0.);
+      check.is_true (name.str () + ": the motion bound spared checks",
+                     bounded_list.n_spared_checks () > 0);
+    }
     // Reused between builds, yet rebuilt often enough to test rebuilds.
     check.is_true (name.str () + ": rebuilt more than 5 times, fewer than "
                                  "half the steps",

@@ -366,10 +366,22 @@ namespace demfe::dem
       return threaded_surface_steps;
     }
 
+    void
+    bound_motion (const double distance) override
+    {
+      neighbours.bound_motion (distance);
+    }
+
     std::size_t
     n_neighbour_builds () const override
     {
       return neighbours.n_builds ();
+    }
+
+    std::size_t
+    n_spared_neighbour_checks () const override
+    {
+      return neighbours.n_spared_checks ();
     }
 
     std::size_t

@@ -144,6 +144,12 @@ namespace demfe::dem
     virtual void
     set_neighbour_skin (const double skin) = 0;
 
+    /// Every centre moved by at most @p distance since the last compute()
+    /// and no radius changed: the neighbour list may skip its check
+    /// (NeighbourList::bound_motion).
+    virtual void
+    bound_motion (const double distance) = 0;
+
     /// The particles were renumbered (removal): particle i is now
     /// @p new_index[i], or numbers::invalid_unsigned_int when removed. The
     /// contact histories and bonds follow; those of removed particles go.
@@ -170,6 +176,10 @@ namespace demfe::dem
     /// Neighbour-list builds so far.
     virtual std::size_t
     n_neighbour_builds () const = 0;
+
+    /// Steps whose neighbour-list check the motion bound spared so far.
+    virtual std::size_t
+    n_spared_neighbour_checks () const = 0;
 
     /// Bonds created, and bonds broken so far.
     virtual std::size_t

@@ -134,10 +134,12 @@ namespace demfe::dem
    * u'^{n+1/2} = u'^{n-1/2} + dt F^n / m, omega likewise with T^n / J, then
    * u^{n+1} = u^n + dt u'^{n+1/2}. On the first step the given initial
    * velocities are u'^0 and only half a step of acceleration is added, which
-   * starts the staggered scheme at second order.
+   * starts the staggered scheme at second order. Returns the largest speed
+   * |u'^{n+1/2}| of the drift, which bounds every centre's displacement in
+   * the step.
    */
   template <int dim>
-  void
+  double
   central_difference_step (Particles<dim>               &p,
                            const PrescribedMotions<dim> &prescribed,
                            const double                  time,

@@ -60,6 +60,15 @@ namespace demfe::dem
       const Particles<dim>                                     &p,
       const std::vector<std::pair<unsigned int, unsigned int>> &extra_pairs);
 
+    /// Every centre moved by at most @p distance since the last update()
+    /// (the drift's largest speed times the step) and no radius changed.
+    /// While the largest share at the last check (or 0 at the build) plus
+    /// the bounds given since add up to less than half the skin, update()
+    /// needs no particle-by-particle check: no two shares can then reach
+    /// the skin. An update() with no bound before it checks every particle.
+    void
+    bound_motion (const double distance);
+
     /// Rebuild now.
     void
     build (
@@ -97,6 +106,13 @@ namespace demfe::dem
       return builds;
     }
 
+    /// Updates that the motion bound spared the check of every particle.
+    std::size_t
+    n_spared_checks () const
+    {
+      return spared_checks;
+    }
+
     /// Keep first_row () from the next build on.
     void
     keep_first_rows (const bool on);
@@ -116,8 +132,15 @@ namespace demfe::dem
     }
 
   private:
+    /// Whether a pair may have come into reach; @p largest_share: the
+    /// largest displacement plus radius growth, when it measured them.
     bool
-    needs_rebuild (const Particles<dim> &p) const;
+    needs_rebuild (const Particles<dim> &p, double &largest_share) const;
+
+    /// Whether the bounds given since the build keep every pair's closing
+    /// below the skin, round-off included.
+    bool
+    within_motion_bound () const;
 
     void
     build_first_rows ();
@@ -144,6 +167,18 @@ namespace demfe::dem
 
     std::size_t builds = 0;
     bool        stale  = false;
+
+    /// A bound of every centre's displacement since the build: the largest
+    /// share at the last check plus the bounds given since, and their
+    /// number; valid while every update() since had one (bounded).
+    double       motion_bound  = 0.;
+    unsigned int bounded_steps = 0;
+    bool         bounded       = false;
+    bool         bound_given   = false;
+    std::size_t  spared_checks = 0;
+    /// The largest coordinate magnitude at the build, which sets the
+    /// round-off of a drift.
+    double coordinate_scale = 0.;
   };
 } // namespace demfe::dem
 
