@@ -273,8 +273,9 @@ namespace demfe::dem
   {
     const double kick = first_step ? 0.5 * dt : dt;
     // Blocks of particles, each on its own: threads do not change the
-    // arithmetic, and the blocks' fastest speeds merge exactly.
-    constexpr unsigned int block    = 4096;
+    // arithmetic, and the blocks' fastest speeds merge exactly. Small
+    // enough that two threads share a 10k bed evenly.
+    constexpr unsigned int block    = 1024;
     const unsigned int     n_blocks = (p.size () + block - 1) / block;
     std::vector<double>    fastest (n_blocks, 0.); // squared speeds
     const auto             each_particle = [&] (const auto &update)
@@ -285,10 +286,16 @@ namespace demfe::dem
         [&] (const unsigned int begin, const unsigned int end)
         {
           for (unsigned int b = begin; b < end; ++b)
+          {
+            // A local maximum: the threads' blocks share cache lines of
+            // fastest, written once per block.
+            double v2 = 0.;
             for (unsigned int i = b * block;
                  i < std::min<unsigned int> ((b + 1) * block, p.size ());
                  ++i)
-              update (i, fastest[b]);
+              update (i, v2);
+            fastest[b] = v2;
+          }
         },
         1);
     };
