@@ -137,8 +137,8 @@ namespace demfe::dem
     bool
     needs_rebuild (const Particles<dim> &p, double &largest_share) const;
 
-    /// Whether the bounds given since the build keep every pair's closing
-    /// below the skin, round-off included.
+    /// Whether motion_bound keeps every pair's closing below the skin,
+    /// round-off included.
     bool
     within_motion_bound () const;
 
