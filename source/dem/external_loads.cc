@@ -2,6 +2,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <demfe/dem/external_loads.h>
+#include <demfe/dem/particle_blocks.h>
 
 #include <algorithm>
 #include <cmath>
@@ -275,29 +276,22 @@ namespace demfe::dem
     // Blocks of particles, each on its own: threads do not change the
     // arithmetic, and the blocks' fastest speeds merge exactly. Small
     // enough that two threads share a 10k bed evenly.
-    constexpr unsigned int block    = 1024;
-    const unsigned int     n_blocks = (p.size () + block - 1) / block;
-    std::vector<double>    fastest (n_blocks, 0.); // squared speeds
+    constexpr unsigned int block = 1024;
+    std::vector<double>    fastest (n_particle_blocks (p.size (), block),
+                                 0.); // squared speeds
     const auto             each_particle = [&] (const auto &update)
     {
-      dealii::parallel::apply_to_subranges (
-        0u,
-        n_blocks,
-        [&] (const unsigned int begin, const unsigned int end)
-        {
-          for (unsigned int b = begin; b < end; ++b)
-          {
-            // A local maximum: the threads' blocks share cache lines of
-            // fastest, written once per block.
-            double v2 = 0.;
-            for (unsigned int i = b * block;
-                 i < std::min<unsigned int> ((b + 1) * block, p.size ());
-                 ++i)
-              update (i, v2);
-            fastest[b] = v2;
-          }
-        },
-        1);
+      for_each_particle_block (p.size (),
+                               block,
+                               [&] (const unsigned int b,
+                                    const unsigned int begin,
+                                    const unsigned int end)
+                               {
+                                 double v2 = 0.;
+                                 for (unsigned int i = begin; i < end; ++i)
+                                   update (i, v2);
+                                 fastest[b] = v2;
+                               });
     };
     const auto kick_particle = [&] (const unsigned int i)
     {

@@ -3,6 +3,7 @@
 
 #include <demfe/core/parameter_checks.h>
 #include <demfe/dem/neighbour_list.h>
+#include <demfe/dem/particle_blocks.h>
 
 #include <algorithm>
 #include <array>
@@ -42,8 +43,6 @@ namespace demfe::dem
   NeighbourList<dim>::needs_rebuild (const Particles<dim> &p,
                                      double               &largest_share) const
   {
-    if (stale || p.size () != built_position.size () || builds == 0)
-      return true;
     // The two largest shares bound what any pair can have closed. Blocks
     // of particles in parallel; their top two merge exactly.
     struct Largest
@@ -60,25 +59,22 @@ namespace demfe::dem
         }
       }
     };
-    constexpr unsigned int block    = 4096;
-    const unsigned int     n_blocks = (p.size () + block - 1) / block;
-    std::vector<Largest>   largest (n_blocks);
-    dealii::parallel::apply_to_subranges (
-      0u,
-      n_blocks,
-      [&] (const unsigned int begin, const unsigned int end)
+    constexpr unsigned int block = 4096;
+    std::vector<Largest>   largest (n_particle_blocks (p.size (), block));
+    for_each_particle_block (
+      p.size (),
+      block,
+      [&] (
+        const unsigned int b, const unsigned int begin, const unsigned int end)
       {
-        for (unsigned int b = begin; b < end; ++b)
-          for (unsigned int i = b * block;
-               i < std::min<unsigned int> ((b + 1) * block, p.size ());
-               ++i)
-            // A particle wrapped across a periodic face moved by its image.
-            largest[b].add (
-              periodic.minimum_image (p.position[i] - built_position[i])
-                .norm () +
-              std::max (0., p.radius[i] - built_radius[i]));
-      },
-      1);
+        Largest l;
+        for (unsigned int i = begin; i < end; ++i)
+          // A particle wrapped across a periodic face moved by its image.
+          l.add (
+            periodic.minimum_image (p.position[i] - built_position[i]).norm () +
+            std::max (0., p.radius[i] - built_radius[i]));
+        largest[b] = l;
+      });
     Largest all;
     for (const Largest &l : largest)
     {
@@ -123,18 +119,20 @@ namespace demfe::dem
     const Particles<dim>                                     &p,
     const std::vector<std::pair<unsigned int, unsigned int>> &extra_pairs)
   {
+    // The list still describes these particles.
+    const bool current =
+      !stale && builds > 0 && p.size () == built_position.size ();
     // A settled bed moves far less than the skin between builds: the
     // bound then spares the pass over every particle.
     bounded     = bounded && bound_given;
     bound_given = false;
-    if (bounded && !stale && p.size () == built_position.size () &&
-        within_motion_bound ())
+    if (current && bounded && within_motion_bound ())
     {
       ++spared_checks;
       return false;
     }
     double largest_share = 0.;
-    if (!needs_rebuild (p, largest_share))
+    if (current && !needs_rebuild (p, largest_share))
     {
       // The pass measured every share: the largest bounds every
       // displacement from now on (its own round-off is in the 1e-9).

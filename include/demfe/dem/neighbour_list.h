@@ -132,8 +132,8 @@ namespace demfe::dem
     }
 
   private:
-    /// Whether a pair may have come into reach; @p largest_share: the
-    /// largest displacement plus radius growth, when it measured them.
+    /// Whether a pair of a current list may have come into reach;
+    /// @p largest_share: the largest displacement plus radius growth.
     bool
     needs_rebuild (const Particles<dim> &p, double &largest_share) const;
 
