@@ -22,6 +22,12 @@ demfe_add_test_program(neighbour_list unit/neighbour_list.cc)
 add_test(NAME unit.neighbour_list COMMAND test_neighbour_list)
 set_tests_properties(unit.neighbour_list PROPERTIES LABELS unit)
 
+demfe_add_test_program(spatial_order unit/spatial_order.cc)
+add_test(NAME unit.spatial_order
+  COMMAND test_spatial_order ${CMAKE_CURRENT_SOURCE_DIR}/unit/sorted_drivers.prm
+          ${TEST_OUTPUT}/spatial_order)
+set_tests_properties(unit.spatial_order PROPERTIES LABELS unit)
+
 demfe_add_test_program(insertion unit/insertion.cc)
 add_test(NAME unit.insertion COMMAND test_insertion ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 set_tests_properties(unit.insertion PROPERTIES LABELS unit)

@@ -192,6 +192,7 @@ namespace demfe::dem
                    p.id.size () == n,
                  dealii::ExcMessage ("the checkpoint is inconsistent: "
                                      "particle arrays of different sizes"));
+    p.index_ids ();
   }
 
   template void

@@ -32,6 +32,8 @@ namespace demfe::dem
     inverse_inertia.push_back (1. /
                                (inertia_factor<dim> * m * r * r)); // eqs. 4-5
     material.push_back (material_id);
+    index_by_id.resize (next_id + 1, absent);
+    index_by_id[next_id] = id.size ();
     id.push_back (next_id++);
   }
 
@@ -69,7 +71,62 @@ namespace demfe::dem
     compact (inverse_inertia);
     compact (material);
     compact (id);
+    index_ids ();
     return new_index;
+  }
+
+  template <int dim>
+  void
+  Particles<dim>::reorder (const std::vector<unsigned int> &order)
+  {
+    AssertThrow (order.size () == size (),
+                 dealii::ExcMessage (
+                   "internal: an order of " + std::to_string (order.size ()) +
+                   " entries for " + std::to_string (size ()) + " particles"));
+    std::vector<bool> taken (size (), false);
+    for (const unsigned int i : order)
+    {
+      AssertThrow (i < size () && !taken[i],
+                   dealii::ExcMessage ("internal: the order of the particles "
+                                       "is not a permutation"));
+      taken[i] = true;
+    }
+    const auto permute = [&] (auto &v)
+    {
+      auto reordered = v;
+      for (unsigned int k = 0; k < order.size (); ++k)
+        reordered[k] = v[order[k]];
+      v.swap (reordered);
+    };
+    permute (position);
+    permute (velocity);
+    permute (angular_velocity);
+    permute (force);
+    permute (torque);
+    permute (radius);
+    permute (mass);
+    permute (inverse_mass);
+    permute (inverse_inertia);
+    permute (material);
+    permute (id);
+    index_ids ();
+  }
+
+  template <int dim>
+  void
+  Particles<dim>::index_ids ()
+  {
+    index_by_id.assign (next_id, absent);
+    for (unsigned int i = 0; i < id.size (); ++i)
+    {
+      AssertThrow (
+        id[i] < next_id && index_by_id[id[i]] == absent,
+        dealii::ExcMessage ("particle " + std::to_string (i) +
+                            " has the global id " + std::to_string (id[i]) +
+                            ", which is not below the next id (" +
+                            std::to_string (next_id) + ") or is not unique"));
+      index_by_id[id[i]] = i;
+    }
   }
 
   template struct Particles<2>;

@@ -775,6 +775,18 @@ namespace demfe::dem
       "the sum of the radii plus the skin and is rebuilt when particles may "
       "have closed it (displacement plus radius growth); 0: rebuilt whenever "
       "a particle moved. A tenth to a half of the typical radius is usual.");
+    prm.declare_entry (
+      "Sort particles",
+      "false",
+      Bool (),
+      "Reorder the particles present at t = 0 by cells of one mean diameter "
+      "plus the skin, the longest axis of their bounding box slowest, so that "
+      "the contact pass reads the partners' state from a few slabs of cells "
+      "instead of whole layers: faster for large flat beds. Particles keep "
+      "their global ids ('id' in the snapshots), which probes, loads, "
+      "prescribed motions and temperatures follow; snapshots and checkpoints "
+      "list them in the new order. Results agree with the unsorted run to "
+      "round-off, not bitwise.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Parallel");
@@ -1346,6 +1358,7 @@ namespace demfe::dem
     {
       PrmScope d (prm, "Contact detection");
       s.neighbour_skin = d.get_double ("Skin", Range::non_negative ());
+      s.sort_particles = d.get_bool ("Sort particles");
     }
     {
       PrmScope parallel (prm, "Parallel");

@@ -22,6 +22,7 @@
 #include <demfe/dem/energy_balance.h>
 #include <demfe/dem/insertion.h>
 #include <demfe/dem/simulation.h>
+#include <demfe/dem/spatial_order.h>
 #include <demfe/dem/stability_monitor.h>
 
 #include <algorithm>
@@ -29,6 +30,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -470,6 +472,18 @@ namespace demfe::dem
     for (unsigned int i = 0; i < p.particles.size (); ++i)
       if (p.particles[i].fixed_rotation)
         particles.inverse_inertia[i] = 0.; // J = infinity
+    if (p.sort_particles && particles.size () > 1)
+    {
+      const double mean_radius = std::accumulate (particles.radius.begin (),
+                                                  particles.radius.end (),
+                                                  0.) /
+                                 particles.size ();
+      particles.reorder (
+        spatial_order (particles, 2. * mean_radius + p.neighbour_skin));
+      // The loads and motions were made for the prm's indices.
+      loads.follow (particles);
+      prescribed.follow (particles);
+    }
     prescribed.initialize (particles);
     const ContactLawChoice &law = p.contact_law.choice;
     checkpoint_scene            = {

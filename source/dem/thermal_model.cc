@@ -34,8 +34,13 @@ namespace demfe::dem
         "Thermal/Conductance factor", input.conductance_factor, 1, "T");
     for (const Material &m : scene.materials)
       material_effusivity.push_back (m.effusivity ());
+    // The particles at t = 0 are the input's, by global id (they may have
+    // been reordered).
     for (unsigned int i = 0; i < p.size (); ++i)
-      add (p, scene.particles[i], scene.materials[scene.particles[i].material]);
+    {
+      const ParticleInput<dim> &in = scene.particles[p.id[i]];
+      add (p, in, scene.materials[in.material]);
+    }
     for (unsigned int w = 0; w < scene.walls.size (); ++w)
     {
       const WallThermalInput &t = scene.wall_thermal[w];

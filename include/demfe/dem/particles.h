@@ -5,7 +5,6 @@
 
 #include <demfe/dem/vector_ops.h>
 
-#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -32,7 +31,8 @@ namespace demfe::dem
     std::vector<double>       inverse_inertia;
     std::vector<unsigned int> material;
     /// Global id of each particle: given once, in the order of add(), and
-    /// kept when particles are removed (the index of a particle is not).
+    /// kept when particles are removed or reordered (the index of a
+    /// particle is not).
     std::vector<std::uint64_t> id;
     /// The id that the next added particle gets.
     std::uint64_t next_id = 0;
@@ -60,16 +60,32 @@ namespace demfe::dem
     std::vector<unsigned int>
     remove (const std::vector<bool> &removed);
 
+    /// Put the particles in the order @p order: the new particle k is the
+    /// old order[k], with its id. @p order must be a permutation of the
+    /// indices.
+    void
+    reorder (const std::vector<unsigned int> &order);
+
     /// The index of the particle with global id @p global_id, none once it
-    /// was removed (binary search: removal keeps the ids increasing).
+    /// was removed.
     std::optional<unsigned int>
     index_of (const std::uint64_t global_id) const
     {
-      const auto found = std::lower_bound (id.begin (), id.end (), global_id);
-      return found != id.end () && *found == global_id
-               ? std::optional<unsigned int> (found - id.begin ())
+      return global_id < index_by_id.size () && index_by_id[global_id] != absent
+               ? std::optional<unsigned int> (index_by_id[global_id])
                : std::nullopt;
     }
+
+    /// Rebuild the lookup of index_of() after @p id and @p next_id were set
+    /// from outside (a checkpoint); checks that the ids are below next_id
+    /// and unique.
+    void
+    index_ids ();
+
+  private:
+    static constexpr unsigned int absent = static_cast<unsigned int> (-1);
+    /// The index of each global id below next_id, absent once removed.
+    std::vector<unsigned int> index_by_id;
   };
 
   /// Moment of inertia factor J / (m R^2): 1/2 for a cylinder (eq. 4), 2/5
