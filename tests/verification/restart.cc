@@ -6,7 +6,8 @@
 // energy and heat balances (JSON doubles round-trip exactly). Contact
 // histories, bonds and the insertion's random-number state act through
 // them. Scenes: a settling
-// bed with Hertz-Mindlin friction and rolling resistance, a bonded block
+// bed with Hertz-Mindlin friction and rolling resistance (also with the
+// particles in spatial order, 'Sort particles'), a bonded block
 // that breaks on impact, a pour with thermal physics restarted between
 // batches, and a pour into the STL hopper of pour_hopper.prm while it turns
 // about its axis and shakes sideways, its vertices at a rising temperature
@@ -151,9 +152,15 @@ main (int argc, char **argv)
         std::string        name;
         double             end_time;
         testing::Overrides overrides;
+        /// The prm file's name when it is not the case's.
+        std::string scene = {};
       };
       const std::vector<Case> cases = {
         {"restart_settling_bed", 0.04, {}},
+        {"sorted_settling_bed",
+         0.04,
+         {{"Contact detection/Sort particles", "true"}},
+         "restart_settling_bed"},
         {"restart_bonded_block", 0.02, {}},
         {"pour_box",
          0.06,
@@ -189,7 +196,8 @@ main (int argc, char **argv)
           {"Walls/Wall 0/Angular velocity", "0.5; 0; 0"}}}};
       for (const Case &c : cases)
       {
-        const std::string  file = prm + "/" + c.name + ".prm";
+        const std::string file =
+          prm + "/" + (c.scene.empty () ? c.name : c.scene) + ".prm";
         const std::string  dir  = out + "/" + c.name;
         testing::Overrides full = c.overrides;
         full.emplace_back ("Output/Checkpoint interval", "1000000");
@@ -234,6 +242,13 @@ main (int argc, char **argv)
                          " are bit for bit the uninterrupted ones (" +
                          std::to_string (a.size ()) + " bytes)",
                        a == b);
+        // The case ran on another order than its scene's own case (listed
+        // before it), or it would test nothing new.
+        if (!c.scene.empty ())
+          check.is_true (
+            c.name + ": the particle arrays differ from those of " + c.scene,
+            a !=
+              particle_section (out + "/" + c.scene + "/full/checkpoint.bin"));
         check.is_true (c.name + ": energy balance after the restart is "
                                 "bit for bit the uninterrupted one",
                        s_full["energy"] == s_restart["energy"]);
