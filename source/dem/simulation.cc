@@ -21,6 +21,7 @@
 #include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/energy_balance.h>
 #include <demfe/dem/insertion.h>
+#include <demfe/dem/particle_label.h>
 #include <demfe/dem/simulation.h>
 #include <demfe/dem/spatial_order.h>
 #include <demfe/dem/stability_monitor.h>
@@ -875,10 +876,9 @@ namespace demfe::dem
         AssertThrow (
           false,
           dealii::ExcMessage (
-            "at t = " + core::format_number (t) +
-            " s the contact of particle " + std::to_string (i) + " with " +
-            partner_name (partner) + " " + std::to_string (j) +
-            " overlaps by " +
+            "at t = " + core::format_number (t) + " s the contact of " +
+            particle_label (particles, i) + " with " +
+            partner_label (particles, partner, j) + " overlaps by " +
             core::format_number (contacts.max_relative_overlap ()) +
             " of the smaller radius (limit " +
             core::format_number (max_relative_overlap) + "): " +
@@ -915,8 +915,9 @@ namespace demfe::dem
         AssertThrow (
           !out_of_range (i),
           dealii::ExcMessage (
-            "at t = " + core::format_number (t) + " s particle " +
-            std::to_string (i) + " has a position, velocity or force (x = " +
+            "at t = " + core::format_number (t) + " s " +
+            particle_label (particles, i) +
+            " has a position, velocity or force (x = " +
             core::vector_text (particles.position[i]) +
             " m, v = " + core::vector_text (particles.velocity[i]) +
             " m/s, F = " + core::vector_text (particles.force[i]) +

@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <demfe/core/parameter_checks.h>
+#include <demfe/dem/particle_label.h>
 #include <demfe/dem/stability_monitor.h>
 
 #include <algorithm>
@@ -48,11 +49,11 @@ namespace demfe::dem
         dt <= (adaptive ? safety_factor : 1.) * c.critical_time_step)
       return dt;
     const std::string where =
-      "at t = " + core::format_number (t) + " s the contact of particle " +
-      std::to_string (c.i) + " with " + partner_name (c.partner) + " " +
-      std::to_string (c.j) + " has the tangent stiffness " +
-      core::format_number (c.normal_stiffness) + " N/m at the overlap " +
-      core::format_number (c.overlap) + " m; its critical time step " +
+      "at t = " + core::format_number (t) + " s the contact of " +
+      particle_label (p, c.i) + " with " + partner_label (p, c.partner, c.j) +
+      " has the tangent stiffness " + core::format_number (c.normal_stiffness) +
+      " N/m at the overlap " + core::format_number (c.overlap) +
+      " m; its critical time step " +
       core::format_number (c.critical_time_step) +
       " s (eqs. 14-16) is below the time step " + core::format_number (dt) +
       " s";

@@ -6,11 +6,13 @@
 //   particles of one cell by index.
 // - Particles::reorder() moves every field with its particle and keeps
 //   index_of() pointing at it, also after a removal; index_ids() rejects
-//   ids that repeat or reach next_id (a crafted checkpoint).
+//   ids that repeat or reach next_id (a crafted checkpoint); messages name
+//   a moved particle by its global id too (particle_label.h).
 // - A scene with 'Sort particles' on (sorted_drivers.prm): the sort stores
 //   its three particles in reverse, and each keeps its prescribed motion,
 //   its damping and its temperature by global id (closed forms).
 
+#include <demfe/dem/particle_label.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/simulation.h>
 #include <demfe/dem/spatial_order.h>
@@ -131,6 +133,16 @@ namespace
     check.is_true ("reorder: every field moves with its id, and index_of "
                    "finds it",
                    moved);
+    // Messages name a moved particle by its id as well.
+    const std::string label = dem::particle_label (p, 0);
+    const std::string wall  = dem::partner_label (p, dem::Partner::wall, 2);
+    std::cout << "  labels: '" << label << "', '" << wall << "', '"
+              << dem::particle_label (original, 0) << "'" << std::endl;
+    check.is_true ("messages: 'particle 0 (global id 3)' once moved, "
+                   "'particle 0' in place, 'wall 2'",
+                   label == "particle 0 (global id 3)" &&
+                     dem::particle_label (original, 0) == "particle 0" &&
+                     wall == "wall 2");
 
     std::vector<bool> removed (p.size (), false);
     for (unsigned int k = 0; k < p.size (); k += 4)
