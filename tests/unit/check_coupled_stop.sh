@@ -35,7 +35,14 @@ PRM
       >"$work/$name.out" 2>"$work/$name.err" &
   fi
   launcher=$!
-  sleep 4
+  # Signal once the run has written its history: every rank has its
+  # handlers by then. A fixed 4 s was too short on a loaded machine.
+  local tries=0
+  until [[ -s "$work/$name/history.csv" ]] || ((tries >= 600)); do
+    sleep 0.1
+    tries=$((tries + 1))
+  done
+  sleep 1
   # The application's processes (not timeout's or mpirun's): every one gets
   # SIGUSR1, as mpirun forwards it; one gets SIGTERM.
   local targets
