@@ -889,6 +889,8 @@ namespace demfe::dem
       for (unsigned int i = 0; i < p.size (); ++i)
       {
         const std::uint64_t reach = wall_reach.of (i);
+        if (WallReach<dim>::reaches_none (reach, walls.size ()))
+          continue;
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
           if (!WallReach<dim>::includes (reach, w))
@@ -1384,6 +1386,8 @@ namespace demfe::dem
       for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
       {
         const std::uint64_t reach = wall_reach.of (i);
+        if (WallReach<dim>::reaches_none (reach, walls.size ()))
+          continue;
         for (unsigned int w = 0; w < walls.size (); ++w)
         {
           if (!WallReach<dim>::includes (reach, w))

@@ -52,6 +52,14 @@ namespace demfe::dem
       return w >= max_walls || ((r >> w) & 1u) != 0;
     }
 
+    /// Whether the reach @p r of a particle holds none of @p n_walls walls:
+    /// most particles of a bed, which then skip the walls' loop.
+    static bool
+    reaches_none (const std::uint64_t r, const std::size_t n_walls)
+    {
+      return r == 0 && n_walls <= max_walls;
+    }
+
   private:
     static constexpr unsigned int max_walls = 64;
 
