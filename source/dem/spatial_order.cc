@@ -1,10 +1,10 @@
+#include <deal.II/base/bounding_box.h>
 #include <deal.II/base/exceptions.h>
 
 #include <demfe/dem/spatial_order.h>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 #include <string>
 
@@ -14,22 +14,13 @@ namespace demfe::dem
   std::array<unsigned int, dim>
   axes_by_extent (const Particles<dim> &p)
   {
-    std::array<double, dim> lo, hi;
-    lo.fill (std::numeric_limits<double>::infinity ());
-    hi.fill (-std::numeric_limits<double>::infinity ());
-    for (const dealii::Point<dim> &x : p.position)
-      for (unsigned int d = 0; d < dim; ++d)
-      {
-        lo[d] = std::min (lo[d], x[d]);
-        hi[d] = std::max (hi[d], x[d]);
-      }
-    std::array<unsigned int, dim> axes;
+    const dealii::BoundingBox<dim> box (p.position);
+    std::array<unsigned int, dim>  axes;
     std::iota (axes.begin (), axes.end (), 0u);
-    if (!p.position.empty ())
-      std::stable_sort (axes.begin (),
-                        axes.end (),
-                        [&] (const unsigned int a, const unsigned int b)
-                        { return hi[a] - lo[a] > hi[b] - lo[b]; });
+    std::stable_sort (axes.begin (),
+                      axes.end (),
+                      [&] (const unsigned int a, const unsigned int b)
+                      { return box.side_length (a) > box.side_length (b); });
     return axes;
   }
 
