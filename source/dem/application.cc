@@ -37,11 +37,8 @@ namespace demfe::dem
     void
     run_scene (const std::string &prm_file)
     {
-      SceneParameters<dim> parameters = read_scene_parameters<dim> (prm_file);
-      Simulation<dim>      simulation (parameters);
-      // The simulation has its particles: free the input list.
-      parameters.particles.clear ();
-      parameters.particles.shrink_to_fit ();
+      Simulation<dim> simulation (read_scene_parameters<dim> (prm_file));
+      const SceneParameters<dim> &parameters = simulation.scene ();
       std::cout << "demfe-dem: " << prm_file << ": "
                 << simulation.description () << std::endl;
       core::install_run_request_handlers ();

@@ -310,14 +310,34 @@ namespace demfe::dem
           const int n_d = n_cells[d];
           return static_cast<unsigned int> ((k + n_d) % n_d);
         };
+        // Cells next to each other along x are next to each other in
+        // by_cell: the x range of a (y, z) row of cells is one run of
+        // candidates, or two where it wraps across a periodic face.
+        std::array<std::array<unsigned int, 2>, 2> x_runs{};
+        unsigned int                               n_x_runs = 1;
+        if (lo[0] >= 0 && hi[0] < static_cast<int> (n_cells[0]))
+          x_runs[0] = {{static_cast<unsigned int> (lo[0]),
+                        static_cast<unsigned int> (hi[0])}};
+        else if (lo[0] < 0)
+        {
+          x_runs[0] = {{0, static_cast<unsigned int> (hi[0])}};
+          x_runs[1] = {{wrapped (lo[0], 0), n_cells[0] - 1}};
+          n_x_runs  = 2;
+        }
+        else
+        {
+          x_runs[0] = {{static_cast<unsigned int> (lo[0]), n_cells[0] - 1}};
+          x_runs[1] = {{0, wrapped (hi[0], 0)}};
+          n_x_runs  = 2;
+        }
         for (int cz = lo[2]; cz <= hi[2]; ++cz)
           for (int cy = lo[1]; cy <= hi[1]; ++cy)
-            for (int cx = lo[0]; cx <= hi[0]; ++cx)
-            {
-              const unsigned int cell =
-                (wrapped (cz, 2) * n_cells[1] + wrapped (cy, 1)) * n_cells[0] +
-                wrapped (cx, 0);
-              for (unsigned int k = cell_start[cell]; k < cell_start[cell + 1];
+          {
+            const unsigned int row_of_cells =
+              (wrapped (cz, 2) * n_cells[1] + wrapped (cy, 1)) * n_cells[0];
+            for (unsigned int r = 0; r < n_x_runs; ++r)
+              for (unsigned int k = cell_start[row_of_cells + x_runs[r][0]];
+                   k < cell_start[row_of_cells + x_runs[r][1] + 1];
                    ++k)
               {
                 const unsigned int j = by_cell[k];
@@ -328,7 +348,7 @@ namespace demfe::dem
                       .norm_square () < reach * reach)
                   rows.push_back (j);
               }
-            }
+          }
         bool with_extra = false;
         for (; extra < extra_pairs.size () && extra_pairs[extra].first == i;
              ++extra)

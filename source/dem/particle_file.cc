@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace demfe::dem
@@ -57,8 +58,16 @@ namespace demfe::dem
     const unsigned int radius = dim, velocity = dim + 1, angular = 2 * dim + 1,
                        material = names.size () - 1;
 
+    // Room for one particle per line, counted first: grown by doubling,
+    // the list of a 200,000-particle bed took a third more than it needs.
     std::vector<ParticleInput<dim>> particles;
-    std::string                     line, text;
+    particles.reserve (std::count (std::istreambuf_iterator<char> (in),
+                                   std::istreambuf_iterator<char> (),
+                                   '\n') +
+                       1);
+    in.clear ();
+    in.seekg (0);
+    std::string line, text;
     unsigned int                    line_number = 0;
     std::vector<double>             values;
     // The field of each column, from a header line; empty: positional.

@@ -10,6 +10,23 @@ namespace demfe::dem
 {
   template <int dim>
   void
+  Particles<dim>::reserve (const std::size_t n)
+  {
+    position.reserve (n);
+    velocity.reserve (n);
+    angular_velocity.reserve (n);
+    force.reserve (n);
+    torque.reserve (n);
+    radius.reserve (n);
+    mass.reserve (n);
+    inverse_mass.reserve (n);
+    inverse_inertia.reserve (n);
+    material.reserve (n);
+    id.reserve (n);
+  }
+
+  template <int dim>
+  void
   Particles<dim>::add (const dealii::Point<dim>     &x,
                        const double                  r,
                        const double                  density,

@@ -1587,9 +1587,14 @@ namespace demfe::dem
                                    ps.path ("Particle file"),
                                    counts.n_materials,
                                    293.15);
-        s.particles.insert (s.particles.end (),
-                            std::make_move_iterator (from_file.begin ()),
-                            std::make_move_iterator (from_file.end ()));
+        // Without particles in the prm the list is taken over: inserting
+        // would hold the file's list twice.
+        if (s.particles.empty ())
+          s.particles = std::move (from_file);
+        else
+          s.particles.insert (s.particles.end (),
+                              std::make_move_iterator (from_file.begin ()),
+                              std::make_move_iterator (from_file.end ()));
       }
     }
     std::size_t first_box_wall = 0;

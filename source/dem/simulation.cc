@@ -437,16 +437,24 @@ namespace demfe::dem
   template <int dim>
   Simulation<dim>::Simulation (const SceneParameters<dim>          &p,
                                const std::vector<SurfaceMesh<dim>> &extra)
-      : parameters (p)
-      , loads (p)
-      , prescribed (p)
-      , surface_motions (p)
-      , walls (p.walls)
-      , wall_motions (p)
+      : Simulation (SceneParameters<dim> (p), extra)
+  {}
+
+  template <int dim>
+  Simulation<dim>::Simulation (SceneParameters<dim>               &&input,
+                               const std::vector<SurfaceMesh<dim>> &extra)
+      : parameters (std::move (input))
+      , loads (parameters)
+      , prescribed (parameters)
+      , surface_motions (parameters)
+      , walls (parameters.walls)
+      , wall_motions (parameters)
   {
+    const SceneParameters<dim> &p = parameters;
     for (const SurfaceInput<dim> &in : p.surfaces)
       surfaces.push_back (in.mesh);
     surfaces.insert (surfaces.end (), extra.begin (), extra.end ());
+    particles.reserve (p.particles.size ());
     for (const ParticleInput<dim> &in : p.particles)
       particles.add (in.position,
                      in.radius,
@@ -535,10 +543,14 @@ namespace demfe::dem
     for (dealii::Point<dim> &x : particles.position)
       p.periodic.wrap (x);
     contacts->set_surfaces (&surfaces);
-    dt_critical = contacts->critical_time_step (
-      pouring ? with_poured_kinds (particles, p) : particles,
-      p.walls,
-      impact_velocity);
+    // Not a conditional expression: that would copy the particles.
+    dt_critical =
+      pouring ? contacts->critical_time_step (with_poured_kinds (particles, p),
+                                              p.walls,
+                                              impact_velocity)
+              : contacts->critical_time_step (particles,
+                                              p.walls,
+                                              impact_velocity);
 
     if (p.time_step == 0.)
     {
@@ -658,6 +670,13 @@ namespace demfe::dem
     // few hundred bytes per particle) is not read again.
     parameters.particles.clear ();
     parameters.particles.shrink_to_fit ();
+  }
+
+  template <int dim>
+  const SceneParameters<dim> &
+  Simulation<dim>::scene () const
+  {
+    return parameters;
   }
 
   template <int dim>

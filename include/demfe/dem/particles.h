@@ -43,6 +43,11 @@ namespace demfe::dem
       return position.size ();
     }
 
+    /// Room for @p n particles: a bed read at once then holds no spare
+    /// capacity.
+    void
+    reserve (const std::size_t n);
+
     /// Append a particle of density @p density; a cylinder of length
     /// @p thickness in 2D, a sphere in 3D.
     void

@@ -41,6 +41,18 @@ namespace demfe::dem
       const SceneParameters<dim>          &parameters,
       const std::vector<SurfaceMesh<dim>> &extra_surfaces = {});
 
+    /// As above, taking over @p parameters: the particle input list (about
+    /// 240 B per particle) is then not copied, so that it and a copy do not
+    /// both count in the peak memory of a large bed.
+    explicit Simulation (
+      SceneParameters<dim>               &&parameters,
+      const std::vector<SurfaceMesh<dim>> &extra_surfaces = {});
+
+    /// The scene's parameters, without the particle input list, which the
+    /// particles replace.
+    const SceneParameters<dim> &
+    scene () const;
+
     /// Run; returns the content of summary.json. The output directory is
     /// made once the state at t = 0 (or the restored one) passed its checks.
     nlohmann::json
