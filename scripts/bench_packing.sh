@@ -2,8 +2,9 @@
 # The packing benchmark (../shared/bench/packing, README there): demfe and
 # LIGGGHTS 3.8.0 on the same settled beds, one after the other, in one
 # invocation. Prints particle-steps per second of the stepping loop, peak
-# resident memory and contacts per particle for both, and one line
-# `speedup_vs_liggghts N=<N> <ratio>` per N; demfe also runs on
+# resident memory (all of it, and the anonymous part alone) and contacts
+# per particle for both, and one line `speedup_vs_liggghts N=<N> <ratio>`
+# per N; demfe also runs on
 # DEMFE_BENCH_THREADS threads (default 2), reported as `thread_speedup`.
 # N = 4 M for a shipped bed of M (200000) tiles that bed 2 x 2.
 #
@@ -23,6 +24,9 @@ command -v liggghts >/dev/null || die "liggghts is not installed"
 
 # Peak RSS [MB] from the output of /usr/bin/time -v.
 peak_mb() { awk -F': ' '/Maximum resident set size/ {printf "%.1f", $2 / 1024}' "$1"; }
+# Peak anonymous RSS [MB] (heap and stacks, without the pages of shared
+# libraries) from scripts/peak_anonymous_memory.py, sampled every 20 ms.
+anon_mb() { awk '{printf "%.1f", $1 / 1024}' "$1"; }
 
 # A bed of N = 4 M particles that the scene does not ship: the shipped bed
 # of M tiled 2 x 2 in x and y (box side 2 L), written to $OUT/beds. Spheres
@@ -117,7 +121,8 @@ end
 PRM
 
   echo "bench: N = $N, $STEPS steps: demfe"
-  /usr/bin/time -v "$DEMFE" "$DIR/bed_$N.prm" >"$DIR/demfe.log" 2>"$DIR/demfe.time" ||
+  /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" "$DIR/demfe.anon" \
+    /usr/bin/time -v "$DEMFE" "$DIR/bed_$N.prm" >"$DIR/demfe.log" 2>"$DIR/demfe.time" ||
     { cat "$DIR/demfe.log" "$DIR/demfe.time" >&2; die "demfe failed for N = $N"; }
   read -r D_RATE D_CONTACTS D_ZMAX D_BUILDS < <(/usr/bin/python3 - "$DIR/demfe/summary.json" <<'PY'
 import json, sys
@@ -129,6 +134,7 @@ print(s["particle_steps_per_second"],
 PY
 )
   D_RSS=$(peak_mb "$DIR/demfe.time")
+  D_ANON=$(anon_mb "$DIR/demfe.anon")
 
   # The same run on THREADS threads (Parallel/Threads; default 2).
   THREADS=${DEMFE_BENCH_THREADS:-2}
@@ -149,7 +155,8 @@ PRM
   THREAD_RESULT[$N]=$(awk -v a="$T_RATE" -v b="$D_RATE" 'BEGIN {printf "%.3f", a / b}')
 
   echo "bench: N = $N, $STEPS steps: LIGGGHTS"
-  (cd "$DIR/liggghts" && /usr/bin/time -v liggghts -in "$BENCH/liggghts/in.packing" \
+  (cd "$DIR/liggghts" && /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" ../liggghts.anon \
+     /usr/bin/time -v liggghts -in "$BENCH/liggghts/in.packing" \
      -log log.liggghts -var data "$DATA" -var L "$L" -var nsteps "$STEPS" \
      -var tag "bed_$N" -var dumpout 0 >stdout.txt 2>"../liggghts.time") ||
     { tail -20 "$DIR/liggghts/stdout.txt" >&2; die "LIGGGHTS failed for N = $N"; }
@@ -159,12 +166,13 @@ PRM
   L_CONTACTS=$(sed -n 's/.*FINAL_STEP_STATS avg_contacts_per_particle \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
   L_ZMAX=$(sed -n 's/.*FINAL_STEP_STATS.* zmax \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
   L_RSS=$(peak_mb "$DIR/liggghts.time")
+  L_ANON=$(anon_mb "$DIR/liggghts.anon")
 
-  printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s\n' \
-    "$N" "$STEPS" "$D_RATE" "$D_RSS" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS"
+  printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s\n' \
+    "$N" "$STEPS" "$D_RATE" "$D_RSS" "$D_ANON" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS"
   printf 'demfe    N=%s threads=%s particle_steps_per_second=%.4g\n' "$N" "$THREADS" "$T_RATE"
-  printf 'liggghts N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s contacts_per_particle=%.4f zmax=%.6f\n' \
-    "$N" "$STEPS" "$L_RATE" "$L_RSS" "$L_CONTACTS" "$L_ZMAX"
+  printf 'liggghts N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f\n' \
+    "$N" "$STEPS" "$L_RATE" "$L_RSS" "$L_ANON" "$L_CONTACTS" "$L_ZMAX"
   RESULT[$N]=$(awk -v a="$D_RATE" -v b="$L_RATE" 'BEGIN {printf "%.3f", a / b}')
 done
 for N in "${SIZES[@]}"; do
