@@ -60,13 +60,17 @@ namespace demfe::dem
 
     // Room for one particle per line, counted first: grown by doubling,
     // the list of a 200,000-particle bed took a third more than it needs.
+    // A stream that cannot seek back (a pipe) is read once, unreserved.
     std::vector<ParticleInput<dim>> particles;
-    particles.reserve (std::count (std::istreambuf_iterator<char> (in),
-                                   std::istreambuf_iterator<char> (),
-                                   '\n') +
-                       1);
-    in.clear ();
-    in.seekg (0);
+    if (const std::streampos start = in.tellg (); start != std::streampos (-1))
+    {
+      particles.reserve (std::count (std::istreambuf_iterator<char> (in),
+                                     std::istreambuf_iterator<char> (),
+                                     '\n') +
+                         1);
+      in.clear ();
+      in.seekg (start);
+    }
     std::string line, text;
     unsigned int                    line_number = 0;
     std::vector<double>             values;
