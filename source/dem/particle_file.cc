@@ -71,9 +71,9 @@ namespace demfe::dem
       in.clear ();
       in.seekg (start);
     }
-    std::string line, text;
-    unsigned int                    line_number = 0;
-    std::vector<double>             values;
+    std::string         line, text;
+    unsigned int        line_number = 0;
+    std::vector<double> values;
     // The field of each column, from a header line; empty: positional.
     std::vector<unsigned int> header;
     std::vector<unsigned int> positional;

@@ -438,7 +438,8 @@ namespace demfe::dem
   Simulation<dim>::Simulation (const SceneParameters<dim>          &p,
                                const std::vector<SurfaceMesh<dim>> &extra)
       : Simulation (SceneParameters<dim> (p), extra)
-  {}
+  {
+  }
 
   template <int dim>
   Simulation<dim>::Simulation (SceneParameters<dim>               &&input,
@@ -543,14 +544,13 @@ namespace demfe::dem
     for (dealii::Point<dim> &x : particles.position)
       p.periodic.wrap (x);
     contacts->set_surfaces (&surfaces);
-    // Not a conditional expression: that would copy the particles.
+    // A call in each branch: a conditional expression of the particles
+    // (a copy with the poured kinds, or the particles) copied them.
     dt_critical =
-      pouring ? contacts->critical_time_step (with_poured_kinds (particles, p),
-                                              p.walls,
-                                              impact_velocity)
-              : contacts->critical_time_step (particles,
-                                              p.walls,
-                                              impact_velocity);
+      pouring
+        ? contacts->critical_time_step (
+            with_poured_kinds (particles, p), p.walls, impact_velocity)
+        : contacts->critical_time_step (particles, p.walls, impact_velocity);
 
     if (p.time_step == 0.)
     {
