@@ -265,7 +265,7 @@ namespace demfe::dem
   }
 
   template <int dim>
-  double
+  StepMotion
   central_difference_step (Particles<dim>               &p,
                            const PrescribedMotions<dim> &prescribed,
                            const double                  time,
@@ -276,10 +276,13 @@ namespace demfe::dem
     // Blocks of particles, each on its own: threads do not change the
     // arithmetic, and the blocks' fastest speeds merge exactly. Small
     // enough that two threads share a 10k bed evenly.
-    constexpr unsigned int block = 1024;
-    std::vector<double>    fastest (n_particle_blocks (p.size (), block),
-                                 0.); // squared speeds
-    const auto             each_particle = [&] (const auto &update)
+    constexpr unsigned int block    = 1024;
+    const unsigned int     n_blocks = n_particle_blocks (p.size (), block);
+    std::vector<double>    fastest (n_blocks, 0.); // squared speeds
+    // The sum of |x|^2 + |v|^2 of a block: not finite when any term is not
+    // (the squares are not negative, so no infinities cancel).
+    std::vector<double> squares (n_blocks, 0.);
+    const auto          each_particle = [&] (const auto &update)
     {
       for_each_particle_block (p.size (),
                                block,
@@ -287,10 +290,11 @@ namespace demfe::dem
                                     const unsigned int begin,
                                     const unsigned int end)
                                {
-                                 double v2 = 0.;
+                                 double v2 = 0., sum = 0.;
                                  for (unsigned int i = begin; i < end; ++i)
-                                   update (i, v2);
+                                   update (i, v2, sum);
                                  fastest[b] = v2;
+                                 squares[b] = sum;
                                });
     };
     const auto kick_particle = [&] (const unsigned int i)
@@ -299,40 +303,47 @@ namespace demfe::dem
       p.angular_velocity[i] +=
         kick * p.inverse_inertia[i] * p.torque[i]; // eqs. 11-12
     };
-    const auto drift_particle = [&] (const unsigned int i, double &v2)
+    const auto drift_particle =
+      [&] (const unsigned int i, double &v2, double &sum)
     {
       p.position[i] += dt * p.velocity[i]; // eq. 10
-      v2 = std::max (v2, p.velocity[i].norm_square ());
+      const double speed2 = p.velocity[i].norm_square ();
+      v2                  = std::max (v2, speed2);
+      sum += speed2 + p.position[i].norm_square ();
     };
     // Driven velocities replace the kicked ones before the drift; without
     // them both halves go in one pass over the particles.
     if (prescribed.any ())
     {
-      each_particle ([&] (const unsigned int i, double &)
+      each_particle ([&] (const unsigned int i, double &, double &)
                      { kick_particle (i); });
       prescribed.set_velocities (time, dt, p);
       each_particle (drift_particle);
     }
     else
       each_particle (
-        [&] (const unsigned int i, double &v2)
+        [&] (const unsigned int i, double &v2, double &sum)
         {
           kick_particle (i);
-          drift_particle (i, v2);
+          drift_particle (i, v2, sum);
         });
-    return fastest.empty ()
-             ? 0.
-             : std::sqrt (*std::max_element (fastest.begin (), fastest.end ()));
+    double sum = 0.;
+    for (const double s : squares)
+      sum += s;
+    return {fastest.empty () ? 0.
+                             : std::sqrt (*std::max_element (fastest.begin (),
+                                                             fastest.end ())),
+            std::isfinite (sum)};
   }
 
   template class ExternalLoads<2>;
   template class ExternalLoads<3>;
   template class PrescribedMotions<2>;
   template class PrescribedMotions<3>;
-  template double
+  template StepMotion
   central_difference_step<2> (
     Particles<2> &, const PrescribedMotions<2> &, double, double, bool);
-  template double
+  template StepMotion
   central_difference_step<3> (
     Particles<3> &, const PrescribedMotions<3> &, double, double, bool);
 } // namespace demfe::dem

@@ -886,6 +886,9 @@ namespace demfe::dem
         steps = step;
     };
 
+    // The last step found every position and velocity finite, and no
+    // particle came or went since: the state check reads the forces only.
+    bool moved_finite = false;
     // @p initial: the state as the input gave it, before any step.
     const auto check_state = [&] (const double t, const bool initial)
     {
@@ -918,13 +921,16 @@ namespace demfe::dem
                !std::isfinite (particles.velocity[i].norm_square ()) ||
                !std::isfinite (particles.force[i].norm_square ());
       };
+      const bool         forces_only = !initial && moved_finite;
       const unsigned int n_out_of_range =
         dealii::parallel::accumulate_from_subranges<unsigned int> (
           [&] (const unsigned int begin, const unsigned int end)
           {
             unsigned int n = 0;
             for (unsigned int i = begin; i < end; ++i)
-              n += out_of_range (i);
+              n += forces_only
+                     ? !std::isfinite (particles.force[i].norm_square ())
+                     : out_of_range (i);
             return n;
           },
           0u,
@@ -1198,6 +1204,8 @@ namespace demfe::dem
         if (thermal)
           thermal->add (particles, in, s.materials[in.material]);
       }
+      if (particles.size () > first)
+        moved_finite = false; // the step did not see the new ones
       if (s.energy_balance && particles.size () > first)
         energy.note_inserted (first);
     };
@@ -1222,6 +1230,7 @@ namespace demfe::dem
       if (!any)
         return;
       const std::size_t before = particles.size ();
+      moved_finite             = false;
       if (s.energy_balance)
         energy.remove (particles,
                        outside,
@@ -1392,10 +1401,11 @@ namespace demfe::dem
       for (++step; step <= steps; ++step)
       {
         particle_steps += particles.size ();
-        const double speed =
+        const StepMotion motion =
           central_difference_step (particles, prescribed, t, dt, step == 1);
+        moved_finite = motion.finite;
         if (fixed_radii)
-          contacts.bound_motion (dt * speed);
+          contacts.bound_motion (dt * motion.fastest_speed);
         if (s.periodic.any ())
           for (dealii::Point<dim> &x : particles.position)
             s.periodic.wrap (x);

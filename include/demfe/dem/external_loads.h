@@ -134,12 +134,21 @@ namespace demfe::dem
    * u'^{n+1/2} = u'^{n-1/2} + dt F^n / m, omega likewise with T^n / J, then
    * u^{n+1} = u^n + dt u'^{n+1/2}. On the first step the given initial
    * velocities are u'^0 and only half a step of acceleration is added, which
-   * starts the staggered scheme at second order. Returns the largest speed
-   * |u'^{n+1/2}| of the drift, which bounds every centre's displacement in
-   * the step.
+   * starts the staggered scheme at second order.
    */
+  struct StepMotion
+  {
+    /// The largest speed |u'^{n+1/2}| of the drift, which bounds every
+    /// centre's displacement in the step.
+    double fastest_speed;
+    /// Every new position and velocity, and their squares, is finite: a
+    /// state check after the step then needs to look at the forces only.
+    /// False also when the sum of all the squares overflows.
+    bool finite;
+  };
+
   template <int dim>
-  double
+  StepMotion
   central_difference_step (Particles<dim>               &p,
                            const PrescribedMotions<dim> &prescribed,
                            const double                  time,
