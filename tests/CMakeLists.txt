@@ -94,6 +94,13 @@ add_test(NAME unit.bad_prm.runaway_velocity
           "at t = 1.86482548105248e-07 s particle 0 has a position, velocity or force .*v = \\(9.32412740526241e\\+192, 0, 0\\) m/s"
           "the run became unstable")
 set_tests_properties(unit.bad_prm.runaway_velocity PROPERTIES LABELS unit)
+# The same with a removal box: out of range is not out of the box.
+add_test(NAME unit.bad_prm.runaway_removal
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh --while-running $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/runaway_removal.prm
+          "at t = 1.86482548105248e-07 s particle 0 has a position, velocity or force .*v = \\(9.32412740526241e\\+299, 0, 0\\) m/s"
+          "the run became unstable")
+set_tests_properties(unit.bad_prm.runaway_removal PROPERTIES LABELS unit)
 demfe_bad_prm(tiny_radius "particle 0 \\(radius 1e-300 m, density .* has a mass of 0 kg" "allowed: a radius and density")
 demfe_bad_prm(insertion_deviation "Insertion/Radius standard deviation' = -0.0001" "\\(0, inf\\)")
 demfe_bad_prm(insertion_window "Insertion/Radius minimum' = 0.0009999" "keep only" "at least 0.001")
