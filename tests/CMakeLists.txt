@@ -55,10 +55,17 @@ add_test(NAME unit.print_parameters
 set_tests_properties(unit.print_parameters PROPERTIES LABELS unit)
 
 # Bad input: exit code 1, a message naming key, value and range, no output.
+# WHILE_RUNNING: the input is found bad only once the run goes (an output
+# directory may exist, but nothing in it may hold NaN or inf).
 function(demfe_bad_prm name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "WHILE_RUNNING" "" "")
+  set(mode)
+  if(arg_WHILE_RUNNING)
+    set(mode --while-running)
+  endif()
   add_test(NAME unit.bad_prm.${name}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh $<TARGET_FILE:demfe-dem>
-            ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/${name}.prm ${ARGN})
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh ${mode} $<TARGET_FILE:demfe-dem>
+            ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/${name}.prm ${arg_UNPARSED_ARGUMENTS})
   set_tests_properties(unit.bad_prm.${name} PROPERTIES LABELS unit)
 endfunction()
 demfe_bad_prm(unknown_key "Colour" "bad_prm/unknown_key.prm")
@@ -87,20 +94,10 @@ demfe_bad_prm(walton_braun_unloading "Walton-Braun unloading stiffness' = 1 N/m 
 demfe_bad_prm(particle_file_bom "Particle file' = '.*particle_file_bom.csv', line 3: radius = 0 " "\\(0, inf\\)")
 demfe_bad_prm(huge_force "at t = 0 s particle 0 has a position, velocity or force .*F = \\(1e\\+300, 0, 0\\) N\\) that is not finite or whose square is not" "magnitudes below 1.3e154" "the input gives it")
 # Found after the first step, where the state check reads the forces only
-# when the step found every position and velocity finite.
-add_test(NAME unit.bad_prm.runaway_velocity
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh --while-running $<TARGET_FILE:demfe-dem>
-          ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/runaway_velocity.prm
-          "at t = 1.86482548105248e-07 s particle 0 has a position, velocity or force .*v = \\(9.32412740526241e\\+192, 0, 0\\) m/s"
-          "the run became unstable")
-set_tests_properties(unit.bad_prm.runaway_velocity PROPERTIES LABELS unit)
-# The same with a removal box: out of range is not out of the box.
-add_test(NAME unit.bad_prm.runaway_removal
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_bad_prm.sh --while-running $<TARGET_FILE:demfe-dem>
-          ${CMAKE_CURRENT_SOURCE_DIR}/unit/bad_prm/runaway_removal.prm
-          "at t = 1.86482548105248e-07 s particle 0 has a position, velocity or force .*v = \\(9.32412740526241e\\+299, 0, 0\\) m/s"
-          "the run became unstable")
-set_tests_properties(unit.bad_prm.runaway_removal PROPERTIES LABELS unit)
+# when the step found every position and velocity finite; and the same
+# with a removal box (out of range is not out of the box).
+demfe_bad_prm(runaway_velocity WHILE_RUNNING "at t = 1.86482548105248e-07 s particle 0 has a position, velocity or force .*v = \\(9.32412740526241e\\+192, 0, 0\\) m/s" "the run became unstable")
+demfe_bad_prm(runaway_removal WHILE_RUNNING "at t = 1.86482548105248e-07 s particle 0 has a position, velocity or force .*v = \\(9.32412740526241e\\+299, 0, 0\\) m/s" "the run became unstable")
 demfe_bad_prm(tiny_radius "particle 0 \\(radius 1e-300 m, density .* has a mass of 0 kg" "allowed: a radius and density")
 demfe_bad_prm(insertion_deviation "Insertion/Radius standard deviation' = -0.0001" "\\(0, inf\\)")
 demfe_bad_prm(insertion_window "Insertion/Radius minimum' = 0.0009999" "keep only" "at least 0.001")
