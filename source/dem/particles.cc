@@ -12,17 +12,7 @@ namespace demfe::dem
   void
   Particles<dim>::reserve (const std::size_t n)
   {
-    position.reserve (n);
-    velocity.reserve (n);
-    angular_velocity.reserve (n);
-    force.reserve (n);
-    torque.reserve (n);
-    radius.reserve (n);
-    mass.reserve (n);
-    inverse_mass.reserve (n);
-    inverse_inertia.reserve (n);
-    material.reserve (n);
-    id.reserve (n);
+    for_each_array ([n] (auto &v) { v.reserve (n); });
   }
 
   template <int dim>
@@ -77,17 +67,7 @@ namespace demfe::dem
     for (unsigned int i = 0; i < size (); ++i)
       if (!removed[i])
         new_index[i] = kept++;
-    compact (position);
-    compact (velocity);
-    compact (angular_velocity);
-    compact (force);
-    compact (torque);
-    compact (radius);
-    compact (mass);
-    compact (inverse_mass);
-    compact (inverse_inertia);
-    compact (material);
-    compact (id);
+    for_each_array (compact);
     index_ids ();
     return new_index;
   }
@@ -115,17 +95,7 @@ namespace demfe::dem
         reordered[k] = v[order[k]];
       v.swap (reordered);
     };
-    permute (position);
-    permute (velocity);
-    permute (angular_velocity);
-    permute (force);
-    permute (torque);
-    permute (radius);
-    permute (mass);
-    permute (inverse_mass);
-    permute (inverse_inertia);
-    permute (material);
-    permute (id);
+    for_each_array (permute);
     index_ids ();
   }
 

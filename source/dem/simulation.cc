@@ -1223,15 +1223,15 @@ namespace demfe::dem
       // not finite) did not escape: the state check names it. Counted as
       // outside the box, it went without a word.
       for (unsigned int i = 0; i < particles.size (); ++i)
-        for (unsigned int d = 0; d < dim; ++d)
-          if (std::isfinite (particles.position[i].norm_square ()) &&
-              std::isfinite (particles.velocity[i].norm_square ()) &&
-              !(particles.position[i][d] >= s.removal_lower[d] &&
-                particles.position[i][d] <= s.removal_upper[d]))
-          {
-            outside[i] = true;
-            any        = true;
-          }
+        if (std::isfinite (particles.position[i].norm_square ()) &&
+            std::isfinite (particles.velocity[i].norm_square ()))
+          for (unsigned int d = 0; d < dim; ++d)
+            if (!(particles.position[i][d] >= s.removal_lower[d] &&
+                  particles.position[i][d] <= s.removal_upper[d]))
+            {
+              outside[i] = true;
+              any        = true;
+            }
       if (!any)
         return;
       const std::size_t before = particles.size ();

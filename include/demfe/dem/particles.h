@@ -91,6 +91,25 @@ namespace demfe::dem
     static constexpr unsigned int absent = static_cast<unsigned int> (-1);
     /// The index of each global id below next_id, absent once removed.
     std::vector<unsigned int> index_by_id;
+
+    /// Call @p f on each per-particle array: the one list of them that
+    /// reserve(), remove() and reorder() share.
+    template <typename Function>
+    void
+    for_each_array (const Function &f)
+    {
+      f (position);
+      f (velocity);
+      f (angular_velocity);
+      f (force);
+      f (torque);
+      f (radius);
+      f (mass);
+      f (inverse_mass);
+      f (inverse_inertia);
+      f (material);
+      f (id);
+    }
   };
 
   /// Moment of inertia factor J / (m R^2): 1/2 for a cylinder (eq. 4), 2/5
