@@ -39,15 +39,25 @@ endfunction()
 demfe_add_library(core)
 target_link_libraries(demfe_core nlohmann_json::nlohmann_json)
 demfe_add_library(dem)
-# The contact loops are instantiated in contact_model_<normal slot>.cc. GCC's
-# -O2 vectorizes only with its "very cheap" cost model; with the dynamic one
-# it pairs the Tensor arithmetic of the contact kinematics and laws into SSE2
-# instructions (IEEE results unchanged; doc/benchmarks.md, "Vectorized
-# contact arithmetic").
+# The contact loops are instantiated in contact_model_<normal slot>.cc. A
+# batch of pair contacts is one loop that GCC vectorizes at -O3 for the
+# vector unit of the build machine (doc/engine.md, "Batches"). The results
+# stay IEEE and independent of the vector width: no contraction into FMA,
+# and sqrt and division are correctly rounded in every lane. Without errno
+# and trapping math a square root is an instruction, not a possible call.
+option(DEMFE_NATIVE_ARCH
+  "Compile the contact loops for the build machine's instruction set" ON)
+set(demfe_contact_flags -O3 -fvect-cost-model=dynamic -ffp-contract=off
+  -fno-math-errno -fno-trapping-math)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native DEMFE_HAVE_MARCH_NATIVE)
+if(DEMFE_NATIVE_ARCH AND DEMFE_HAVE_MARCH_NATIVE)
+  list(APPEND demfe_contact_flags -march=native)
+endif()
 file(GLOB demfe_contact_models CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/dem/contact_model_*.cc)
 set_source_files_properties(${demfe_contact_models}
-  PROPERTIES COMPILE_OPTIONS -fvect-cost-model=dynamic)
+  PROPERTIES COMPILE_OPTIONS "${demfe_contact_flags}")
 # Assimp reads the STL files of surface walls (it comes with deal.II).
 target_link_libraries(demfe_dem demfe_core assimp)
 demfe_add_library(fem)

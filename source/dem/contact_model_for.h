@@ -17,7 +17,7 @@ namespace demfe::dem
                           const ContactLawInput       &input)
   {
     return with_damping (
-      input.choice.damping,
+      input,
       [&] (auto damping)
       {
         return with_tangential (

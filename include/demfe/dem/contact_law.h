@@ -109,8 +109,18 @@ namespace demfe::dem
                               dt);
       const AngularVector<dim> moment = Rolling::evaluate (
         k, p.rolling, elastic, elastic.force + damping, history.rolling, dt);
-      return {
-        elastic.force, damping, t.force, t.slipping, t.dissipation, moment};
+      // Member by member: GCC keeps an aggregate copy of a Tensor in memory,
+      // and a batch of contacts then does not vectorize.
+      ContactForce<dim> f;
+      f.normal_elastic = elastic.force;
+      f.normal_damping = damping;
+      for (unsigned int d = 0; d < dim; ++d)
+        f.tangential[d] = t.force[d];
+      f.slipping         = t.slipping;
+      f.slip_dissipation = t.dissipation;
+      for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+        f.moment[d] = moment[d];
+      return f;
     }
 
     /// Elastic energy the contact stores in its current state: @p history

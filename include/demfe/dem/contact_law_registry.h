@@ -157,13 +157,15 @@ namespace demfe::dem
 
   template <typename F>
   decltype (auto)
-  with_damping (const NormalDampingModel m, F &&f)
+  with_damping (const ContactLawInput &input, F &&f)
   {
-    switch (m)
+    switch (input.choice.damping)
     {
     case NormalDampingModel::none:
       return f (laws::NoDamping{});
     case NormalDampingModel::hunt_crossley:
+      if (input.hunt_crossley_p == 0.25 && input.hunt_crossley_q == 1.)
+        return f (laws::TsujiDashpot{});
       return f (laws::HuntCrossleyDashpot{});
     case NormalDampingModel::linear:
       break;

@@ -182,12 +182,12 @@ namespace demfe::dem
       else if (bonds.empty () && wall_bonds.empty () && !observing () &&
                temperature == nullptr && !periodic_any)
       {
-        compute_pairs<true> (p, dt);
+        compute_batched_pairs (p, dt);
         compute_walls<true> (p, walls, dt);
       }
       else
       {
-        compute_pairs<false> (p, dt);
+        compute_pairs (p, dt);
         compute_walls<false> (p, walls, dt);
       }
       if (surfaces != nullptr && !surfaces->empty ())
@@ -743,17 +743,33 @@ namespace demfe::dem
             const Partner                 partner,
             const NormalElasticResult    &elastic)
       {
-        const double relative = k.overlap / std::min (k.radius_i, k.radius_j);
+        note (i,
+              j,
+              partner,
+              k.overlap,
+              k.overlap / std::min (k.radius_i, k.radius_j),
+              elastic.stiffness,
+              elastic.stiffness / k.effective_mass);
+      }
+
+      void
+      note (const unsigned int i,
+            const unsigned int j,
+            const Partner      partner,
+            const double       overlap,
+            const double       relative,
+            const double       stiffness,
+            const double       omega2)
+      {
         if (relative > relative_overlap)
         {
           relative_overlap = relative;
           worst            = {i, j, partner};
         }
-        const double omega2 = elastic.stiffness / k.effective_mass;
         if (omega2 > squared_frequency)
         {
           squared_frequency = omega2;
-          stiffest = {true, i, j, partner, k.overlap, elastic.stiffness, 0.};
+          stiffest          = {true, i, j, partner, overlap, stiffness, 0.};
         }
       }
     };
@@ -788,23 +804,21 @@ namespace demfe::dem
       }
     }
 
-    /// The particle pairs of a serial step, in (i, j) order.
-    ///
-    /// A @p plain step, one with nothing but the law (no bonds, observers,
-    /// temperature-dependent law or periodic images), is its own function
-    /// without their branches and calls: with them compiled in but switched
-    /// off a plain step ran about 15 % slower (doc/benchmarks.md, item 7).
+    /// The particle pairs of a serial step with bonds, observers, a
+    /// temperature-dependent law or periodic images, in (i, j) order. A
+    /// step with nothing but the law is compute_batched_pairs(): with these
+    /// hooks compiled in but switched off a plain step ran about 15 %
+    /// slower (doc/benchmarks.md, item 7).
     /// The calls are out of line and take their arguments by value, so that
     /// no address of the loop's locals escapes and GCC keeps the
     /// kinematics, history and force in registers.
-    template <bool plain>
     DEMFE_HOT_LOOP void
     compute_pairs (Particles<dim> &p, const double dt)
     {
-      const bool with_bonds  = !plain && !bonds.empty ();
-      const bool observed    = !plain && observing ();
-      const bool thermal_law = !plain && temperature != nullptr;
-      const bool images      = !plain && periodic_any;
+      const bool with_bonds  = !bonds.empty ();
+      const bool observed    = observing ();
+      const bool thermal_law = temperature != nullptr;
+      const bool images      = periodic_any;
       next_pairs.clear ();
       std::size_t   old          = 0;
       std::size_t   bond_cursor  = 0;
@@ -869,6 +883,207 @@ namespace demfe::dem
         }
         add (p, i, row);
       }
+      pairs.swap (next_pairs);
+    }
+
+    /// What a contact of a batch adds (eq. 7): the force on i, the moments
+    /// on i and on j (the latter with the opposite sign), and its share of
+    /// the step's extremes.
+    struct BatchForce
+    {
+      dealii::Tensor<1, dim> force_on_i;
+      AngularVector<dim>     moment_on_i;
+      AngularVector<dim>     moment_on_j;
+      double                 overlap;
+      double                 relative_overlap;
+      double                 stiffness;
+      double                 squared_frequency;
+    };
+
+    /// Contacts evaluated together by evaluate_batch(): enough for its
+    /// vector loop, few enough that the batch stays in the L1 cache.
+    static constexpr std::size_t batch_size = 128;
+
+    /// Append the touching pairs of rows @p first on to @p staged, with the
+    /// history they carry, until a batch is full or @p end is reached.
+    /// Returns the row after the last one staged.
+    unsigned int
+    stage_rows (const Particles<dim> &p,
+                const unsigned int    first,
+                const unsigned int    end,
+                std::size_t          &old,
+                std::vector<Contact> &staged) const
+    {
+      const std::size_t start = staged.size ();
+      TouchingBlock     touching;
+      unsigned int      i = first;
+      for (; i < end && staged.size () - start < batch_size; ++i)
+        for (std::size_t b = neighbours.row_begin (i);
+             b < neighbours.row_end (i);
+             b += TouchingBlock::size)
+        {
+          touching_candidates (p, i, b, false, false, touching);
+          for (unsigned int t = 0; t < touching.n; ++t)
+            staged.push_back ({i,
+                               touching.j[t],
+                               carried_history (pairs, old, i, touching.j[t])});
+        }
+      return i;
+    }
+
+    /// The laws of @p n staged pair contacts, in one loop without calls or
+    /// branches that GCC vectorizes (contact_model_*.cc are compiled for
+    /// the build machine's vector unit, doc/engine.md). Each lane does the
+    /// arithmetic of compute_pairs() in the same order, so the forces and
+    /// histories are bit for bit those of a contact evaluated alone.
+    /// Updates the histories in place.
+    void
+    evaluate_batch (const Particles<dim> &p,
+                    Contact              *staged,
+                    const std::size_t     n,
+                    BatchForce           *out,
+                    const double          dt) const
+    {
+      if (n_materials == 1)
+        evaluate_batch<true> (p, table.data (), staged, n, out, dt);
+      else
+        evaluate_batch<false> (p, table.data (), staged, n, out, dt);
+    }
+
+    /// evaluate_batch() for one material (the parameters are the loop's
+    /// invariants) or several (@p law_table indexed per contact).
+    template <bool one_material>
+    DEMFE_HOT_LOOP void
+    evaluate_batch (const Particles<dim> &p,
+                    const Parameters *__restrict law_table,
+                    Contact *__restrict staged,
+                    const std::size_t n,
+                    BatchForce *__restrict out,
+                    const double dt) const
+    {
+      // The particle arrays as doubles: GCC gathers from an array of
+      // doubles, not from one of Tensors.
+      static_assert (sizeof (dealii::Point<dim>) == dim * sizeof (double) &&
+                     sizeof (AngularVector<dim>) ==
+                       rotation_dim<dim> * sizeof (double));
+      constexpr int rd = rotation_dim<dim>;
+      const double *__restrict x =
+        reinterpret_cast<const double *> (p.position.data ());
+      const double *__restrict v =
+        reinterpret_cast<const double *> (p.velocity.data ());
+      const double *__restrict w =
+        reinterpret_cast<const double *> (p.angular_velocity.data ());
+      const double *__restrict r              = p.radius.data ();
+      const double *__restrict m              = p.mass.data ();
+      const unsigned int *__restrict material = p.material.data ();
+      const unsigned int n_kinds              = n_materials;
+      const Parameters   first                = law_table[0];
+      // An int counter and int indices: GCC gathers with 32-bit indices.
+      const int n_staged = static_cast<int> (n);
+#pragma GCC ivdep
+      for (int s = 0; s < n_staged; ++s)
+      {
+        const int              i = static_cast<int> (staged[s].i);
+        const int              j = static_cast<int> (staged[s].j);
+        dealii::Point<dim>     x_i, x_j;
+        dealii::Tensor<1, dim> v_i, v_j;
+        AngularVector<dim>     w_i, w_j;
+        for (int d = 0; d < dim; ++d)
+        {
+          x_i[d] = x[dim * i + d];
+          x_j[d] = x[dim * j + d];
+          v_i[d] = v[dim * i + d];
+          v_j[d] = v[dim * j + d];
+        }
+        for (int d = 0; d < rd; ++d)
+        {
+          w_i[d] = w[rd * i + d];
+          w_j[d] = w[rd * j + d];
+        }
+        const double distance          = std::sqrt ((x_j - x_i).norm_square ());
+        const ContactKinematics<dim> k = particle_kinematics (x_i,
+                                                              v_i,
+                                                              w_i,
+                                                              r[i],
+                                                              m[i],
+                                                              x_j,
+                                                              v_j,
+                                                              w_j,
+                                                              r[j],
+                                                              m[j],
+                                                              distance,
+                                                              1. / distance);
+        const Parameters            &law =
+          one_material ? first : law_table[material[i] * n_kinds + material[j]];
+        History                 h = staged[s].history;
+        NormalElasticResult     elastic;
+        const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
+        staged[s].history         = h;
+        const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
+        const AngularVector<dim> on_i = moment_of (k.arm_i, f_ij) + f.moment;
+        const AngularVector<dim> on_j = moment_of (k.arm_j, f_ij) + f.moment;
+        for (int d = 0; d < dim; ++d)
+          out[s].force_on_i[d] = f_ij[d];
+        for (int d = 0; d < rd; ++d)
+        {
+          out[s].moment_on_i[d] = on_i[d];
+          out[s].moment_on_j[d] = on_j[d];
+        }
+        out[s].overlap          = k.overlap;
+        out[s].relative_overlap = k.overlap / std::min (k.radius_i, k.radius_j);
+        out[s].stiffness        = elastic.stiffness;
+        out[s].squared_frequency = elastic.stiffness / k.effective_mass;
+      }
+    }
+
+    /// The pairs of a serial step with nothing but the law, in (i, j) order:
+    /// the touching pairs of consecutive rows are staged in next_pairs, their
+    /// laws evaluated as a batch, and the forces then added in the order of
+    /// compute_pairs() (row sums, then to i), so the result is bitwise that
+    /// of compute_pairs().
+    DEMFE_HOT_LOOP void
+    compute_batched_pairs (Particles<dim> &p, const double dt)
+    {
+      next_pairs.clear ();
+      std::size_t  old = 0;
+      Extremes     e{largest_relative_overlap,
+                 worst_contact,
+                 largest_squared_frequency,
+                 stiffest};
+      unsigned int i = 0;
+      while (i < p.size ())
+      {
+        const std::size_t  start = next_pairs.size ();
+        const unsigned int end = stage_rows (p, i, p.size (), old, next_pairs);
+        const std::size_t  n   = next_pairs.size () - start;
+        if (batch_forces.size () < n)
+          batch_forces.resize (n);
+        evaluate_batch (
+          p, next_pairs.data () + start, n, batch_forces.data (), dt);
+        std::size_t s = start;
+        for (; i < end; ++i)
+        {
+          RowSum row;
+          for (; s < next_pairs.size () && next_pairs[s].i == i; ++s)
+          {
+            const BatchForce  &g = batch_forces[s - start];
+            const unsigned int j = next_pairs[s].j;
+            row.force += g.force_on_i;
+            row.torque += g.moment_on_i;
+            p.force[j] -= g.force_on_i;
+            p.torque[j] -= g.moment_on_j;
+            e.note (i,
+                    j,
+                    Partner::particle,
+                    g.overlap,
+                    g.relative_overlap,
+                    g.stiffness,
+                    g.squared_frequency);
+          }
+          add (p, i, row);
+        }
+      }
+      take (e);
       pairs.swap (next_pairs);
     }
 
@@ -1068,16 +1283,14 @@ namespace demfe::dem
     /// overlap i, or all of them when @p all. Without a branch per
     /// candidate: about half the candidates of a packed bed touch, so the
     /// branch was a coin toss (doc/benchmarks.md, "Contact arithmetic").
-    /// The square roots and divisions of the block are independent of each
-    /// other; taken one per contact they were a latency chain of about 10 %
-    /// of the pair pass (perf, doc/benchmarks.md).
+    /// Leaves d^2 in @p block.distance.
     void
-    find_touching (const Particles<dim> &p,
-                   const unsigned int    i,
-                   const std::size_t     begin,
-                   const bool            images,
-                   const bool            all,
-                   TouchingBlock        &block) const
+    touching_candidates (const Particles<dim> &p,
+                         const unsigned int    i,
+                         const std::size_t     begin,
+                         const bool            images,
+                         const bool            all,
+                         TouchingBlock        &block) const
     {
       const std::size_t end =
         std::min (begin + TouchingBlock::size, neighbours.row_end (i));
@@ -1093,6 +1306,21 @@ namespace demfe::dem
         block.distance[block.n] = d2;
         block.n += all || d2 < reach * reach;
       }
+    }
+
+    /// The candidates as touching_candidates(), with the centre distances
+    /// and their inverses. The square roots and divisions of the block are
+    /// independent of each other; taken one per contact they were a latency
+    /// chain of about 10 % of the pair pass (perf, doc/benchmarks.md).
+    void
+    find_touching (const Particles<dim> &p,
+                   const unsigned int    i,
+                   const std::size_t     begin,
+                   const bool            images,
+                   const bool            all,
+                   TouchingBlock        &block) const
+    {
+      touching_candidates (p, i, begin, images, all, block);
       for (unsigned int t = 0; t < block.n; ++t)
         block.distance[t] = std::sqrt (block.distance[t]);
       for (unsigned int t = 0; t < block.n; ++t)
@@ -1200,6 +1428,7 @@ namespace demfe::dem
       std::vector<Owed>         owed;
       std::vector<Owed>         owed_later;
       std::vector<Contact>      contacts;
+      std::vector<BatchForce>   batch_forces;
       std::vector<EnergyRecord> energy;
       std::vector<StoredEnergy> stored;
       Extremes                  extremes;
@@ -1254,7 +1483,11 @@ namespace demfe::dem
           },
           1);
       };
-      each_chunk ([&] (Chunk &chunk) { evaluate_pairs (chunk, p, dt); });
+      if (periodic_any || tracking_energy)
+        each_chunk ([&] (Chunk &chunk) { evaluate_pairs (chunk, p, dt); });
+      else
+        each_chunk ([&] (Chunk &chunk)
+                    { evaluate_batched_pairs (chunk, p, dt); });
       each_chunk ([&] (Chunk &chunk)
                   { add_owed_and_walls (chunk, p, walls, dt); });
 
@@ -1353,6 +1586,64 @@ namespace demfe::dem
           add (p, i, row);
         else
           chunk.owed.push_back ({i, row.force, row.torque});
+      }
+    }
+
+    /// The first pass of a threaded step without periodic images or energy
+    /// records: evaluate_pairs() with the chunk's contacts staged and
+    /// evaluated in batches, as compute_batched_pairs() does.
+    DEMFE_HOT_LOOP void
+    evaluate_batched_pairs (Chunk &chunk, Particles<dim> &p, const double dt)
+    {
+      chunk.owed.clear ();
+      chunk.owed_later.clear ();
+      chunk.contacts.clear ();
+      chunk.energy.clear ();
+      chunk.stored.clear ();
+      chunk.extremes   = Extremes ();
+      std::size_t  old = first_of_row (pairs, chunk.first_row);
+      unsigned int i   = chunk.first_row;
+      while (i < chunk.end_row)
+      {
+        const std::size_t  start = chunk.contacts.size ();
+        const unsigned int end =
+          stage_rows (p, i, chunk.end_row, old, chunk.contacts);
+        const std::size_t n = chunk.contacts.size () - start;
+        if (chunk.batch_forces.size () < n)
+          chunk.batch_forces.resize (n);
+        evaluate_batch (
+          p, chunk.contacts.data () + start, n, chunk.batch_forces.data (), dt);
+        std::size_t s = start;
+        for (; i < end; ++i)
+        {
+          RowSum row;
+          for (; s < chunk.contacts.size () && chunk.contacts[s].i == i; ++s)
+          {
+            const BatchForce  &g = chunk.batch_forces[s - start];
+            const unsigned int j = chunk.contacts[s].j;
+            row.force += g.force_on_i;
+            row.torque += g.moment_on_i;
+            if (neighbours.first_row (j) >= chunk.first_row)
+            {
+              p.force[j] -= g.force_on_i;
+              p.torque[j] -= g.moment_on_j;
+            }
+            else
+              (j < chunk.end_row ? chunk.owed : chunk.owed_later)
+                .push_back ({j, -g.force_on_i, -g.moment_on_j});
+            chunk.extremes.note (i,
+                                 j,
+                                 Partner::particle,
+                                 g.overlap,
+                                 g.relative_overlap,
+                                 g.stiffness,
+                                 g.squared_frequency);
+          }
+          if (neighbours.first_row (i) >= chunk.first_row)
+            add (p, i, row);
+          else
+            chunk.owed.push_back ({i, row.force, row.torque});
+        }
       }
     }
 
@@ -1754,13 +2045,15 @@ namespace demfe::dem
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;
     std::vector<Contact>                               pairs;
     std::vector<Contact>                               next_pairs;
-    std::vector<Contact>                               wall_contacts;
-    const std::vector<SurfaceMesh<dim>>               *surfaces = nullptr;
-    SurfaceContactDetector<dim>                        detector;
-    std::vector<FacetProximity<dim>>                   proximity;
-    std::vector<SurfaceContact<dim>>                   surface_out;
-    std::vector<SurfaceState>                          surface_states;
-    std::vector<SurfaceState>                          next_surface_states;
+    /// The forces of a batch of the serial step (compute_batched_pairs()).
+    std::vector<BatchForce>              batch_forces;
+    std::vector<Contact>                 wall_contacts;
+    const std::vector<SurfaceMesh<dim>> *surfaces = nullptr;
+    SurfaceContactDetector<dim>          detector;
+    std::vector<FacetProximity<dim>>     proximity;
+    std::vector<SurfaceContact<dim>>     surface_out;
+    std::vector<SurfaceState>            surface_states;
+    std::vector<SurfaceState>            next_surface_states;
     /// Whether an old surface state was carried over this step (a byte per
     /// state: chunks on threads set them side by side).
     std::vector<unsigned char>          taken;

@@ -67,6 +67,26 @@ namespace demfe::dem::laws
       return 0.5 * std::sqrt (5. / 6.) * p.alpha;
     }
   };
+
+  /**
+   * @brief Damping slot: Hunt-Crossley with Tsuji's exponents p = 1/4,
+   * q = 1 (eqs. 67-69), which the registry takes when the input has them.
+   * The same arithmetic as HuntCrossleyDashpot without the branches on p
+   * and q, whose arms call std::pow: a batch of contacts then vectorizes.
+   */
+  struct TsujiDashpot : HuntCrossleyDashpot
+  {
+    template <int dim>
+    static double
+    evaluate (const ContactKinematics<dim> &k,
+              const Parameters             &p,
+              const NormalElasticResult    &elastic)
+    {
+      const double m_k = 5. * k.effective_mass * elastic.law_stiffness;
+      return p.alpha * std::sqrt (m_k * std::sqrt (k.overlap)) *
+             k.normal_velocity; // eqs. 67-69
+    }
+  };
 } // namespace demfe::dem::laws
 
 #endif

@@ -69,15 +69,14 @@ namespace demfe::dem::laws
         dt * k.tangential_velocity;                 // eq. 73
       const dealii::Tensor<1, dim> trial = k_t * u; // eq. 70
       const double                 limit = p.friction * std::abs (normal_force);
-      // eq. 74 on squares: the root only when slipping.
-      if (trial.norm_square () <= limit * limit)
-      {
-        history.displacement = u;
-        return {trial, false, 0.};
-      }
-      const double scale   = limit / trial.norm ();
-      history.displacement = scale * u;
-      return {scale * trial, true, limit * (1. - scale) * u.norm ()};
+      // eq. 74 on squares, as selects rather than a branch, so that a batch
+      // of contacts vectorizes (ContactLoop::evaluate_batch); a sticking
+      // contact scales by exactly 1.
+      const bool   sticks    = trial.norm_square () <= limit * limit;
+      const double scale     = sticks ? 1. : limit / trial.norm ();
+      const double slip_work = limit * (1. - scale) * u.norm ();
+      history.displacement   = scale * u;
+      return {scale * trial, !sticks, sticks ? 0. : slip_work};
     }
 
     /// Energy of the tangential spring, k_t |u_rt|^2 / 2 (eqs. 70-71).

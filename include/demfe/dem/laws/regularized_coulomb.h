@@ -68,8 +68,10 @@ namespace demfe::dem::laws
   {
     const dealii::Tensor<1, dim> projected = t - (t * n) * n;
     const double                 length2   = projected.norm_square ();
-    return length2 > 0. ? projected * std::sqrt (t.norm_square () / length2)
-                        : projected;
+    // A select, not a branch (see MindlinTangential::evaluate); the unused
+    // root of 0/0 is discarded.
+    const double stretch = std::sqrt (t.norm_square () / length2);
+    return (length2 > 0. ? stretch : 1.) * projected;
   }
 
   /**
