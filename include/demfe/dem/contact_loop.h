@@ -1036,55 +1036,19 @@ namespace demfe::dem
       }
     }
 
-    /// The pairs of a serial step with nothing but the law, in (i, j) order:
-    /// the touching pairs of consecutive rows are staged in next_pairs, their
-    /// laws evaluated as a batch, and the forces then added in the order of
-    /// compute_pairs() (row sums, then to i), so the result is bitwise that
-    /// of compute_pairs().
-    DEMFE_HOT_LOOP void
+    /// The pairs of a serial step with nothing but the law: the batched pass
+    /// of a threaded step (evaluate_batched_pairs()) over one chunk of all
+    /// rows, which adds every force at once (there is no lower chunk to
+    /// owe). Its forces are summed as in compute_pairs(), so the result is
+    /// bitwise that of compute_pairs().
+    void
     compute_batched_pairs (Particles<dim> &p, const double dt)
     {
-      next_pairs.clear ();
-      std::size_t  old = 0;
-      Extremes     e{largest_relative_overlap,
-                 worst_contact,
-                 largest_squared_frequency,
-                 stiffest};
-      unsigned int i = 0;
-      while (i < p.size ())
-      {
-        const std::size_t  start = next_pairs.size ();
-        const unsigned int end = stage_rows (p, i, p.size (), old, next_pairs);
-        const std::size_t  n   = next_pairs.size () - start;
-        if (batch_forces.size () < n)
-          batch_forces.resize (n);
-        evaluate_batch (
-          p, next_pairs.data () + start, n, batch_forces.data (), dt);
-        std::size_t s = start;
-        for (; i < end; ++i)
-        {
-          RowSum row;
-          for (; s < next_pairs.size () && next_pairs[s].i == i; ++s)
-          {
-            const BatchForce  &g = batch_forces[s - start];
-            const unsigned int j = next_pairs[s].j;
-            row.force += g.force_on_i;
-            row.torque += g.moment_on_i;
-            p.force[j] -= g.force_on_i;
-            p.torque[j] -= g.moment_on_j;
-            e.note (i,
-                    j,
-                    Partner::particle,
-                    g.overlap,
-                    g.relative_overlap,
-                    g.stiffness,
-                    g.squared_frequency);
-          }
-          add (p, i, row);
-        }
-      }
-      take (e);
-      pairs.swap (next_pairs);
+      serial_chunk.first_row = 0;
+      serial_chunk.end_row   = p.size ();
+      evaluate_batched_pairs (serial_chunk, p, dt);
+      take (serial_chunk.extremes);
+      pairs.swap (serial_chunk.contacts);
     }
 
     /// The walls of a serial step, in (i, w) order, like compute_pairs().
@@ -1441,6 +1405,18 @@ namespace demfe::dem
       /// Where this chunk's contacts go in next_pairs and next_walls.
       std::size_t pair_offset;
       std::size_t wall_offset;
+
+      /// Empty what the first pass fills.
+      void
+      start_pairs ()
+      {
+        owed.clear ();
+        owed_later.clear ();
+        contacts.clear ();
+        energy.clear ();
+        stored.clear ();
+        extremes = Extremes ();
+      }
     };
 
     /// A threaded step (see the class documentation) in three parallel
@@ -1536,12 +1512,7 @@ namespace demfe::dem
     DEMFE_FLATTEN void
     evaluate_pairs (Chunk &chunk, Particles<dim> &p, const double dt)
     {
-      chunk.owed.clear ();
-      chunk.owed_later.clear ();
-      chunk.contacts.clear ();
-      chunk.energy.clear ();
-      chunk.stored.clear ();
-      chunk.extremes    = Extremes ();
+      chunk.start_pairs ();
       std::size_t   old = first_of_row (pairs, chunk.first_row);
       TouchingBlock touching;
       for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
@@ -1595,14 +1566,13 @@ namespace demfe::dem
     DEMFE_HOT_LOOP void
     evaluate_batched_pairs (Chunk &chunk, Particles<dim> &p, const double dt)
     {
-      chunk.owed.clear ();
-      chunk.owed_later.clear ();
-      chunk.contacts.clear ();
-      chunk.energy.clear ();
-      chunk.stored.clear ();
-      chunk.extremes   = Extremes ();
-      std::size_t  old = first_of_row (pairs, chunk.first_row);
-      unsigned int i   = chunk.first_row;
+      chunk.start_pairs ();
+      // The first chunk owes nothing: no particle is first reached before
+      // row 0. So the serial step, one chunk of all rows, needs no first
+      // rows of the neighbour list.
+      const bool   may_owe = chunk.first_row > 0;
+      std::size_t  old     = first_of_row (pairs, chunk.first_row);
+      unsigned int i       = chunk.first_row;
       while (i < chunk.end_row)
       {
         const std::size_t  start = chunk.contacts.size ();
@@ -1623,7 +1593,7 @@ namespace demfe::dem
             const unsigned int j = chunk.contacts[s].j;
             row.force += g.force_on_i;
             row.torque += g.moment_on_i;
-            if (neighbours.first_row (j) >= chunk.first_row)
+            if (!may_owe || neighbours.first_row (j) >= chunk.first_row)
             {
               p.force[j] -= g.force_on_i;
               p.torque[j] -= g.moment_on_j;
@@ -1639,7 +1609,7 @@ namespace demfe::dem
                                  g.stiffness,
                                  g.squared_frequency);
           }
-          if (neighbours.first_row (i) >= chunk.first_row)
+          if (!may_owe || neighbours.first_row (i) >= chunk.first_row)
             add (p, i, row);
           else
             chunk.owed.push_back ({i, row.force, row.torque});
@@ -2045,8 +2015,8 @@ namespace demfe::dem
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;
     std::vector<Contact>                               pairs;
     std::vector<Contact>                               next_pairs;
-    /// The forces of a batch of the serial step (compute_batched_pairs()).
-    std::vector<BatchForce>              batch_forces;
+    /// The one chunk of a serial plain step (compute_batched_pairs()).
+    Chunk                                serial_chunk;
     std::vector<Contact>                 wall_contacts;
     const std::vector<SurfaceMesh<dim>> *surfaces = nullptr;
     SurfaceContactDetector<dim>          detector;

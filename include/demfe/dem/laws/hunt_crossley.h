@@ -46,16 +46,29 @@ namespace demfe::dem::laws
               const Parameters             &p,
               const NormalElasticResult    &elastic)
     {
-      // eta_n h^p with eta_n of eq. 69; for Tsuji's p = 1/4 as
-      // sqrt(5 m* K sqrt(h)), a root less.
-      const double m_k = 5. * k.effective_mass * elastic.law_stiffness;
+      // eta_n h^p with eta_n of eq. 69.
       const double eta_h_p =
-        p.alpha * (p.p == 0.25 ? std::sqrt (m_k * std::sqrt (k.overlap))
-                               : std::sqrt (m_k) * std::pow (k.overlap, p.p));
+        p.p == 0.25
+          ? tsuji_coefficient (k, p, elastic)
+          : p.alpha *
+              (std::sqrt (5. * k.effective_mass * elastic.law_stiffness) *
+               std::pow (k.overlap, p.p));
       const double v = k.normal_velocity;
       const double v_q =
         p.q == 1. ? v : std::copysign (std::pow (std::abs (v), p.q), v);
       return eta_h_p * v_q; // eq. 67
+    }
+
+    /// eta_n h^(1/4) for Tsuji's p = 1/4, as alpha sqrt(5 m* K sqrt(h)): a
+    /// root less than sqrt(5 m* K) h^(1/4).
+    template <int dim>
+    static double
+    tsuji_coefficient (const ContactKinematics<dim> &k,
+                       const Parameters             &p,
+                       const NormalElasticResult    &elastic)
+    {
+      const double m_k = 5. * k.effective_mass * elastic.law_stiffness;
+      return p.alpha * std::sqrt (m_k * std::sqrt (k.overlap));
     }
 
     /// With Hertz and Tsuji's exponents the dashpot is a fixed fraction of
@@ -82,9 +95,7 @@ namespace demfe::dem::laws
               const Parameters             &p,
               const NormalElasticResult    &elastic)
     {
-      const double m_k = 5. * k.effective_mass * elastic.law_stiffness;
-      return p.alpha * std::sqrt (m_k * std::sqrt (k.overlap)) *
-             k.normal_velocity; // eqs. 67-69
+      return tsuji_coefficient (k, p, elastic) * k.normal_velocity; // eq. 67
     }
   };
 } // namespace demfe::dem::laws
