@@ -52,7 +52,15 @@ set(demfe_contact_flags -O3 -fvect-cost-model=dynamic -ffp-contract=off
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native DEMFE_HAVE_MARCH_NATIVE)
 if(DEMFE_NATIVE_ARCH AND DEMFE_HAVE_MARCH_NATIVE)
-  list(APPEND demfe_contact_flags -march=native)
+  # ccache keys on the command line and the preprocessed source, not on what
+  # -march=native means here: a cache shared with another CPU could hand
+  # back its objects (ccache issue 824). The digest of the options it
+  # enables enters the source (source/dem/contact_model_for.h).
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
+    OUTPUT_VARIABLE demfe_native_options ERROR_QUIET)
+  string(MD5 demfe_native_digest "${demfe_native_options}")
+  list(APPEND demfe_contact_flags -march=native
+    -DDEMFE_NATIVE_TARGET=${demfe_native_digest})
 endif()
 file(GLOB demfe_contact_models CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/dem/contact_model_*.cc)

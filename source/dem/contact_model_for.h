@@ -9,6 +9,20 @@
 #include <demfe/dem/contact_loop.h>
 #include <demfe/dem/contact_model.h>
 
+// The digest of what -march=native enables on the build machine
+// (CMakeLists.txt), put into the preprocessed source: ccache's preprocessor
+// mode hashes that, not the -D options, and must not hand objects built for
+// one CPU to another.
+#ifdef DEMFE_NATIVE_TARGET
+#define DEMFE_STRING_OF_(x) #x
+#define DEMFE_STRING_OF(x) DEMFE_STRING_OF_ (x)
+namespace demfe::dem
+{
+  [[maybe_unused]] inline constexpr char native_target[] =
+    DEMFE_STRING_OF (DEMFE_NATIVE_TARGET);
+}
+#endif
+
 namespace demfe::dem
 {
   template <int dim, typename Normal>
