@@ -28,6 +28,17 @@ namespace demfe::dem
   {
   };
 
+  /// Whether a slot declares that a batch of contacts vectorizes with it.
+  template <typename Slot, typename = void> struct is_batched : std::false_type
+  {
+  };
+
+  template <typename Slot>
+  struct is_batched<Slot, std::void_t<decltype (Slot::batched)>>
+      : std::bool_constant<Slot::batched>
+  {
+  };
+
   /**
    * @brief A contact law composed of a normal elastic slot, a normal damping
    * slot, a tangential slot and a rolling/twisting moment slot (DESIGN.md
@@ -46,6 +57,14 @@ namespace demfe::dem
     using DampingSlot    = Damping;
     using TangentialSlot = Tangential;
     using RollingSlot    = Rolling;
+
+    /// Whether the contact loop evaluates the law in vectorized batches:
+    /// only when every slot vectorizes there. The others keep the
+    /// contact-by-contact loop; Thornton's plastic branches in a batch cost
+    /// 104 against 83 ns per contact (doc/benchmarks.md).
+    static constexpr bool batched =
+      is_batched<Normal>::value && is_batched<Damping>::value &&
+      is_batched<Tangential>::value && is_batched<Rolling>::value;
 
     /// Per material pair, computed once at set-up.
     struct Parameters

@@ -182,12 +182,15 @@ namespace demfe::dem
       else if (bonds.empty () && wall_bonds.empty () && !observing () &&
                temperature == nullptr && !periodic_any)
       {
-        compute_batched_pairs (p, dt);
+        if constexpr (Law::batched)
+          compute_batched_pairs (p, dt);
+        else
+          compute_pairs<true> (p, dt);
         compute_walls<true> (p, walls, dt);
       }
       else
       {
-        compute_pairs (p, dt);
+        compute_pairs<false> (p, dt);
         compute_walls<false> (p, walls, dt);
       }
       if (surfaces != nullptr && !surfaces->empty ())
@@ -804,21 +807,25 @@ namespace demfe::dem
       }
     }
 
-    /// The particle pairs of a serial step with bonds, observers, a
-    /// temperature-dependent law or periodic images, in (i, j) order. A
-    /// step with nothing but the law is compute_batched_pairs(): with these
-    /// hooks compiled in but switched off a plain step ran about 15 %
-    /// slower (doc/benchmarks.md, item 7).
+    /// The particle pairs of a serial step, contact by contact, in (i, j)
+    /// order.
+    ///
+    /// A @p plain step, one with nothing but the law (no bonds, observers,
+    /// temperature-dependent law or periodic images), is its own function
+    /// without their branches and calls: with them compiled in but switched
+    /// off a plain step ran about 15 % slower (doc/benchmarks.md, item 7).
+    /// A plain step of a law that vectorizes is compute_batched_pairs().
     /// The calls are out of line and take their arguments by value, so that
     /// no address of the loop's locals escapes and GCC keeps the
     /// kinematics, history and force in registers.
+    template <bool plain>
     DEMFE_HOT_LOOP void
     compute_pairs (Particles<dim> &p, const double dt)
     {
-      const bool with_bonds  = !bonds.empty ();
-      const bool observed    = observing ();
-      const bool thermal_law = temperature != nullptr;
-      const bool images      = periodic_any;
+      const bool with_bonds  = !plain && !bonds.empty ();
+      const bool observed    = !plain && observing ();
+      const bool thermal_law = !plain && temperature != nullptr;
+      const bool images      = !plain && periodic_any;
       next_pairs.clear ();
       std::size_t   old          = 0;
       std::size_t   bond_cursor  = 0;
@@ -1459,11 +1466,18 @@ namespace demfe::dem
           },
           1);
       };
-      if (periodic_any || tracking_energy)
-        each_chunk ([&] (Chunk &chunk) { evaluate_pairs (chunk, p, dt); });
+      const auto pairs_one_by_one = [&] ()
+      { each_chunk ([&] (Chunk &chunk) { evaluate_pairs (chunk, p, dt); }); };
+      if constexpr (Law::batched)
+      {
+        if (periodic_any || tracking_energy)
+          pairs_one_by_one ();
+        else
+          each_chunk ([&] (Chunk &chunk)
+                      { evaluate_batched_pairs (chunk, p, dt); });
+      }
       else
-        each_chunk ([&] (Chunk &chunk)
-                    { evaluate_batched_pairs (chunk, p, dt); });
+        pairs_one_by_one ();
       each_chunk ([&] (Chunk &chunk)
                   { add_owed_and_walls (chunk, p, walls, dt); });
 

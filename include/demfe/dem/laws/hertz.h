@@ -49,6 +49,9 @@ namespace demfe::dem::laws
    */
   struct HertzSpring
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     struct Parameters
     {
       double effective_modulus;

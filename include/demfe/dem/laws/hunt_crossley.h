@@ -89,6 +89,9 @@ namespace demfe::dem::laws
    */
   struct TsujiDashpot : HuntCrossleyDashpot
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     template <int dim>
     static double
     evaluate (const ContactKinematics<dim> &k,

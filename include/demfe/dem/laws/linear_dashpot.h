@@ -21,6 +21,9 @@ namespace demfe::dem::laws
   /// @brief Damping slot without damping (F_n^d = 0).
   struct NoDamping
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     struct Parameters
     {
     };
@@ -57,6 +60,9 @@ namespace demfe::dem::laws
    */
   struct LinearDashpot
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     struct Parameters
     {
       double damping_ratio;

@@ -21,6 +21,9 @@ namespace demfe::dem::laws
    */
   struct LinearSpring
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     struct Parameters
     {
       double given_stiffness;

@@ -34,6 +34,9 @@ namespace demfe::dem::laws
    */
   struct MindlinTangential
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     struct Parameters
     {
       double stiffness_coefficient; // 8 G* (times 2/3 with eq. 75)

@@ -13,6 +13,9 @@ namespace demfe::dem::laws
   /// @brief Tangential slot without friction.
   struct Frictionless
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     struct Parameters
     {
     };
@@ -86,6 +89,9 @@ namespace demfe::dem::laws
    */
   struct RegularizedCoulomb
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     struct Parameters
     {
       double stiffness_ratio;

@@ -14,6 +14,9 @@ namespace demfe::dem::laws
   /// @brief Moment slot without rolling or twisting resistance.
   struct NoRollingResistance
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     struct Parameters
     {
     };
@@ -70,6 +73,9 @@ namespace demfe::dem::laws
    */
   struct RollingResistance
   {
+    /// GCC vectorizes it in a batch of contacts (ContactLoop::evaluate_batch).
+    static constexpr bool batched = true;
+
     struct Parameters
     {
       double rolling_length;  // a_s
