@@ -911,30 +911,76 @@ namespace demfe::dem
     /// vector loop, few enough that the batch stays in the L1 cache.
     static constexpr std::size_t batch_size = 128;
 
-    /// Append the touching pairs of rows @p first on to @p staged, with the
-    /// history they carry, until a batch is full or @p end is reached.
-    /// Returns the row after the last one staged.
+    /// The touching candidates of a batch's rows before their histories are
+    /// merged: rows, partners and squared centre distances (eq. 18).
+    struct Staging
+    {
+      std::vector<unsigned int> i;
+      std::vector<unsigned int> j;
+      std::vector<double>       squared_distance;
+
+      void
+      fit (const std::size_t n)
+      {
+        if (j.size () < n)
+        {
+          i.resize (n);
+          j.resize (n);
+          squared_distance.resize (n);
+        }
+      }
+    };
+
+    /// Append the touching pairs of rows @p first on to @p contacts, with the
+    /// history they carry, until a batch is full or @p end is reached; their
+    /// squared centre distances go to @p staging. Returns the row after the
+    /// last one staged.
+    ///
+    /// Every candidate is written and the count advances only for those that
+    /// touch (about half in a packed bed, so a branch would be a coin toss);
+    /// the count is a local, not a member, so that it stays in a register
+    /// (a member aliased the stored indices, and each candidate waited for
+    /// the count's store to reach its load).
     unsigned int
     stage_rows (const Particles<dim> &p,
                 const unsigned int    first,
                 const unsigned int    end,
                 std::size_t          &old,
-                std::vector<Contact> &staged) const
+                std::vector<Contact> &contacts,
+                Staging              &staging) const
     {
-      const std::size_t start = staged.size ();
-      TouchingBlock     touching;
-      unsigned int      i = first;
-      for (; i < end && staged.size () - start < batch_size; ++i)
-        for (std::size_t b = neighbours.row_begin (i);
-             b < neighbours.row_end (i);
-             b += TouchingBlock::size)
+      const unsigned int *__restrict candidates =
+        neighbours.neighbours ().data ();
+      const dealii::Point<dim> *__restrict x = p.position.data ();
+      const double *__restrict r             = p.radius.data ();
+      unsigned int n                         = 0;
+      unsigned int i                         = first;
+      for (; i < end && n < batch_size; ++i)
+      {
+        const std::size_t begin = neighbours.row_begin (i);
+        const std::size_t stop  = neighbours.row_end (i);
+        staging.fit (n + (stop - begin));
+        unsigned int *__restrict staged_i = staging.i.data ();
+        unsigned int *__restrict staged_j = staging.j.data ();
+        double *__restrict staged_d2      = staging.squared_distance.data ();
+        const dealii::Point<dim> x_i      = x[i];
+        const double             r_i      = r[i];
+        for (std::size_t c = begin; c < stop; ++c)
         {
-          touching_candidates (p, i, b, false, false, touching);
-          for (unsigned int t = 0; t < touching.n; ++t)
-            staged.push_back ({i,
-                               touching.j[t],
-                               carried_history (pairs, old, i, touching.j[t])});
+          const unsigned int j     = candidates[c];
+          const double       d2    = (x[j] - x_i).norm_square ();
+          const double       reach = r_i + r[j];
+          staged_i[n]              = i;
+          staged_j[n]              = j;
+          staged_d2[n]             = d2;
+          n += d2 < reach * reach;
         }
+      }
+      for (unsigned int s = 0; s < n; ++s)
+        contacts.push_back (
+          {staging.i[s],
+           staging.j[s],
+           carried_history (pairs, old, staging.i[s], staging.j[s])});
       return i;
     }
 
@@ -947,14 +993,17 @@ namespace demfe::dem
     void
     evaluate_batch (const Particles<dim> &p,
                     Contact              *staged,
+                    const double         *squared_distance,
                     const std::size_t     n,
                     BatchForce           *out,
                     const double          dt) const
     {
       if (n_materials == 1)
-        evaluate_batch<true> (p, table.data (), staged, n, out, dt);
+        evaluate_batch<true> (
+          p, table.data (), staged, squared_distance, n, out, dt);
       else
-        evaluate_batch<false> (p, table.data (), staged, n, out, dt);
+        evaluate_batch<false> (
+          p, table.data (), staged, squared_distance, n, out, dt);
     }
 
     /// evaluate_batch() for one material (the parameters are the loop's
@@ -964,6 +1013,7 @@ namespace demfe::dem
     evaluate_batch (const Particles<dim> &p,
                     const Parameters *__restrict law_table,
                     Contact *__restrict staged,
+                    const double *__restrict squared_distance,
                     const std::size_t n,
                     BatchForce *__restrict out,
                     const double dt) const
@@ -1007,7 +1057,7 @@ namespace demfe::dem
           w_i[d] = w[rd * i + d];
           w_j[d] = w[rd * j + d];
         }
-        const double distance          = std::sqrt ((x_j - x_i).norm_square ());
+        const double distance          = std::sqrt (squared_distance[s]);
         const ContactKinematics<dim> k = particle_kinematics (x_i,
                                                               v_i,
                                                               w_i,
@@ -1390,7 +1440,10 @@ namespace demfe::dem
     };
 
     /// What a thread found for a range of rows, in (i, j) and (i, w) order.
-    struct Chunk
+    /// Aligned to a cache line: the threads write to their chunks' vectors
+    /// (each push moves an end pointer), and two chunks must not share a
+    /// line.
+    struct alignas (64) Chunk
     {
       unsigned int first_row;
       unsigned int end_row;
@@ -1399,6 +1452,7 @@ namespace demfe::dem
       std::vector<Owed>         owed;
       std::vector<Owed>         owed_later;
       std::vector<Contact>      contacts;
+      Staging                   staging;
       std::vector<BatchForce>   batch_forces;
       std::vector<EnergyRecord> energy;
       std::vector<StoredEnergy> stored;
@@ -1409,9 +1463,8 @@ namespace demfe::dem
       std::vector<EnergyRecord>                                    wall_energy;
       std::vector<StoredEnergy>                                    wall_stored;
       Extremes wall_extremes;
-      /// Where this chunk's contacts go in next_pairs and next_walls.
+      /// Where this chunk's pair contacts go in next_pairs.
       std::size_t pair_offset;
-      std::size_t wall_offset;
 
       /// Empty what the first pass fills.
       void
@@ -1426,9 +1479,9 @@ namespace demfe::dem
       }
     };
 
-    /// A threaded step (see the class documentation) in three parallel
+    /// A threaded step (see the class documentation) in two parallel
     /// passes over chunks of rows: the pair laws; the owed forces, then the
-    /// walls; the contact lists copied into place.
+    /// walls, and the pair lists copied into place.
     void
     compute_threaded (Particles<dim>               &p,
                       const std::vector<Wall<dim>> &walls,
@@ -1478,29 +1531,30 @@ namespace demfe::dem
       }
       else
         pairs_one_by_one ();
-      each_chunk ([&] (Chunk &chunk)
-                  { add_owed_and_walls (chunk, p, walls, dt); });
 
-      std::size_t n_pairs = 0, n_walls = 0;
+      // The pair lists go into place in the second pass, which spares the
+      // threads a third start and join per step; the wall lists, known only
+      // after it and a fifteenth as long in a packed bed, serially.
+      std::size_t n_pairs = 0;
       for (Chunk &chunk : chunks)
       {
         chunk.pair_offset = n_pairs;
-        chunk.wall_offset = n_walls;
         n_pairs += chunk.contacts.size ();
-        n_walls += chunk.wall_contacts.size ();
       }
       next_pairs.resize (n_pairs);
-      next_walls.resize (n_walls);
       each_chunk (
-        [&] (const Chunk &chunk)
+        [&] (Chunk &chunk)
         {
+          add_owed_and_walls (chunk, p, walls, dt);
           std::copy (chunk.contacts.begin (),
                      chunk.contacts.end (),
                      next_pairs.begin () + chunk.pair_offset);
-          std::copy (chunk.wall_contacts.begin (),
-                     chunk.wall_contacts.end (),
-                     next_walls.begin () + chunk.wall_offset);
         });
+      next_walls.clear ();
+      for (const Chunk &chunk : chunks)
+        next_walls.insert (next_walls.end (),
+                           chunk.wall_contacts.begin (),
+                           chunk.wall_contacts.end ());
       pairs.swap (next_pairs);
       wall_contacts.swap (next_walls);
 
@@ -1591,26 +1645,37 @@ namespace demfe::dem
       {
         const std::size_t  start = chunk.contacts.size ();
         const unsigned int end =
-          stage_rows (p, i, chunk.end_row, old, chunk.contacts);
+          stage_rows (p, i, chunk.end_row, old, chunk.contacts, chunk.staging);
         const std::size_t n = chunk.contacts.size () - start;
         if (chunk.batch_forces.size () < n)
           chunk.batch_forces.resize (n);
-        evaluate_batch (
-          p, chunk.contacts.data () + start, n, chunk.batch_forces.data (), dt);
-        std::size_t s = start;
+        evaluate_batch (p,
+                        chunk.contacts.data () + start,
+                        chunk.staging.squared_distance.data (),
+                        n,
+                        chunk.batch_forces.data (),
+                        dt);
+        // Locals, so that no store of the scatter makes GCC reload them
+        // (add() writes the forces too, so they are not restrict).
+        dealii::Tensor<1, dim> *const force  = p.force.data ();
+        AngularVector<dim> *const     torque = p.torque.data ();
+        const Contact *__restrict staged     = chunk.contacts.data ();
+        const BatchForce *__restrict g_of    = chunk.batch_forces.data ();
+        const std::size_t stop               = start + n;
+        std::size_t       s                  = start;
         for (; i < end; ++i)
         {
           RowSum row;
-          for (; s < chunk.contacts.size () && chunk.contacts[s].i == i; ++s)
+          for (; s < stop && staged[s].i == i; ++s)
           {
-            const BatchForce  &g = chunk.batch_forces[s - start];
-            const unsigned int j = chunk.contacts[s].j;
+            const BatchForce  &g = g_of[s - start];
+            const unsigned int j = staged[s].j;
             row.force += g.force_on_i;
             row.torque += g.moment_on_i;
             if (!may_owe || neighbours.first_row (j) >= chunk.first_row)
             {
-              p.force[j] -= g.force_on_i;
-              p.torque[j] -= g.moment_on_j;
+              force[j] -= g.force_on_i;
+              torque[j] -= g.moment_on_j;
             }
             else
               (j < chunk.end_row ? chunk.owed : chunk.owed_later)
