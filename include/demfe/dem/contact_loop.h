@@ -893,18 +893,38 @@ namespace demfe::dem
       pairs.swap (next_pairs);
     }
 
-    /// What a contact of a batch adds (eq. 7): the force on i, the moments
-    /// on i and on j (the latter with the opposite sign), and its share of
-    /// the step's extremes.
-    struct BatchForce
+    /// What the contacts of a batch add (eq. 7): the force on i, the
+    /// moments on i and on j (the latter with the opposite sign), and their
+    /// shares of the step's extremes, one array per component, so that the
+    /// vector loop stores whole vectors (as an array of structures the
+    /// stores were scattered: the loop took 19-22 ns per contact, 12-14
+    /// with one array per component, in a standalone measurement).
+    struct BatchForces
     {
-      dealii::Tensor<1, dim> force_on_i;
-      AngularVector<dim>     moment_on_i;
-      AngularVector<dim>     moment_on_j;
-      double                 overlap;
-      double                 relative_overlap;
-      double                 stiffness;
-      double                 squared_frequency;
+      static constexpr int rd = rotation_dim<dim>;
+      /// The first component of each quantity.
+      static constexpr int force_on_i        = 0;
+      static constexpr int moment_on_i       = dim;
+      static constexpr int moment_on_j       = dim + rd;
+      static constexpr int overlap           = dim + 2 * rd;
+      static constexpr int relative_overlap  = overlap + 1;
+      static constexpr int stiffness         = overlap + 2;
+      static constexpr int squared_frequency = overlap + 3;
+      static constexpr int n_components      = overlap + 4;
+
+      /// Component c of contact s is at c * stride + s.
+      std::vector<double> values;
+      int                 stride = 0;
+
+      void
+      fit (const std::size_t n)
+      {
+        if (static_cast<std::size_t> (stride) < n)
+        {
+          stride = static_cast<int> (n);
+          values.resize (n_components * n);
+        }
+      }
     };
 
     /// Contacts evaluated together by evaluate_batch(): enough for its
@@ -976,11 +996,21 @@ namespace demfe::dem
           n += d2 < reach * reach;
         }
       }
+      // Most contacts held at the last step too and are the next one of its
+      // list: a test of that one before the search (which then starts past
+      // it, as it would have).
+      const Contact *const last_step = pairs.data ();
+      const std::size_t    n_last    = pairs.size ();
       for (unsigned int s = 0; s < n; ++s)
-        contacts.push_back (
-          {staging.i[s],
-           staging.j[s],
-           carried_history (pairs, old, staging.i[s], staging.j[s])});
+      {
+        const unsigned int i_s = staging.i[s];
+        const unsigned int j_s = staging.j[s];
+        if (old < n_last && last_step[old].i == i_s && last_step[old].j == j_s)
+          contacts.push_back ({i_s, j_s, last_step[old++].history});
+        else
+          contacts.push_back (
+            {i_s, j_s, carried_history (pairs, old, i_s, j_s)});
+      }
       return i;
     }
 
@@ -995,15 +1025,27 @@ namespace demfe::dem
                     Contact              *staged,
                     const double         *squared_distance,
                     const std::size_t     n,
-                    BatchForce           *out,
+                    BatchForces          &out,
                     const double          dt) const
     {
       if (n_materials == 1)
-        evaluate_batch<true> (
-          p, table.data (), staged, squared_distance, n, out, dt);
+        evaluate_batch<true> (p,
+                              table.data (),
+                              staged,
+                              squared_distance,
+                              n,
+                              out.values.data (),
+                              out.stride,
+                              dt);
       else
-        evaluate_batch<false> (
-          p, table.data (), staged, squared_distance, n, out, dt);
+        evaluate_batch<false> (p,
+                               table.data (),
+                               staged,
+                               squared_distance,
+                               n,
+                               out.values.data (),
+                               out.stride,
+                               dt);
     }
 
     /// evaluate_batch() for one material (the parameters are the loop's
@@ -1015,9 +1057,11 @@ namespace demfe::dem
                     Contact *__restrict staged,
                     const double *__restrict squared_distance,
                     const std::size_t n,
-                    BatchForce *__restrict out,
+                    double *__restrict out,
+                    const int    stride,
                     const double dt) const
     {
+      using B = BatchForces;
       // The particle arrays as doubles: GCC gathers from an array of
       // doubles, not from one of Tensors.
       static_assert (sizeof (dealii::Point<dim>) == dim * sizeof (double) &&
@@ -1057,8 +1101,8 @@ namespace demfe::dem
           w_i[d] = w[rd * i + d];
           w_j[d] = w[rd * j + d];
         }
-        const double distance          = std::sqrt (squared_distance[s]);
-        const ContactKinematics<dim> k = particle_kinematics (x_i,
+        const double                 distance = std::sqrt (squared_distance[s]);
+        const ContactKinematics<dim> k        = particle_kinematics (x_i,
                                                               v_i,
                                                               w_i,
                                                               r[i],
@@ -1080,16 +1124,18 @@ namespace demfe::dem
         const AngularVector<dim> on_i = moment_of (k.arm_i, f_ij) + f.moment;
         const AngularVector<dim> on_j = moment_of (k.arm_j, f_ij) + f.moment;
         for (int d = 0; d < dim; ++d)
-          out[s].force_on_i[d] = f_ij[d];
+          out[(B::force_on_i + d) * stride + s] = f_ij[d];
         for (int d = 0; d < rd; ++d)
         {
-          out[s].moment_on_i[d] = on_i[d];
-          out[s].moment_on_j[d] = on_j[d];
+          out[(B::moment_on_i + d) * stride + s] = on_i[d];
+          out[(B::moment_on_j + d) * stride + s] = on_j[d];
         }
-        out[s].overlap          = k.overlap;
-        out[s].relative_overlap = k.overlap / std::min (k.radius_i, k.radius_j);
-        out[s].stiffness        = elastic.stiffness;
-        out[s].squared_frequency = elastic.stiffness / k.effective_mass;
+        out[B::overlap * stride + s] = k.overlap;
+        out[B::relative_overlap * stride + s] =
+          k.overlap / std::min (k.radius_i, k.radius_j);
+        out[B::stiffness * stride + s] = elastic.stiffness;
+        out[B::squared_frequency * stride + s] =
+          elastic.stiffness / k.effective_mass;
       }
     }
 
@@ -1453,7 +1499,7 @@ namespace demfe::dem
       std::vector<Owed>         owed_later;
       std::vector<Contact>      contacts;
       Staging                   staging;
-      std::vector<BatchForce>   batch_forces;
+      BatchForces               batch_forces;
       std::vector<EnergyRecord> energy;
       std::vector<StoredEnergy> stored;
       Extremes                  extremes;
@@ -1647,46 +1693,58 @@ namespace demfe::dem
         const unsigned int end =
           stage_rows (p, i, chunk.end_row, old, chunk.contacts, chunk.staging);
         const std::size_t n = chunk.contacts.size () - start;
-        if (chunk.batch_forces.size () < n)
-          chunk.batch_forces.resize (n);
+        BatchForces      &g = chunk.batch_forces;
+        g.fit (n);
         evaluate_batch (p,
                         chunk.contacts.data () + start,
                         chunk.staging.squared_distance.data (),
                         n,
-                        chunk.batch_forces.data (),
+                        g,
                         dt);
         // Locals, so that no store of the scatter makes GCC reload them
         // (add() writes the forces too, so they are not restrict).
         dealii::Tensor<1, dim> *const force  = p.force.data ();
         AngularVector<dim> *const     torque = p.torque.data ();
         const Contact *__restrict staged     = chunk.contacts.data ();
-        const BatchForce *__restrict g_of    = chunk.batch_forces.data ();
-        const std::size_t stop               = start + n;
-        std::size_t       s                  = start;
+        const double *__restrict values      = g.values.data ();
+        const std::size_t stride             = g.stride;
+        const auto        component = [&] (const int c, const std::size_t t)
+        { return values[c * stride + t]; };
+        const std::size_t stop = start + n;
+        std::size_t       s    = start;
         for (; i < end; ++i)
         {
           RowSum row;
           for (; s < stop && staged[s].i == i; ++s)
           {
-            const BatchForce  &g = g_of[s - start];
-            const unsigned int j = staged[s].j;
-            row.force += g.force_on_i;
-            row.torque += g.moment_on_i;
+            const std::size_t      t = s - start;
+            const unsigned int     j = staged[s].j;
+            dealii::Tensor<1, dim> f_ij;
+            AngularVector<dim>     on_i, on_j;
+            for (int d = 0; d < dim; ++d)
+              f_ij[d] = component (BatchForces::force_on_i + d, t);
+            for (int d = 0; d < BatchForces::rd; ++d)
+            {
+              on_i[d] = component (BatchForces::moment_on_i + d, t);
+              on_j[d] = component (BatchForces::moment_on_j + d, t);
+            }
+            row.force += f_ij;
+            row.torque += on_i;
             if (!may_owe || neighbours.first_row (j) >= chunk.first_row)
             {
-              force[j] -= g.force_on_i;
-              torque[j] -= g.moment_on_j;
+              force[j] -= f_ij;
+              torque[j] -= on_j;
             }
             else
               (j < chunk.end_row ? chunk.owed : chunk.owed_later)
-                .push_back ({j, -g.force_on_i, -g.moment_on_j});
+                .push_back ({j, -f_ij, -on_j});
             chunk.extremes.note (i,
                                  j,
                                  Partner::particle,
-                                 g.overlap,
-                                 g.relative_overlap,
-                                 g.stiffness,
-                                 g.squared_frequency);
+                                 component (BatchForces::overlap, t),
+                                 component (BatchForces::relative_overlap, t),
+                                 component (BatchForces::stiffness, t),
+                                 component (BatchForces::squared_frequency, t));
           }
           if (!may_owe || neighbours.first_row (i) >= chunk.first_row)
             add (p, i, row);
