@@ -896,9 +896,9 @@ namespace demfe::dem
     /// What the contacts of a batch add (eq. 7): the force on i, the
     /// moments on i and on j (the latter with the opposite sign), and their
     /// shares of the step's extremes, one array per component, so that the
-    /// vector loop stores whole vectors (as an array of structures the
-    /// stores were scattered: the loop took 19-22 ns per contact, 12-14
-    /// with one array per component, in a standalone measurement).
+    /// vector loop stores whole vectors (as an array of structures it stored
+    /// lane by lane: about 20 against 13 ns per contact in a standalone
+    /// measurement, doc/benchmarks.md).
     struct BatchForces
     {
       static constexpr int rd = rotation_dim<dim>;
@@ -957,10 +957,9 @@ namespace demfe::dem
     /// last one staged.
     ///
     /// Every candidate is written and the count advances only for those that
-    /// touch (about half in a packed bed, so a branch would be a coin toss);
-    /// the count is a local, not a member, so that it stays in a register
-    /// (a member aliased the stored indices, and each candidate waited for
-    /// the count's store to reach its load).
+    /// touch (about half in a packed bed, so a branch would be a coin toss).
+    /// The count is a local: as a member of the candidate block it aliased
+    /// the stored indices and went to memory for every candidate.
     unsigned int
     stage_rows (const Particles<dim> &p,
                 const unsigned int    first,
@@ -1028,24 +1027,17 @@ namespace demfe::dem
                     BatchForces          &out,
                     const double          dt) const
     {
-      if (n_materials == 1)
-        evaluate_batch<true> (p,
-                              table.data (),
-                              staged,
-                              squared_distance,
-                              n,
-                              out.values.data (),
-                              out.stride,
-                              dt);
-      else
-        evaluate_batch<false> (p,
-                               table.data (),
-                               staged,
-                               squared_distance,
-                               n,
-                               out.values.data (),
-                               out.stride,
-                               dt);
+      const auto evaluate = n_materials == 1
+                              ? &ContactLoop::evaluate_batch<true>
+                              : &ContactLoop::evaluate_batch<false>;
+      (this->*evaluate) (p,
+                         table.data (),
+                         staged,
+                         squared_distance,
+                         n,
+                         out.values.data (),
+                         out.stride,
+                         dt);
     }
 
     /// evaluate_batch() for one material (the parameters are the loop's
