@@ -995,21 +995,11 @@ namespace demfe::dem
           n += d2 < reach * reach;
         }
       }
-      // Most contacts held at the last step too and are the next one of its
-      // list: a test of that one before the search (which then starts past
-      // it, as it would have).
-      const Contact *const last_step = pairs.data ();
-      const std::size_t    n_last    = pairs.size ();
       for (unsigned int s = 0; s < n; ++s)
-      {
-        const unsigned int i_s = staging.i[s];
-        const unsigned int j_s = staging.j[s];
-        if (old < n_last && last_step[old].i == i_s && last_step[old].j == j_s)
-          contacts.push_back ({i_s, j_s, last_step[old++].history});
-        else
-          contacts.push_back (
-            {i_s, j_s, carried_history (pairs, old, i_s, j_s)});
-      }
+        contacts.push_back (
+          {staging.i[s],
+           staging.j[s],
+           carried_history (pairs, old, staging.i[s], staging.j[s])});
       return i;
     }
 
@@ -2073,7 +2063,9 @@ namespace demfe::dem
     }
 
     /// History of contact (i, j) in the sorted list @p old_contacts,
-    /// advancing @p cursor; an empty history for a new contact.
+    /// advancing @p cursor (past it when found: the callers ask for each
+    /// contact once, in order, so the next contact that held is then the
+    /// first one tested); an empty history for a new contact.
     static History
     carried_history (const std::vector<Contact> &old_contacts,
                      std::size_t                &cursor,
@@ -2086,7 +2078,7 @@ namespace demfe::dem
         ++cursor;
       return (cursor < old_contacts.size () && old_contacts[cursor].i == i &&
               old_contacts[cursor].j == j)
-               ? old_contacts[cursor].history
+               ? old_contacts[cursor++].history
                : History{};
     }
 
