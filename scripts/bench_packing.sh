@@ -6,15 +6,18 @@
 # per particle for both, and one line `speedup_vs_liggghts N=<N> <ratio>`
 # per N; demfe also runs on
 # DEMFE_BENCH_THREADS threads (default 2), reported as `thread_speedup`.
-# N = 4 M for a shipped bed of M (200000) tiles that bed 2 x 2.
+# N = 4 M for a shipped bed of M (200000) tiles that bed 2 x 2. First it
+# prints `library_floor peak_rss_MB=<MB>`: the peak of <library floor>, a
+# program that links libdeal.ii and reads one parameter, and nothing else.
 #
-#   scripts/bench_packing.sh <demfe-dem> <bench dir> <output dir> [N ...]
+#   scripts/bench_packing.sh <demfe-dem> <library floor> <bench dir> <output dir> [N ...]
 set -euo pipefail
 
 DEMFE="$1"
-BENCH="$2"
-OUT="$3"
-shift 3
+FLOOR="$2"
+BENCH="$3"
+OUT="$4"
+shift 4
 SIZES=("$@")
 [[ ${#SIZES[@]} -gt 0 ]] || SIZES=(10000 50000)
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -58,6 +61,13 @@ with open(dst + ".data", "w") as f:
     f.writelines("%d 1 %g %.1f %.9f %.9f %.9f\n" % ((k + 1, 2 * R, rho) + p) for k, p in enumerate(tiled))
 PY
 }
+
+# The part of demfe's peak that is libdeal.ii's: its pages touched while
+# the dynamic linker resolves its symbols (doc/benchmarks.md, "Memory").
+mkdir -p "$OUT"
+/usr/bin/time -v "$FLOOR" >"$OUT/library_floor.log" 2>"$OUT/library_floor.time" ||
+  die "the library floor program failed (see $OUT/library_floor.time)"
+echo "library_floor peak_rss_MB=$(peak_mb "$OUT/library_floor.time")"
 
 declare -A RESULT THREAD_RESULT
 for N in "${SIZES[@]}"; do

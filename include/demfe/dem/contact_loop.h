@@ -183,10 +183,12 @@ namespace demfe::dem
                temperature == nullptr && !periodic_any)
       {
         if constexpr (Law::batched)
-          compute_batched_pairs (p, dt);
+          compute_batched_pairs (p, walls, dt);
         else
+        {
           compute_pairs<true> (p, dt);
-        compute_walls<true> (p, walls, dt);
+          compute_walls<true> (p, walls, dt);
+        }
       }
       else
       {
@@ -1121,19 +1123,29 @@ namespace demfe::dem
       }
     }
 
-    /// The pairs of a serial step with nothing but the law: the batched pass
-    /// of a threaded step (evaluate_batched_pairs()) over one chunk of all
-    /// rows, which adds every force at once (there is no lower chunk to
-    /// owe). Its forces are summed as in compute_pairs(), so the result is
-    /// bitwise that of compute_pairs().
+    /// The pairs and walls of a serial step with nothing but the law: the
+    /// batched pass of a threaded step (evaluate_batched_pairs()) over one
+    /// chunk of all rows, which adds every force at once (there is no lower
+    /// chunk to owe), with each batch's walls right after its pairs, while
+    /// the batch's particles are in the cache. A particle's pair forces are
+    /// all in after its own row (its partners come later), so its forces are
+    /// summed as in compute_pairs() and then compute_walls<true>(): the
+    /// result is bitwise theirs.
     void
-    compute_batched_pairs (Particles<dim> &p, const double dt)
+    compute_batched_pairs (Particles<dim>               &p,
+                           const std::vector<Wall<dim>> &walls,
+                           const double                  dt)
     {
       serial_chunk.first_row = 0;
       serial_chunk.end_row   = p.size ();
-      evaluate_batched_pairs (serial_chunk, p, dt);
+      serial_chunk.start_walls ();
+      evaluate_batched_pairs (serial_chunk, p, dt, &walls);
       take (serial_chunk.extremes);
+      take (serial_chunk.wall_extremes);
+      for (const auto &[w, f_ij] : serial_chunk.wall_forces)
+        wall_force[w] -= f_ij;
       pairs.swap (serial_chunk.contacts);
+      wall_contacts.swap (serial_chunk.wall_contacts);
     }
 
     /// The walls of a serial step, in (i, w) order, like compute_pairs().
@@ -1505,6 +1517,17 @@ namespace demfe::dem
         stored.clear ();
         extremes = Extremes ();
       }
+
+      /// Empty what the wall contacts fill.
+      void
+      start_walls ()
+      {
+        wall_contacts.clear ();
+        wall_forces.clear ();
+        wall_energy.clear ();
+        wall_stored.clear ();
+        wall_extremes = Extremes ();
+      }
     };
 
     /// A threaded step (see the class documentation) in two parallel
@@ -1658,11 +1681,18 @@ namespace demfe::dem
 
     /// The first pass of a threaded step without periodic images or energy
     /// records: evaluate_pairs() with the chunk's contacts staged and
-    /// evaluated in batches, as compute_batched_pairs() does.
+    /// evaluated in batches, as compute_batched_pairs() does. With @p walls
+    /// (a chunk that owes nothing), each batch's wall contacts follow it.
     DEMFE_HOT_LOOP void
-    evaluate_batched_pairs (Chunk &chunk, Particles<dim> &p, const double dt)
+    evaluate_batched_pairs (Chunk                        &chunk,
+                            Particles<dim>               &p,
+                            const double                  dt,
+                            const std::vector<Wall<dim>> *walls = nullptr)
     {
+      Assert (walls == nullptr || chunk.first_row == 0,
+              dealii::ExcMessage ("a chunk's walls wait for its owed forces"));
       chunk.start_pairs ();
+      std::size_t old_wall = 0;
       // The first chunk owes nothing: no particle is first reached before
       // row 0. So the serial step, one chunk of all rows, needs no first
       // rows of the neighbour list.
@@ -1671,7 +1701,8 @@ namespace demfe::dem
       unsigned int i       = chunk.first_row;
       while (i < chunk.end_row)
       {
-        const std::size_t  start = chunk.contacts.size ();
+        const std::size_t  start     = chunk.contacts.size ();
+        const unsigned int batch_row = i;
         const unsigned int end =
           stage_rows (p, i, chunk.end_row, old, chunk.contacts, chunk.staging);
         const std::size_t n = chunk.contacts.size () - start;
@@ -1733,6 +1764,8 @@ namespace demfe::dem
           else
             chunk.owed.push_back ({i, row.force, row.torque});
         }
+        if (walls != nullptr)
+          add_walls (chunk, p, *walls, batch_row, end, old_wall, dt);
       }
     }
 
@@ -1757,13 +1790,24 @@ namespace demfe::dem
             pay (o);
       for (const Owed &o : chunk.owed)
         pay (o);
-      chunk.wall_contacts.clear ();
-      chunk.wall_forces.clear ();
-      chunk.wall_energy.clear ();
-      chunk.wall_stored.clear ();
-      chunk.wall_extremes = Extremes ();
-      std::size_t old     = first_of_row (wall_contacts, chunk.first_row);
-      for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
+      chunk.start_walls ();
+      std::size_t old = first_of_row (wall_contacts, chunk.first_row);
+      add_walls (chunk, p, walls, chunk.first_row, chunk.end_row, old, dt);
+    }
+
+    /// The wall contacts of rows @p first to @p end, whose pair forces are
+    /// all in, evaluated as in compute_walls() into the chunk's wall lists;
+    /// @p old walks the last step's wall contacts.
+    DEMFE_HOT_LOOP void
+    add_walls (Chunk                        &chunk,
+               Particles<dim>               &p,
+               const std::vector<Wall<dim>> &walls,
+               const unsigned int            first,
+               const unsigned int            end,
+               std::size_t                  &old,
+               const double                  dt)
+    {
+      for (unsigned int i = first; i < end; ++i)
       {
         const std::uint64_t reach = wall_reach.of (i);
         if (WallReach<dim>::reaches_none (reach, walls.size ()))
@@ -1791,7 +1835,13 @@ namespace demfe::dem
           const dealii::Tensor<1, dim> f_ij = f.on_i (k.normal);
           p.force[i] += f_ij;
           p.torque[i] += moment_of (k.arm_i, f_ij) + f.moment;
-          chunk.wall_forces.emplace_back (w, f_ij);
+          // Component by component: passed by reference, f_ij went to the
+          // stack in three stores that the pair's 16-byte load then waited
+          // for (a failed store forwarding, an eighth of this loop).
+          auto &[wall, on_particle] = chunk.wall_forces.emplace_back ();
+          wall                      = w;
+          for (int d = 0; d < dim; ++d)
+            on_particle[d] = f_ij[d];
           chunk.wall_contacts.push_back ({i, w, h});
           chunk.wall_extremes.note (k, i, w, Partner::wall, elastic);
         }
