@@ -16,7 +16,8 @@
 // chunks of whole particles on the threads.
 // On one thread the bed with the energy balance off takes the plain loop
 // (ContactLoop::compute_pairs<true>, no observers), with it on the general
-// one: the two must give the same bits too.
+// one: the two must give the same bits too; so must the drum, whose walls
+// the plain loop evaluates after each batch of pairs.
 #include "../test_tools.h"
 
 using namespace demfe;
@@ -131,6 +132,24 @@ main (int argc, char **argv)
                      testing::same_motion (drum, drum2) &&
                        drum.summary["walls"] == drum2.summary["walls"] &&
                        drum.summary["energy"] == drum2.summary["energy"]);
+
+      // Without the energy balance the drum's pairs are batched and its
+      // wall contacts (the turning cylinder from inside, two planes) are
+      // evaluated by add_walls: on one thread after each batch of pairs, on
+      // two in the second pass. With it, both go one by one in the general
+      // loop.
+      for (const unsigned int threads : {1u, 2u})
+      {
+        const State plain =
+          run (prm_dir + "/rotating_drum.prm", out, threads, false, drum_time);
+        check.is_true ("drum, " + std::to_string (threads) +
+                         " thread(s), energy balance off (plain loop): "
+                         "positions, velocities, angular velocities, forces, "
+                         "torques and the forces on the walls bitwise those "
+                         "of one thread with it on",
+                       testing::same_motion (drum, plain) &&
+                         drum.summary["walls"] == plain.summary["walls"]);
+      }
 
       // STL surfaces: the funnel of pour_hopper.prm, whose contacts are
       // searched in blocks of particles on the threads.
