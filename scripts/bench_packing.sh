@@ -63,7 +63,7 @@ PY
 }
 
 # The part of demfe's peak that is libdeal.ii's: its pages touched while
-# the dynamic linker resolves its symbols (doc/benchmarks.md, "Memory").
+# the dynamic linker resolves its symbols (doc/benchmarks.md, "What limits it").
 mkdir -p "$OUT"
 /usr/bin/time -v "$FLOOR" >"$OUT/library_floor.log" 2>"$OUT/library_floor.time" ||
   die "the library floor program failed (see $OUT/library_floor.time)"
