@@ -1,8 +1,8 @@
-// The memory floor of the packing benchmark (doc/benchmarks.md, "What limits it"):
-// a program that links Debian's libdeal.ii, as demfe-dem does, and reads one
-// parameter with deal.II's ParameterHandler, as every demfe input is read.
-// Its peak resident memory is what loading the library costs before any
-// particle exists.
+// The memory floor of the packing benchmark (doc/benchmarks.md, "What
+// limits it"): a program that links Debian's libdeal.ii, as demfe-dem does,
+// and reads one parameter with deal.II's ParameterHandler, as every demfe
+// input is read. Its peak resident memory is what loading the library costs
+// before any particle exists.
 
 #include <deal.II/base/parameter_handler.h>
 
