@@ -17,7 +17,8 @@
 // On one thread the bed with the energy balance off takes the plain loop
 // (ContactLoop::compute_pairs<true>, no observers), with it on the general
 // one: the two must give the same bits too; so must the drum, whose walls
-// the plain loop evaluates after each batch of pairs.
+// the plain loop evaluates after each batch of pairs, and a drum whose walls
+// are of a second material (each contact's law from the table).
 #include "../test_tools.h"
 
 using namespace demfe;
@@ -149,6 +150,26 @@ main (int argc, char **argv)
                          "of one thread with it on",
                        testing::same_motion (drum, plain) &&
                          drum.summary["walls"] == plain.summary["walls"]);
+      }
+
+      // Two materials, the walls of the second: the batch loops take each
+      // contact's law from the table (evaluate_batch<false>).
+      const std::string two =
+        std::string (DEMFE_TEST_SCENES) + "/drum_two_materials_3d.prm";
+      const State general = run (two, out, 1, true, drum_time);
+      check.is_true ("two-material drum: the beads touch the walls at the "
+                     "end, whose material changed the forces on them",
+                     general.summary["final_contacts"]["particle_wall"] > 20 &&
+                       general.summary["walls"] != drum.summary["walls"]);
+      for (const unsigned int threads : {1u, 2u})
+      {
+        const State plain = run (two, out, threads, false, drum_time);
+        check.is_true ("two-material drum, " + std::to_string (threads) +
+                         " thread(s), energy balance off (plain loop): "
+                         "motion and the forces on the walls bitwise those "
+                         "of one thread with it on",
+                       testing::same_motion (general, plain) &&
+                         general.summary["walls"] == plain.summary["walls"]);
       }
 
       // STL surfaces: the funnel of pour_hopper.prm, whose contacts are
