@@ -134,26 +134,8 @@ main (int argc, char **argv)
                        drum.summary["walls"] == drum2.summary["walls"] &&
                        drum.summary["energy"] == drum2.summary["energy"]);
 
-      // Without the energy balance the drum's pairs are batched and its
-      // wall contacts (the turning cylinder from inside, two planes) are
-      // evaluated by add_walls: on one thread after each batch of pairs, on
-      // two in the second pass. With it, both go one by one in the general
-      // loop.
-      for (const unsigned int threads : {1u, 2u})
-      {
-        const State plain =
-          run (prm_dir + "/rotating_drum.prm", out, threads, false, drum_time);
-        check.is_true ("drum, " + std::to_string (threads) +
-                         " thread(s), energy balance off (plain loop): "
-                         "positions, velocities, angular velocities, forces, "
-                         "torques and the forces on the walls bitwise those "
-                         "of one thread with it on",
-                       testing::same_motion (drum, plain) &&
-                         drum.summary["walls"] == plain.summary["walls"]);
-      }
-
-      // Two materials, the walls of the second: the batch loops take each
-      // contact's law from the table (evaluate_batch<false>).
+      // A copy of the drum whose walls are of a second material: the batch
+      // loops take each contact's law from the table (evaluate_batch<false>).
       const std::string two =
         std::string (DEMFE_TEST_SCENES) + "/drum_two_materials_3d.prm";
       const State general = run (two, out, 1, true, drum_time);
@@ -161,16 +143,27 @@ main (int argc, char **argv)
                      "end, whose material changed the forces on them",
                      general.summary["final_contacts"]["particle_wall"] > 20 &&
                        general.summary["walls"] != drum.summary["walls"]);
-      for (const unsigned int threads : {1u, 2u})
-      {
-        const State plain = run (two, out, threads, false, drum_time);
-        check.is_true ("two-material drum, " + std::to_string (threads) +
-                         " thread(s), energy balance off (plain loop): "
-                         "motion and the forces on the walls bitwise those "
-                         "of one thread with it on",
-                       testing::same_motion (general, plain) &&
-                         general.summary["walls"] == plain.summary["walls"]);
-      }
+
+      // Without the energy balance a drum's pairs are batched and its wall
+      // contacts (the turning cylinder from inside, two planes) are
+      // evaluated by add_walls: on one thread after each batch of pairs, on
+      // two in the second pass. With it, both go one by one in the general
+      // loop.
+      const std::vector<std::pair<std::string, const State *>> drums{
+        {prm_dir + "/rotating_drum.prm", &drum}, {two, &general}};
+      for (const auto &[scene, reference] : drums)
+        for (const unsigned int threads : {1u, 2u})
+        {
+          const State plain = run (scene, out, threads, false, drum_time);
+          check.is_true (
+            (reference == &drum ? "drum, " : "two-material drum, ") +
+              std::to_string (threads) +
+              " thread(s), energy balance off (plain loop): positions, "
+              "velocities, angular velocities, forces, torques and the forces "
+              "on the walls bitwise those of one thread with it on",
+            testing::same_motion (*reference, plain) &&
+              reference->summary["walls"] == plain.summary["walls"]);
+        }
 
       // STL surfaces: the funnel of pour_hopper.prm, whose contacts are
       // searched in blocks of particles on the threads.
