@@ -1141,9 +1141,7 @@ namespace demfe::dem
       serial_chunk.start_walls ();
       evaluate_batched_pairs (serial_chunk, p, dt, &walls);
       take (serial_chunk.extremes);
-      take (serial_chunk.wall_extremes);
-      for (const auto &[w, f_ij] : serial_chunk.wall_forces)
-        wall_force[w] -= f_ij;
+      take_walls (serial_chunk);
       pairs.swap (serial_chunk.contacts);
       wall_contacts.swap (serial_chunk.wall_contacts);
     }
@@ -1616,12 +1614,18 @@ namespace demfe::dem
         take (chunk.extremes);
       }
       for (const Chunk &chunk : chunks)
-      {
-        add_energy (chunk.wall_energy, chunk.wall_stored);
-        take (chunk.wall_extremes);
-        for (const auto &[w, f_ij] : chunk.wall_forces)
-          wall_force[w] -= f_ij;
-      }
+        take_walls (chunk);
+    }
+
+    /// What a chunk's wall contacts add to the step: their energy records,
+    /// extremes and forces on the walls, in the chunk's order.
+    void
+    take_walls (const Chunk &chunk)
+    {
+      add_energy (chunk.wall_energy, chunk.wall_stored);
+      take (chunk.wall_extremes);
+      for (const auto &[w, f_ij] : chunk.wall_forces)
+        wall_force[w] -= f_ij;
     }
 
     /// First pass of a threaded step: the pair contacts of the chunk's rows,
