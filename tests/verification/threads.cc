@@ -19,6 +19,10 @@
 // one: the two must give the same bits too; so must the drum, whose walls
 // the plain loop evaluates after each batch of pairs, and a drum whose walls
 // are of a second material (each contact's law from the table).
+// Between threaded steps the chunks keep the contacts they found: a
+// two-thread bed that records the contact network every 500 steps (those
+// steps take the general loop) and a two-thread restart from a checkpoint
+// written by a threaded step must both end bitwise as one thread.
 #include "../test_tools.h"
 
 using namespace demfe;
@@ -62,7 +66,7 @@ main (int argc, char **argv)
         testing::Checker  &check)
     {
       const std::string prm = prm_dir + "/restart_settling_bed.prm";
-      State             observed;
+      State             observed, plain;
       for (const bool energy : {true, false})
       {
         const std::string tag = energy ? "energy on" : "energy off";
@@ -70,11 +74,14 @@ main (int argc, char **argv)
         if (energy)
           observed = one;
         else
+        {
+          plain = one;
           check.is_true (
             "one thread, energy balance off (plain loop) and on (general "
             "loop): positions, velocities, angular velocities, forces and "
             "torques bitwise",
             testing::same_motion (observed, one));
+        }
         const auto steps = one.summary["steps"].get<unsigned long> ();
         check.is_true (tag + ": one thread never uses the threaded loop",
                        one.summary["threaded_pair_steps"] == 0);
@@ -104,6 +111,49 @@ main (int argc, char **argv)
                            one.summary["energy"] == many.summary["energy"]);
         }
       }
+      // Between threaded steps each chunk keeps the contacts it found
+      // (ContactLoop::join_chunk_contacts): the steps that record the
+      // contact network (general loop) and a checkpoint must read them all.
+      {
+        const unsigned long steps    = plain.summary["steps"];
+        const State         network  = run (prm,
+                                   out + "/network",
+                                   2,
+                                   false,
+                                   {{"Time/End time", "0.12"},
+                                             {"Output/Snapshot interval", "500"},
+                                             {"Output/Contact network", "true"}});
+        const unsigned long threaded = network.summary["threaded_pair_steps"];
+        check.is_true ("bed, 2 threads, contact network every 500 steps: " +
+                         std::to_string (threaded) + " of " +
+                         std::to_string (steps + 1) +
+                         " steps threaded; motion bitwise that of one thread",
+                       threaded > 0 && threaded < steps + 1 &&
+                         testing::same_motion (plain, network));
+        const std::string half = out + "/threaded_half";
+        const State       first_half =
+          run (prm,
+               half,
+               2,
+               false,
+               {{"Time/End time", "0.06"},
+                {"Output/Checkpoint interval", std::to_string (steps / 6)}});
+        check.is_true ("bed, 2 threads: the run to the checkpoint at step " +
+                         std::to_string (steps / 2) + " is threaded throughout",
+                       first_half.summary["threaded_pair_steps"] ==
+                         first_half.summary["steps"].get<unsigned long> () + 1);
+        const State restarted =
+          run (prm,
+               out + "/threaded_restarted",
+               2,
+               false,
+               {{"Time/End time", "0.12"},
+                {"Restart/File", half + "/threads_2/checkpoint.bin"}});
+        check.is_true ("bed, 2 threads: restarted from that checkpoint, "
+                       "motion bitwise that of one thread uninterrupted",
+                       testing::same_motion (plain, restarted));
+      }
+
       // Pairs across the faces of a fully periodic box (periodic_gas.prm).
       const State one  = run (prm_dir + "/periodic_gas.prm", out, 1, true, {});
       const State many = run (prm_dir + "/periodic_gas.prm", out, 2, true, {});

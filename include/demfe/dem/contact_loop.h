@@ -65,7 +65,9 @@ namespace demfe::dem
    * it keeps, and a second parallel pass adds it after the lower chunks'
    * sums, in chunk order, before the walls. Each particle's forces are thus
    * summed in the order of the serial loop, so the result is bitwise the
-   * same for any number of threads.
+   * same for any number of threads. The contacts a chunk finds stay in its
+   * lists for the next threaded step while its rows stay the same; anything
+   * else that reads them joins them first (join_chunk_contacts()).
    *
    * Analytic walls (planes and cylinders) are evaluated at their closest
    * point (closest_point, wall_kinematics) with the wall's velocity there;
@@ -172,9 +174,13 @@ namespace demfe::dem
         p, walls, neighbours.skin (), rebuilt, periodic, !wall_bonds.empty ());
       wall_force.assign (walls.size (), dealii::Tensor<1, dim> ());
       // Threads take the pairs and the walls of a purely mechanical step.
-      if (n_threads > 1 && bonds.empty () && wall_bonds.empty () &&
-          !tracking_heat && !recording && probes.empty () &&
-          temperature == nullptr)
+      const bool threaded = n_threads > 1 && bonds.empty () &&
+                            wall_bonds.empty () && !tracking_heat &&
+                            !recording && probes.empty () &&
+                            temperature == nullptr;
+      if (!threaded)
+        join_chunk_contacts ();
+      if (threaded)
       {
         compute_threaded (p, walls, dt);
         ++threaded_steps;
@@ -298,6 +304,7 @@ namespace demfe::dem
       sort_probes ();
       // Renumbering keeps the order of the survivors, so the lists stay
       // sorted by (i, j) as the history merge needs.
+      join_chunk_contacts ();
       const auto follow = [&] (auto &list, auto &&i_of, auto &&j_of)
       {
         std::size_t k = 0;
@@ -404,13 +411,15 @@ namespace demfe::dem
     std::size_t
     n_pair_contacts () const override
     {
-      return pairs.size ();
+      return contacts_in_chunks ? in_chunks (&Chunk::previous_pairs)
+                                : pairs.size ();
     }
 
     std::size_t
     n_wall_contacts () const override
     {
-      return wall_contacts.size ();
+      return contacts_in_chunks ? in_chunks (&Chunk::previous_walls)
+                                : wall_contacts.size ();
     }
 
     /// Largest overlap of this step relative to the smaller radius, and where.
@@ -954,7 +963,8 @@ namespace demfe::dem
     };
 
     /// Append the touching pairs of rows @p first on to @p contacts, with the
-    /// history they carry, until a batch is full or @p end is reached; their
+    /// history they carry from @p last (@p old walks it), until a batch is
+    /// full or @p end is reached; their
     /// squared centre distances go to @p staging. Returns the row after the
     /// last one staged.
     ///
@@ -963,12 +973,13 @@ namespace demfe::dem
     /// The count is a local: as a member of the candidate block it aliased
     /// the stored indices and went to memory for every candidate.
     unsigned int
-    stage_rows (const Particles<dim> &p,
-                const unsigned int    first,
-                const unsigned int    end,
-                std::size_t          &old,
-                std::vector<Contact> &contacts,
-                Staging              &staging) const
+    stage_rows (const Particles<dim>       &p,
+                const unsigned int          first,
+                const unsigned int          end,
+                const std::vector<Contact> &last,
+                std::size_t                &old,
+                std::vector<Contact>       &contacts,
+                Staging                    &staging) const
     {
       const unsigned int *__restrict candidates =
         neighbours.neighbours ().data ();
@@ -1001,7 +1012,7 @@ namespace demfe::dem
         contacts.push_back (
           {staging.i[s],
            staging.j[s],
-           carried_history (pairs, old, staging.i[s], staging.j[s])});
+           carried_history (last, old, staging.i[s], staging.j[s])});
       return i;
     }
 
@@ -1483,8 +1494,8 @@ namespace demfe::dem
     /// line.
     struct alignas (64) Chunk
     {
-      unsigned int first_row;
-      unsigned int end_row;
+      unsigned int first_row = 0;
+      unsigned int end_row   = 0;
       /// What the chunk owes the particles of its rows and of later rows,
       /// in the order it found them.
       std::vector<Owed>         owed;
@@ -1501,8 +1512,11 @@ namespace demfe::dem
       std::vector<EnergyRecord>                                    wall_energy;
       std::vector<StoredEnergy>                                    wall_stored;
       Extremes wall_extremes;
-      /// Where this chunk's pair contacts go in next_pairs.
-      std::size_t pair_offset;
+      /// The pair and wall contacts of the chunk's rows in the last threaded
+      /// step, kept here rather than copied into place while the chunks'
+      /// rows stay the same (contacts_in_chunks).
+      std::vector<Contact> previous_pairs;
+      std::vector<Contact> previous_walls;
 
       /// Empty what the first pass fills.
       void
@@ -1530,7 +1544,7 @@ namespace demfe::dem
 
     /// A threaded step (see the class documentation) in two parallel
     /// passes over chunks of rows: the pair laws; the owed forces, then the
-    /// walls, and the pair lists copied into place.
+    /// walls.
     void
     compute_threaded (Particles<dim>               &p,
                       const std::vector<Wall<dim>> &walls,
@@ -1544,18 +1558,28 @@ namespace demfe::dem
       const unsigned int n_chunks =
         std::max (1u, std::min (2 * n_threads, n_rows));
       const std::size_t total = neighbours.row_begin (n_rows);
+      if (chunks.size () != n_chunks)
+        join_chunk_contacts ();
       chunks.resize (n_chunks);
-      unsigned int row = 0;
+      unsigned int row        = 0;
+      bool         rows_moved = false;
       for (unsigned int c = 0; c < n_chunks; ++c)
       {
-        chunks[c].first_row = row;
         const std::size_t until =
           c + 1 == n_chunks ? total : total * (c + 1) / n_chunks;
+        const unsigned int first = row;
         while (row < n_rows && neighbours.row_begin (row) < until)
           ++row;
-        chunks[c].end_row = c + 1 == n_chunks ? n_rows : row;
-        row               = chunks[c].end_row;
+        if (c + 1 == n_chunks)
+          row = n_rows;
+        rows_moved |= first != chunks[c].first_row || row != chunks[c].end_row;
+        chunks[c].first_row = first;
+        chunks[c].end_row   = row;
       }
+      // A chunk's last contacts are those of its rows only while its rows
+      // stay (between rebuilds of the list, as a rule).
+      if (rows_moved)
+        join_chunk_contacts ();
       const auto each_chunk = [this, n_chunks] (const auto &work)
       {
         dealii::parallel::apply_to_subranges (
@@ -1581,31 +1605,21 @@ namespace demfe::dem
       else
         pairs_one_by_one ();
 
-      // The pair lists go into place in the second pass, which spares the
-      // threads a third start and join per step; the wall lists, known only
-      // after it and a fifteenth as long in a packed bed, serially.
-      std::size_t n_pairs = 0;
+      each_chunk ([&] (Chunk &chunk)
+                  { add_owed_and_walls (chunk, p, walls, dt); });
+      // The new contacts stay in the chunks: copying them into one list
+      // cost 3.75 % of a two-thread step of the 50k bed (perf).
       for (Chunk &chunk : chunks)
       {
-        chunk.pair_offset = n_pairs;
-        n_pairs += chunk.contacts.size ();
+        chunk.previous_pairs.swap (chunk.contacts);
+        chunk.previous_walls.swap (chunk.wall_contacts);
       }
-      next_pairs.resize (n_pairs);
-      each_chunk (
-        [&] (Chunk &chunk)
-        {
-          add_owed_and_walls (chunk, p, walls, dt);
-          std::copy (chunk.contacts.begin (),
-                     chunk.contacts.end (),
-                     next_pairs.begin () + chunk.pair_offset);
-        });
-      next_walls.clear ();
-      for (const Chunk &chunk : chunks)
-        next_walls.insert (next_walls.end (),
-                           chunk.wall_contacts.begin (),
-                           chunk.wall_contacts.end ());
-      pairs.swap (next_pairs);
-      wall_contacts.swap (next_walls);
+      if (!contacts_in_chunks)
+      {
+        pairs.clear ();
+        wall_contacts.clear ();
+        contacts_in_chunks = true;
+      }
 
       // The serial order of the sums: all pairs, then all walls.
       for (const Chunk &chunk : chunks)
@@ -1615,6 +1629,55 @@ namespace demfe::dem
       }
       for (const Chunk &chunk : chunks)
         take_walls (chunk);
+    }
+
+    /// The pair contacts of the last step that @p chunk's rows carry on.
+    const std::vector<Contact> &
+    last_pairs (const Chunk &chunk) const
+    {
+      return contacts_in_chunks ? chunk.previous_pairs : pairs;
+    }
+
+    /// The wall contacts of the last step that @p chunk's rows carry on.
+    const std::vector<Contact> &
+    last_walls (const Chunk &chunk) const
+    {
+      return contacts_in_chunks ? chunk.previous_walls : wall_contacts;
+    }
+
+    /// The chunks' lists of @p member, one after another: all contacts in
+    /// (i, j) or (i, w) order, since the chunks' rows follow each other.
+    std::vector<Contact>
+    joined (std::vector<Contact> Chunk::*member) const
+    {
+      std::vector<Contact> all;
+      all.reserve (in_chunks (member));
+      for (const Chunk &chunk : chunks)
+        all.insert (
+          all.end (), (chunk.*member).begin (), (chunk.*member).end ());
+      return all;
+    }
+
+    /// How many contacts the chunks' lists of @p member hold.
+    std::size_t
+    in_chunks (std::vector<Contact> Chunk::*member) const
+    {
+      std::size_t n = 0;
+      for (const Chunk &chunk : chunks)
+        n += (chunk.*member).size ();
+      return n;
+    }
+
+    /// Put the contacts that threaded steps left in the chunks back into
+    /// pairs and wall_contacts, for whatever reads them next.
+    void
+    join_chunk_contacts ()
+    {
+      if (!contacts_in_chunks)
+        return;
+      pairs              = joined (&Chunk::previous_pairs);
+      wall_contacts      = joined (&Chunk::previous_walls);
+      contacts_in_chunks = false;
     }
 
     /// What a chunk's wall contacts add to the step: their energy records,
@@ -1636,8 +1699,9 @@ namespace demfe::dem
     evaluate_pairs (Chunk &chunk, Particles<dim> &p, const double dt)
     {
       chunk.start_pairs ();
-      std::size_t   old = first_of_row (pairs, chunk.first_row);
-      TouchingBlock touching;
+      const std::vector<Contact> &last = last_pairs (chunk);
+      std::size_t                 old  = first_of_row (last, chunk.first_row);
+      TouchingBlock               touching;
       for (unsigned int i = chunk.first_row; i < chunk.end_row; ++i)
       {
         RowSum row;
@@ -1653,7 +1717,7 @@ namespace demfe::dem
               partner_position (p, i, j, periodic_any);
             const ContactKinematics<dim> k =
               pair_kinematics (p, i, x_j, touching, t);
-            History             h   = carried_history (pairs, old, i, j);
+            History             h   = carried_history (last, old, i, j);
             const Parameters   &law = parameters (p.material[i], p.material[j]);
             NormalElasticResult elastic;
             const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
@@ -1700,15 +1764,16 @@ namespace demfe::dem
       // The first chunk owes nothing: no particle is first reached before
       // row 0. So the serial step, one chunk of all rows, needs no first
       // rows of the neighbour list.
-      const bool   may_owe = chunk.first_row > 0;
-      std::size_t  old     = first_of_row (pairs, chunk.first_row);
-      unsigned int i       = chunk.first_row;
+      const bool                  may_owe = chunk.first_row > 0;
+      const std::vector<Contact> &last    = last_pairs (chunk);
+      std::size_t                 old = first_of_row (last, chunk.first_row);
+      unsigned int                i   = chunk.first_row;
       while (i < chunk.end_row)
       {
         const std::size_t  start     = chunk.contacts.size ();
         const unsigned int batch_row = i;
-        const unsigned int end =
-          stage_rows (p, i, chunk.end_row, old, chunk.contacts, chunk.staging);
+        const unsigned int end       = stage_rows (
+          p, i, chunk.end_row, last, old, chunk.contacts, chunk.staging);
         const std::size_t n = chunk.contacts.size () - start;
         BatchForces      &g = chunk.batch_forces;
         g.fit (n);
@@ -1795,13 +1860,13 @@ namespace demfe::dem
       for (const Owed &o : chunk.owed)
         pay (o);
       chunk.start_walls ();
-      std::size_t old = first_of_row (wall_contacts, chunk.first_row);
+      std::size_t old = first_of_row (last_walls (chunk), chunk.first_row);
       add_walls (chunk, p, walls, chunk.first_row, chunk.end_row, old, dt);
     }
 
     /// The wall contacts of rows @p first to @p end, whose pair forces are
     /// all in, evaluated as in compute_walls() into the chunk's wall lists;
-    /// @p old walks the last step's wall contacts.
+    /// @p old walks the last step's wall contacts (last_walls()).
     DEMFE_HOT_LOOP void
     add_walls (Chunk                        &chunk,
                Particles<dim>               &p,
@@ -1811,6 +1876,7 @@ namespace demfe::dem
                std::size_t                  &old,
                const double                  dt)
     {
+      const std::vector<Contact> &last = last_walls (chunk);
       for (unsigned int i = first; i < end; ++i)
       {
         const std::uint64_t reach = wall_reach.of (i);
@@ -1825,7 +1891,7 @@ namespace demfe::dem
             continue;
           const ContactKinematics<dim> k =
             particle_wall_kinematics (p, i, walls[w], c);
-          History           h   = carried_history (wall_contacts, old, i, w);
+          History           h   = carried_history (last, old, i, w);
           const Parameters &law = parameters (p.material[i], walls[w].material);
           NormalElasticResult     elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
@@ -2185,8 +2251,11 @@ namespace demfe::dem
     std::size_t                                threaded_steps         = 0;
     std::size_t                                threaded_surface_steps = 0;
     std::vector<Chunk>                         chunks;
-    PeriodicBoundaries<dim>                    periodic;
-    bool                                       periodic_any = false;
+    /// Whether the last step's contacts are in the chunks' previous lists
+    /// (after a threaded step) rather than in pairs and wall_contacts.
+    bool                    contacts_in_chunks = false;
+    PeriodicBoundaries<dim> periodic;
+    bool                    periodic_any = false;
     std::vector<std::pair<unsigned int, unsigned int>> bonded_pairs;
     std::vector<Contact>                               pairs;
     std::vector<Contact>                               next_pairs;
@@ -2244,8 +2313,16 @@ namespace demfe::dem
     void
     save (CheckpointWriter &out) const override
     {
-      out.put (pairs);
-      out.put (wall_contacts);
+      if (contacts_in_chunks)
+      {
+        out.put (joined (&Chunk::previous_pairs));
+        out.put (joined (&Chunk::previous_walls));
+      }
+      else
+      {
+        out.put (pairs);
+        out.put (wall_contacts);
+      }
       out.put (bonds);
       out.put (wall_bonds);
       out.put<std::uint64_t> (n_broken);
@@ -2263,6 +2340,7 @@ namespace demfe::dem
     {
       in.get (pairs);
       in.get (wall_contacts);
+      contacts_in_chunks = false;
       in.get (bonds);
       in.get (wall_bonds);
       std::uint64_t broken = 0;
