@@ -69,11 +69,13 @@ namespace demfe::dem
     /// Per material pair, computed once at set-up.
     struct Parameters
     {
-      typename Normal::Parameters     normal;
-      typename Damping::Parameters    damping;
-      typename Tangential::Parameters tangential;
-      typename Rolling::Parameters    rolling;
-      bool                            clip_tension;
+      // No room for an empty slot's parameters, so that the slots' words
+      // end where clip_tension starts (ContactLoop::evaluate_batch).
+      [[no_unique_address]] typename Normal::Parameters     normal;
+      [[no_unique_address]] typename Damping::Parameters    damping;
+      [[no_unique_address]] typename Tangential::Parameters tangential;
+      [[no_unique_address]] typename Rolling::Parameters    rolling;
+      bool                                                  clip_tension;
     };
 
     /// Per contact, carried from step to step while the contact lasts.

@@ -18,7 +18,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <set>
@@ -104,6 +106,14 @@ namespace demfe::dem
           if (input.bonds)
             bond_table.push_back (laws::BrittleBond::make (a, b, input));
         }
+      if constexpr (Law::batched)
+      {
+        static_assert (slot_bytes % sizeof (double) == 0,
+                       "a batched law's slot parameters are whole words");
+        table_words.resize (n_words * table.size ());
+        for (std::size_t k = 0; k < table.size (); ++k)
+          std::memcpy (&table_words[n_words * k], &table[k], slot_bytes);
+      }
     }
 
     const Parameters &
@@ -1035,6 +1045,7 @@ namespace demfe::dem
                               : &ContactLoop::evaluate_batch<false>;
       (this->*evaluate) (p,
                          table.data (),
+                         table_words.data (),
                          staged,
                          squared_distance,
                          n,
@@ -1049,6 +1060,7 @@ namespace demfe::dem
     DEMFE_HOT_LOOP void
     evaluate_batch (const Particles<dim> &p,
                     const Parameters *__restrict law_table,
+                    const double *__restrict law_words,
                     Contact *__restrict staged,
                     const double *__restrict squared_distance,
                     const std::size_t n,
@@ -1109,8 +1121,20 @@ namespace demfe::dem
                                                               m[j],
                                                               distance,
                                                               1. / distance);
-        const Parameters            &law =
-          one_material ? first : law_table[material[i] * n_kinds + material[j]];
+        // Several materials: the pair's slot parameters word by word, which
+        // GCC gathers (a member of law_table[kind] at an offset it does
+        // not, so the loop stayed scalar: 25-30 % slower steps of the 10k
+        // bed with a second material).
+        Parameters law = first;
+        if constexpr (!one_material)
+        {
+          const int kind =
+            static_cast<int> (material[i] * n_kinds + material[j]);
+          double words[n_words];
+          for (int w = 0; w < n_words; ++w)
+            words[w] = law_words[kind * n_words + w];
+          std::memcpy (&law, words, slot_bytes);
+        }
         History                 h = staged[s].history;
         NormalElasticResult     elastic;
         const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
@@ -2232,15 +2256,21 @@ namespace demfe::dem
       }
     }
 
-    std::vector<Material>                      materials;
-    ContactLawInput                            input;
-    const std::vector<double>                 *temperature = nullptr;
-    std::unique_ptr<core::TimeFunction>        modulus_factor;
-    std::unique_ptr<core::TimeFunction>        mu_factor;
-    Parameters                                 scaled;
-    std::size_t                                n_materials;
-    std::vector<Parameters>                    table;
-    double                                     bond_gap;
+    std::vector<Material>               materials;
+    ContactLawInput                     input;
+    const std::vector<double>          *temperature = nullptr;
+    std::unique_ptr<core::TimeFunction> modulus_factor;
+    std::unique_ptr<core::TimeFunction> mu_factor;
+    Parameters                          scaled;
+    std::size_t                         n_materials;
+    std::vector<Parameters>             table;
+    /// The slots' parameters of each pair of materials as words, for the
+    /// batch loop to gather (clip_tension, after them, is the same for all).
+    std::vector<double>          table_words;
+    static constexpr std::size_t slot_bytes =
+      offsetof (Parameters, clip_tension);
+    static constexpr int n_words = slot_bytes / sizeof (double);
+    double               bond_gap;
     std::vector<laws::BrittleBond::Parameters> bond_table;
     std::vector<laws::BrittleBond::State<dim>> bonds;
     std::vector<laws::BrittleBond::State<dim>> wall_bonds;
