@@ -1592,8 +1592,18 @@ namespace demfe::dem
         const std::size_t until =
           c + 1 == n_chunks ? total : total * (c + 1) / n_chunks;
         const unsigned int first = row;
-        while (row < n_rows && neighbours.row_begin (row) < until)
-          ++row;
+        // The first row that starts at 'until' candidates or later, by
+        // bisection (the rows' starts only grow): walking row by row was
+        // serial work over all particles in every step.
+        unsigned int end_row = n_rows;
+        while (row < end_row)
+        {
+          const unsigned int mid = row + (end_row - row) / 2;
+          if (neighbours.row_begin (mid) < until)
+            row = mid + 1;
+          else
+            end_row = mid;
+        }
         if (c + 1 == n_chunks)
           row = n_rows;
         rows_moved |= first != chunks[c].first_row || row != chunks[c].end_row;
