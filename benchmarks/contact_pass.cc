@@ -2,7 +2,9 @@
 // frozen bed (positions fixed, so the contact set does not change), timed
 // over many steps on one and on two threads. What it reports is the engine's
 // cost per contact, without integration, walls, output or the list builds
-// (one build, at the first pass).
+// (one build, at the first pass). The packing bench's law also runs on a
+// bed of two materials, every other particle of the second (steel-like), so
+// that each contact takes its law from the table of material pairs.
 //
 //   demfe-bench-contact <particle file> [steps]
 
@@ -27,6 +29,8 @@ namespace
   {
     const char     *name;
     ContactLawInput input;
+    /// 1, or 2: particles alternate between the two materials.
+    unsigned int n_materials = 1;
   };
 
   std::vector<Composition>
@@ -36,7 +40,9 @@ namespace
     base.restitution = 0.5;
     base.friction    = 0.5;
     std::vector<Composition> list;
-    const auto add = [&] (const char *name, const ContactLawChoice choice)
+    const auto               add = [&] (const char            *name,
+                          const ContactLawChoice choice,
+                          const unsigned int     n_materials = 1)
     {
       ContactLawInput input = base;
       input.choice          = choice;
@@ -45,7 +51,7 @@ namespace
         input.rolling_resistance_length  = 1e-4;
         input.twisting_resistance_length = 1e-4;
       }
-      list.push_back ({name, input});
+      list.push_back ({name, input, n_materials});
     };
     add ("linear + linear dashpot + coulomb",
          {NormalForceModel::linear,
@@ -57,6 +63,12 @@ namespace
           NormalDampingModel::hunt_crossley,
           TangentialForceModel::mindlin,
           RollingResistanceModel::none});
+    add ("hertz + hunt_crossley + mindlin, two materials",
+         {NormalForceModel::hertz,
+          NormalDampingModel::hunt_crossley,
+          TangentialForceModel::mindlin,
+          RollingResistanceModel::none},
+         2);
     add ("hertz + hunt_crossley + mindlin + rolling",
          {NormalForceModel::hertz,
           NormalDampingModel::hunt_crossley,
@@ -86,26 +98,29 @@ main (int argc, char **argv)
     std::fprintf (stderr, "steps = %s: must be at least 1\n", argv[2]);
     return 1;
   }
-  const std::vector<Material>         materials = {{2500., 5e6, 0.3, 1.}};
+  const std::vector<Material>         materials = {{2500., 5e6, 0.3, 1.},
+                                                   {7800., 2e7, 0.25, 1.}};
   const std::vector<ParticleInput<3>> file =
     read_particle_file<3> (argv[1], "particle file", 1, 0.);
   // Random velocities: at 1 um/s the tangential springs stay below the
   // Coulomb limit over the run (a bed at rest); at 1 mm/s most contacts slip
   // (a flowing bed), which adds the radial return.
-  const auto bed_moving_at = [&] (const double speed)
+  const auto bed_moving_at =
+    [&] (const double speed, const unsigned int n_materials)
   {
     std::mt19937                     rng (1);
     std::normal_distribution<double> velocity (0., speed);
     Particles<3>                     bed;
     for (const ParticleInput<3> &q : file)
     {
+      const unsigned int   m = bed.size () % n_materials;
       dealii::Tensor<1, 3> v, omega;
       for (unsigned int d = 0; d < 3; ++d)
       {
         v[d]     = velocity (rng);
         omega[d] = velocity (rng) / q.radius;
       }
-      bed.add (q.position, q.radius, materials[0].density, 1., 0, v, omega);
+      bed.add (q.position, q.radius, materials[m].density, 1., m, v, omega);
     }
     return bed;
   };
@@ -117,9 +132,11 @@ main (int argc, char **argv)
     for (const double speed : {1e-6, 1e-3})
       for (const unsigned int threads : {1u, 2u})
       {
-        Particles<3>                     p = bed_moving_at (speed);
+        Particles<3>                p = bed_moving_at (speed, c.n_materials);
+        const std::vector<Material> used (materials.begin (),
+                                          materials.begin () + c.n_materials);
         std::unique_ptr<ContactModel<3>> model =
-          make_contact_model<3> (materials, c.input);
+          make_contact_model<3> (used, c.input);
         model->set_neighbour_skin (0.5e-3);
         model->set_threads (threads);
         model->compute (p, {}, 1e-5); // builds the list
