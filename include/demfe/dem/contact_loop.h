@@ -188,28 +188,30 @@ namespace demfe::dem
                             wall_bonds.empty () && !tracking_heat &&
                             !recording && probes.empty () &&
                             temperature == nullptr;
-      if (!threaded)
-        join_chunk_contacts ();
       if (threaded)
       {
         compute_threaded (p, walls, dt);
         ++threaded_steps;
       }
-      else if (bonds.empty () && wall_bonds.empty () && !observing () &&
-               temperature == nullptr && !periodic_any)
-      {
-        if constexpr (Law::batched)
-          compute_batched_pairs (p, walls, dt);
-        else
-        {
-          compute_pairs<true> (p, dt);
-          compute_walls<true> (p, walls, dt);
-        }
-      }
       else
       {
-        compute_pairs<false> (p, dt);
-        compute_walls<false> (p, walls, dt);
+        join_chunk_contacts ();
+        if (bonds.empty () && wall_bonds.empty () && !observing () &&
+            temperature == nullptr && !periodic_any)
+        {
+          if constexpr (Law::batched)
+            compute_batched_pairs (p, walls, dt);
+          else
+          {
+            compute_pairs<true> (p, dt);
+            compute_walls<true> (p, walls, dt);
+          }
+        }
+        else
+        {
+          compute_pairs<false> (p, dt);
+          compute_walls<false> (p, walls, dt);
+        }
       }
       if (surfaces != nullptr && !surfaces->empty ())
         compute_surfaces (p, dt);
@@ -1592,20 +1594,10 @@ namespace demfe::dem
         const std::size_t until =
           c + 1 == n_chunks ? total : total * (c + 1) / n_chunks;
         const unsigned int first = row;
-        // The first row that starts at 'until' candidates or later, by
-        // bisection (the rows' starts only grow): walking row by row was
-        // serial work over all particles in every step.
-        unsigned int end_row = n_rows;
-        while (row < end_row)
-        {
-          const unsigned int mid = row + (end_row - row) / 2;
-          if (neighbours.row_begin (mid) < until)
-            row = mid + 1;
-          else
-            end_row = mid;
-        }
-        if (c + 1 == n_chunks)
-          row = n_rows;
+        // A binary search: walking row by row was serial work over all
+        // particles in every step.
+        row =
+          c + 1 == n_chunks ? n_rows : neighbours.first_row_from (until, row);
         rows_moved |= first != chunks[c].first_row || row != chunks[c].end_row;
         chunks[c].first_row = first;
         chunks[c].end_row   = row;

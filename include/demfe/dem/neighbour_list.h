@@ -6,6 +6,7 @@
 #include <demfe/dem/particles.h>
 #include <demfe/dem/periodic.h>
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -86,6 +87,16 @@ namespace demfe::dem
     row_end (const unsigned int i) const
     {
       return offsets[i + 1];
+    }
+
+    /// The first row from @p first on that starts at index @p candidate of
+    /// neighbours() or later; n_rows() if none does.
+    unsigned int
+    first_row_from (const std::size_t candidate, const unsigned int first) const
+    {
+      return std::lower_bound (
+               offsets.begin () + first, offsets.end () - 1, candidate) -
+             offsets.begin ();
     }
 
     const std::vector<unsigned int> &
