@@ -2,9 +2,11 @@
 // frozen bed (positions fixed, so the contact set does not change), timed
 // over many steps on one and on two threads. What it reports is the engine's
 // cost per contact, without integration, walls, output or the list builds
-// (one build, at the first pass). The packing bench's law also runs on a
-// bed of two materials, every other particle of the second (steel-like), so
-// that each contact takes its law from the table of material pairs.
+// (one build, at the first pass). The pass reads the list's sub-list of a
+// quarter of the skin, the prm's default. The packing bench's law also runs
+// on the whole list (one level), and on a bed of two materials, every other
+// particle of the second (steel-like), so that each contact takes its law
+// from the table of material pairs.
 //
 //   demfe-bench-contact <particle file> [steps]
 
@@ -31,6 +33,9 @@ namespace
     ContactLawInput input;
     /// 1, or 2: particles alternate between the two materials.
     unsigned int n_materials = 1;
+    /// The contact pass's sub-list (NeighbourList): 0.25, the prm's
+    /// default, or 1, none.
+    double inner_fraction = 0.25;
   };
 
   std::vector<Composition>
@@ -42,7 +47,8 @@ namespace
     std::vector<Composition> list;
     const auto               add = [&] (const char            *name,
                           const ContactLawChoice choice,
-                          const unsigned int     n_materials = 1)
+                          const unsigned int     n_materials = 1,
+                          const double           inner_fraction = 0.25)
     {
       ContactLawInput input = base;
       input.choice          = choice;
@@ -51,7 +57,7 @@ namespace
         input.rolling_resistance_length  = 1e-4;
         input.twisting_resistance_length = 1e-4;
       }
-      list.push_back ({name, input, n_materials});
+      list.push_back ({name, input, n_materials, inner_fraction});
     };
     add ("linear + linear dashpot + coulomb",
          {NormalForceModel::linear,
@@ -63,6 +69,13 @@ namespace
           NormalDampingModel::hunt_crossley,
           TangentialForceModel::mindlin,
           RollingResistanceModel::none});
+    add ("hertz + hunt_crossley + mindlin, one-level list",
+         {NormalForceModel::hertz,
+          NormalDampingModel::hunt_crossley,
+          TangentialForceModel::mindlin,
+          RollingResistanceModel::none},
+         1,
+         1.);
     add ("hertz + hunt_crossley + mindlin, two materials",
          {NormalForceModel::hertz,
           NormalDampingModel::hunt_crossley,
@@ -137,7 +150,7 @@ main (int argc, char **argv)
                                           materials.begin () + c.n_materials);
         std::unique_ptr<ContactModel<3>> model =
           make_contact_model<3> (used, c.input);
-        model->set_neighbour_skin (0.5e-3);
+        model->set_neighbour_skin (0.5e-3, c.inner_fraction);
         model->set_threads (threads);
         model->compute (p, {}, 1e-5); // builds the list
         dealii::Timer timer;

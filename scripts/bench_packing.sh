@@ -134,13 +134,14 @@ PRM
   /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" "$DIR/demfe.anon" \
     /usr/bin/time -v "$DEMFE" "$DIR/bed_$N.prm" >"$DIR/demfe.log" 2>"$DIR/demfe.time" ||
     { cat "$DIR/demfe.log" "$DIR/demfe.time" >&2; die "demfe failed for N = $N"; }
-  read -r D_RATE D_CONTACTS D_ZMAX D_BUILDS < <(/usr/bin/python3 - "$DIR/demfe/summary.json" <<'PY'
+  read -r D_RATE D_CONTACTS D_ZMAX D_BUILDS D_FILTERS < <(/usr/bin/python3 - "$DIR/demfe/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 n = s["number_of_particles"]
 print(s["particle_steps_per_second"],
       2.0 * s["final_contacts"]["particle_particle"] / n,
-      s["centre_extent"]["upper"][2], s["neighbour_list"]["builds"])
+      s["centre_extent"]["upper"][2], s["neighbour_list"]["builds"],
+      s["neighbour_list"]["filters"])
 PY
 )
   D_RSS=$(peak_mb "$DIR/demfe.time")
@@ -178,8 +179,8 @@ PRM
   L_RSS=$(peak_mb "$DIR/liggghts.time")
   L_ANON=$(anon_mb "$DIR/liggghts.anon")
 
-  printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s\n' \
-    "$N" "$STEPS" "$D_RATE" "$D_RSS" "$D_ANON" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS"
+  printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s list_filters=%s\n' \
+    "$N" "$STEPS" "$D_RATE" "$D_RSS" "$D_ANON" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS" "$D_FILTERS"
   printf 'demfe    N=%s threads=%s particle_steps_per_second=%.4g\n' "$N" "$THREADS" "$T_RATE"
   printf 'liggghts N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f\n' \
     "$N" "$STEPS" "$L_RATE" "$L_RSS" "$L_ANON" "$L_CONTACTS" "$L_ZMAX"

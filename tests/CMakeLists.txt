@@ -81,6 +81,7 @@ demfe_bad_prm(bad_function "Particle 0/Force' = 'sin\\(t; 0; 0'" "function of t"
 demfe_bad_prm(wrong_components "Particle 0/Position' = '0, 0'" "exactly 3")
 demfe_bad_prm(material_index "Particle 0/Material' = 3" "\\[0, 0\\]")
 demfe_bad_prm(negative_skin "Contact detection/Skin' = -0.001" "\\[0, inf\\)")
+demfe_bad_prm(inner_skin_fraction "Contact detection/Inner skin fraction' = 1.5" "\\(0, 1\\]")
 demfe_bad_prm(particle_file_radius "Particle file' = '.*particle_file_radius.csv', line 3: radius = 0 " "\\(0, inf\\)")
 demfe_bad_prm(wall_angular_velocity "Walls/Wall 0/Angular velocity' = '0; 1'" "3 components")
 demfe_bad_prm(box_velocity "Walls/Box velocity' = '0; 0; sin\\(t'" "function of t")

@@ -12,13 +12,66 @@
 
 namespace demfe::dem
 {
+  namespace
+  {
+    /// Rows 0 to n into the CSR @p offsets (n + 1 zeros) and @p list (empty)
+    /// by @p fill_rows (first, last, rows), which writes the rows [first,
+    /// last) into rows and each row's end relative to rows into
+    /// offsets[i + 1]. Blocks of rows on the threads, each into its own
+    /// list, joined in block order: the list is the same on any number of
+    /// threads.
+    template <typename FillRows>
+    void
+    rows_in_blocks (const unsigned int         n,
+                    const FillRows            &fill_rows,
+                    std::vector<std::size_t>  &offsets,
+                    std::vector<unsigned int> &list)
+    {
+      constexpr unsigned int                 block = 512;
+      std::vector<std::vector<unsigned int>> block_rows (
+        n_particle_blocks (n, block));
+      for_each_particle_block (n,
+                               block,
+                               [&] (const unsigned int b,
+                                    const unsigned int first,
+                                    const unsigned int last)
+                               { fill_rows (first, last, block_rows[b]); });
+      for (unsigned int b = 0; b < block_rows.size (); ++b)
+      {
+        const std::size_t base = list.size ();
+        list.insert (list.end (), block_rows[b].begin (), block_rows[b].end ());
+        for (unsigned int i = b * block; i < std::min ((b + 1) * block, n); ++i)
+          offsets[i + 1] += base;
+      }
+    }
+  } // namespace
+
   template <int dim>
-  NeighbourList<dim>::NeighbourList (const double skin)
+  NeighbourList<dim>::NeighbourList (const double skin,
+                                     const double inner_fraction)
       : skin_distance (skin)
+      , inner_fraction (inner_fraction)
   {
     AssertThrow (skin >= 0. && std::isfinite (skin),
                  dealii::ExcMessage ("internal: negative neighbour skin"));
+    AssertThrow (inner_fraction > 0. && inner_fraction <= 1.,
+                 dealii::ExcMessage ("internal: inner skin fraction " +
+                                     core::format_number (inner_fraction) +
+                                     " outside (0, 1]"));
+    built.skin    = skin;
+    filtered.skin = inner_fraction * skin;
     offsets.push_back (0);
+  }
+
+  template <int dim>
+  void
+  NeighbourList<dim>::Reference::take (const Particles<dim> &p)
+  {
+    position      = p.position;
+    radius        = p.radius;
+    motion_bound  = 0.;
+    bounded_steps = 0;
+    bounded       = true;
   }
 
   template <int dim>
@@ -32,15 +85,16 @@ namespace demfe::dem
   void
   NeighbourList<dim>::set_periodic (const PeriodicBoundaries<dim> &b)
   {
-    periodic = b;
-    builds   = 0; // rebuild at the next update
-    bounded  = false;
-    built_position.clear ();
+    periodic      = b;
+    builds        = 0; // rebuild at the next update
+    built.bounded = false;
+    built.position.clear ();
   }
 
   template <int dim>
   bool
   NeighbourList<dim>::needs_rebuild (const Particles<dim> &p,
+                                     const Reference      &r,
                                      double               &largest_share) const
   {
     // The two largest shares bound what any pair can have closed. Blocks
@@ -71,8 +125,8 @@ namespace demfe::dem
         for (unsigned int i = begin; i < end; ++i)
           // A particle wrapped across a periodic face moved by its image.
           l.add (
-            periodic.minimum_image (p.position[i] - built_position[i]).norm () +
-            std::max (0., p.radius[i] - built_radius[i]));
+            periodic.minimum_image (p.position[i] - r.position[i]).norm () +
+            std::max (0., p.radius[i] - r.radius[i]));
         largest[b] = l;
       });
     Largest all;
@@ -85,7 +139,7 @@ namespace demfe::dem
     largest_share = first;
     // A relative margin for the round-off of the distances; with a zero
     // skin any motion rebuilds.
-    return first + second > skin_distance * (1. - 1e-10);
+    return first + second > r.skin * (1. - 1e-10);
   }
 
   template <int dim>
@@ -94,23 +148,49 @@ namespace demfe::dem
   {
     AssertThrow (distance >= 0.,
                  dealii::ExcMessage ("internal: negative motion bound"));
-    motion_bound += distance;
-    ++bounded_steps;
+    for (Reference *r : {&built, &filtered})
+    {
+      r->motion_bound += distance;
+      ++r->bounded_steps;
+    }
     bound_given = true;
   }
 
   template <int dim>
   bool
-  NeighbourList<dim>::within_motion_bound () const
+  NeighbourList<dim>::within_motion_bound (const Reference &r) const
   {
     // A drift rounds each coordinate by up to half an ulp of its value,
     // which the bound of the speeds does not see; the sum of the bounds
     // rounds too.
     const double eps = std::numeric_limits<double>::epsilon ();
     const double round_off =
-      4. * eps * bounded_steps * (coordinate_scale + motion_bound) +
-      1e-9 * motion_bound;
-    return 2. * (motion_bound + round_off) < skin_distance * (1. - 1e-10);
+      4. * eps * r.bounded_steps * (coordinate_scale + r.motion_bound) +
+      1e-9 * r.motion_bound;
+    return 2. * (r.motion_bound + round_off) < r.skin * (1. - 1e-10);
+  }
+
+  template <int dim>
+  bool
+  NeighbourList<dim>::still_in_reach (const Particles<dim> &p,
+                                      Reference            &r) const
+  {
+    // A settled bed moves far less than the skin between builds: the
+    // bound then spares the pass over every particle.
+    if (r.bounded && within_motion_bound (r))
+    {
+      ++r.spared_checks;
+      return true;
+    }
+    double largest_share = 0.;
+    if (needs_rebuild (p, r, largest_share))
+      return false;
+    // The pass measured every share: the largest bounds every displacement
+    // from now on (its own round-off is in the 1e-9).
+    r.motion_bound  = largest_share;
+    r.bounded_steps = 0;
+    r.bounded       = true;
+    return true;
   }
 
   template <int dim>
@@ -121,28 +201,26 @@ namespace demfe::dem
   {
     // The list still describes these particles.
     const bool current =
-      !stale && builds > 0 && p.size () == built_position.size ();
-    // A settled bed moves far less than the skin between builds: the
-    // bound then spares the pass over every particle.
-    bounded     = bounded && bound_given;
-    bound_given = false;
-    if (current && bounded && within_motion_bound ())
+      !stale && builds > 0 && p.size () == built.position.size ();
+    built.bounded    = built.bounded && bound_given;
+    filtered.bounded = filtered.bounded && bound_given;
+    bound_given      = false;
+    ++updates;
+    if (!current)
     {
-      ++spared_checks;
-      return false;
+      build (p, extra_pairs);
+      return true;
     }
-    double largest_share = 0.;
-    if (current && !needs_rebuild (p, largest_share))
+    if (!still_in_reach (p, built))
     {
-      // The pass measured every share: the largest bounds every
-      // displacement from now on (its own round-off is in the 1e-9).
-      motion_bound  = largest_share;
-      bounded_steps = 0;
-      bounded       = true;
-      return false;
+      // A sub-list renewed every step or two costs more than it saves.
+      inner_wanted = updates >= 3. / inner_fraction;
+      build (p, extra_pairs);
+      return true;
     }
-    build (p, extra_pairs);
-    return true;
+    if (with_inner && !still_in_reach (p, filtered))
+      filter (p);
+    return false;
   }
 
   template <int dim>
@@ -152,18 +230,20 @@ namespace demfe::dem
     const std::vector<std::pair<unsigned int, unsigned int>> &extra_pairs)
   {
     ++builds;
-    stale                = false;
-    motion_bound         = 0.;
-    bounded_steps        = 0;
-    bounded              = true;
-    bound_given          = false;
+    stale       = false;
+    bound_given = false;
+    updates     = 0;
+    built.take (p);
+    with_inner = inner_fraction < 1. && skin_distance > 0. &&
+                 extra_pairs.empty () && inner_wanted;
     const unsigned int n = p.size ();
-    built_position       = p.position;
-    built_radius         = p.radius;
-    offsets.assign (n + 1, 0);
-    list.clear ();
+    built_offsets.assign (n + 1, 0);
+    built_list.clear ();
     if (n == 0)
     {
+      offsets.swap (built_offsets);
+      list.swap (built_list);
+      with_inner = false;
       if (with_first_rows)
         build_first_rows ();
       return;
@@ -363,34 +443,49 @@ namespace demfe::dem
         if (with_extra)
           rows.erase (std::unique (rows.begin () + row, rows.end ()),
                       rows.end ());
+        built_offsets[i + 1] = rows.size ();
+      }
+    };
+    rows_in_blocks (n, fill_rows, built_offsets, built_list);
+    if (with_inner)
+      filter (p);
+    else
+    {
+      offsets.swap (built_offsets);
+      list.swap (built_list);
+      if (with_first_rows)
+        build_first_rows ();
+    }
+  }
+
+  template <int dim>
+  void
+  NeighbourList<dim>::filter (const Particles<dim> &p)
+  {
+    ++filters;
+    filtered.take (p);
+    const unsigned int n = p.size ();
+    offsets.assign (n + 1, 0);
+    list.clear ();
+    const auto fill_rows = [&] (const unsigned int         first,
+                                const unsigned int         last,
+                                std::vector<unsigned int> &rows)
+    {
+      rows.clear ();
+      for (unsigned int i = first; i < last; ++i)
+      {
+        for (std::size_t c = built_offsets[i]; c < built_offsets[i + 1]; ++c)
+        {
+          const unsigned int j     = built_list[c];
+          const double       reach = p.radius[i] + p.radius[j] + filtered.skin;
+          if (periodic.minimum_image (p.position[j] - p.position[i])
+                .norm_square () < reach * reach)
+            rows.push_back (j);
+        }
         offsets[i + 1] = rows.size ();
       }
     };
-    // Blocks of rows on the threads, each into its own list, joined in
-    // block order: the list is the same on any number of threads.
-    constexpr unsigned int                 block    = 512;
-    const unsigned int                     n_blocks = (n + block - 1) / block;
-    std::vector<std::vector<unsigned int>> block_rows (n_blocks);
-    dealii::parallel::apply_to_subranges (
-      0u,
-      n_blocks,
-      [&] (const unsigned int begin, const unsigned int end)
-      {
-        for (unsigned int b = begin; b < end; ++b)
-          fill_rows (b * block,
-                     std::min<unsigned int> ((b + 1) * block, n),
-                     block_rows[b]);
-      },
-      1);
-    for (unsigned int b = 0; b < n_blocks; ++b)
-    {
-      const std::size_t base = list.size ();
-      list.insert (list.end (), block_rows[b].begin (), block_rows[b].end ());
-      for (unsigned int i = b * block;
-           i < std::min<unsigned int> ((b + 1) * block, n);
-           ++i)
-        offsets[i + 1] += base;
-    }
+    rows_in_blocks (n, fill_rows, offsets, list);
     if (with_first_rows)
       build_first_rows ();
   }

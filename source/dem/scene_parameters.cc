@@ -776,6 +776,17 @@ namespace demfe::dem
       "have closed it (displacement plus radius growth); 0: rebuilt whenever "
       "a particle moved. A tenth to a half of the typical radius is usual.");
     prm.declare_entry (
+      "Inner skin fraction",
+      "0.25",
+      Double (),
+      "In (0, 1]: the contact pass reads the pairs of the neighbour list "
+      "within this fraction of the skin, filtered from the list without a "
+      "cell search and again when particles may have closed that smaller "
+      "gap: about one candidate per contact in a slow bed instead of two. A "
+      "list that follows one that lived fewer than 3 / fraction steps (a "
+      "fast flow), and a list with bonds, have none. 1: the pass reads the "
+      "whole list. The contacts are the same either way.");
+    prm.declare_entry (
       "Sort particles",
       "false",
       Bool (),
@@ -1358,6 +1369,8 @@ namespace demfe::dem
     {
       PrmScope d (prm, "Contact detection");
       s.neighbour_skin = d.get_double ("Skin", Range::non_negative ());
+      s.inner_skin_fraction =
+        d.get_double ("Inner skin fraction", Range::left_open (0., 1.));
       s.sort_particles = d.get_bool ("Sort particles");
     }
     {

@@ -536,7 +536,7 @@ namespace demfe::dem
     }
 
     contacts = make_contact_model<dim> (p.materials, p.contact_law);
-    contacts->set_neighbour_skin (p.neighbour_skin);
+    contacts->set_neighbour_skin (p.neighbour_skin, p.inner_skin_fraction);
     threads = p.threads == 0 ? dealii::MultithreadInfo::n_cores () : p.threads;
     dealii::MultithreadInfo::set_thread_limit (threads);
     contacts->set_threads (threads);
@@ -1514,7 +1514,9 @@ namespace demfe::dem
     summary["threaded_surface_steps"] = contacts.n_threaded_surface_steps ();
     summary["neighbour_list"]         = {
               {"skin", s.neighbour_skin},
+              {"inner_skin_fraction", s.inner_skin_fraction},
               {"builds", contacts.n_neighbour_builds ()},
+              {"filters", contacts.n_neighbour_filters ()},
               {"checks_spared_by_motion_bound", contacts.n_spared_neighbour_checks ()}};
     summary["final_contacts"] = {
       {"particle_particle", contacts.n_pair_contacts ()},

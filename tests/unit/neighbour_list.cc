@@ -13,6 +13,10 @@
 // rebuild at exactly the same steps as the one that checks every particle,
 // while most of its checks are spared; every 50th step it is told nothing
 // and must fall back to the check until its next build.
+// A list with a sub-list of a quarter of the skin, in the same runs, must
+// give the same contact sets, rows within those of the one-level list,
+// first rows that are the lowest rows listing each particle, and rebuild at
+// the same steps; in a fast gas only its first list may have a sub-list.
 // The walls in reach (wall_reach.h) must, at every step, include every wall
 // a particle touches (reference: all particle-wall pairs with
 // closest_point distance < r; tolerance: none) for the box faces, an
@@ -114,9 +118,6 @@ namespace
     return p;
   }
 
-  /// The faces of the box [0, side]^dim, an oblique plane through its
-  /// centre, a cylinder (a circle in 2D) holding the particles, and a post
-  /// that the caller translates, last.
   /// Whether first_row (k) is the lowest row listing k, or k: the first
   /// row that lists k in a scan from row 0 up.
   template <int dim>
@@ -135,6 +136,25 @@ namespace
     return true;
   }
 
+  /// Whether every row of @p sub is within the same row of @p whole.
+  template <int dim>
+  bool
+  rows_within (const NeighbourList<dim> &sub, const NeighbourList<dim> &whole)
+  {
+    if (sub.n_rows () != whole.n_rows ())
+      return false;
+    for (unsigned int i = 0; i < sub.n_rows (); ++i)
+      if (!std::includes (whole.neighbours ().begin () + whole.row_begin (i),
+                          whole.neighbours ().begin () + whole.row_end (i),
+                          sub.neighbours ().begin () + sub.row_begin (i),
+                          sub.neighbours ().begin () + sub.row_end (i)))
+        return false;
+    return true;
+  }
+
+  /// The faces of the box [0, side]^dim, an oblique plane through its
+  /// centre, a cylinder (a circle in 2D) holding the particles, and a post
+  /// that the caller translates, last.
   template <int dim>
   std::vector<Wall<dim>>
   test_walls (const double side)
@@ -235,8 +255,18 @@ namespace
     const bool         bounded = c.growth == 0.;
     NeighbourList<dim> bounded_list (skin);
     bounded_list.set_periodic (periodic);
-    unsigned int           different_builds = 0;
-    std::vector<Wall<dim>> walls            = test_walls<dim> (side);
+    unsigned int different_builds = 0;
+    // A list with a sub-list of a quarter of the skin, told the motion
+    // bound as bounded_list is.
+    NeighbourList<dim> inner_list (skin, 0.25);
+    inner_list.set_periodic (periodic);
+    inner_list.keep_first_rows (true);
+    unsigned int           inner_mismatched       = 0;
+    unsigned int           inner_different_builds = 0;
+    unsigned int           inner_not_within       = 0;
+    unsigned int           inner_wrong_first_rows = 0;
+    std::size_t            inner_candidates = 0, candidates = 0;
+    std::vector<Wall<dim>> walls = test_walls<dim> (side);
     WallReach<dim>         reach;
     WallTally              wall_tally;
     unsigned int           mismatched_steps = 0;
@@ -249,12 +279,19 @@ namespace
       const bool rebuilt = list.update (p, {});
       if (bounded && bounded_list.update (p, {}) != rebuilt)
         ++different_builds;
+      inner_different_builds += inner_list.update (p, {}) != rebuilt;
       reach.update (p, walls, skin, rebuilt, periodic, false);
       tally_walls (p, walls, reach, rebuilt, wall_tally);
       walls.back ().point[0] += 0.01 * skin;
       const Pairs reference = brute_force_contacts (p, periodic);
       if (listed_contacts (p, list, well_formed, periodic) != reference)
         ++mismatched_steps;
+      inner_mismatched +=
+        listed_contacts (p, inner_list, well_formed, periodic) != reference;
+      inner_not_within += !rows_within (inner_list, list);
+      inner_wrong_first_rows += !first_rows_match (inner_list);
+      inner_candidates += inner_list.neighbours ().size ();
+      candidates += list.neighbours ().size ();
       if (rebuilt && !first_rows_match (list))
         ++wrong_first_rows;
       contacts += reference.size ();
@@ -276,7 +313,10 @@ namespace
         periodic.wrap (p.position[i]);
       }
       if (bounded && step % 50 != 49)
+      {
         bounded_list.bound_motion (fastest);
+        inner_list.bound_motion (fastest);
+      }
     }
     std::ostringstream name;
     name << dim << "D, N = " << c.n << ", size ratio 1:" << c.size_ratio
@@ -333,10 +373,80 @@ namespace
       check.is_true (name.str () + ": the motion bound spared checks",
                      bounded_list.n_spared_checks () > 0);
     }
+    std::cout << "    sub-list of a quarter of the skin: "
+              << inner_list.n_filters () << " filters, "
+              << double (inner_candidates) / candidates << " of the candidates"
+              << std::endl;
+    check.absolute (name.str () + ", sub-list: steps whose contact set "
+                                  "differs from brute force",
+                    inner_mismatched,
+                    0.,
+                    0.);
+    check.absolute (name.str () + ", sub-list: steps with a row not within "
+                                  "the one-level list's row",
+                    inner_not_within,
+                    0.,
+                    0.);
+    check.absolute (name.str () + ", sub-list: steps whose first rows are "
+                                  "not the lowest rows listing the particle",
+                    inner_wrong_first_rows,
+                    0.,
+                    0.);
+    check.absolute (name.str () + ", sub-list: steps where it rebuilt "
+                                  "differently from the one-level list",
+                    inner_different_builds,
+                    0.,
+                    0.);
     // Reused between builds, yet rebuilt often enough to test rebuilds.
     check.is_true (name.str () + ": rebuilt more than 5 times, fewer than "
                                  "half the steps",
                    list.n_builds () > 5 && 2 * list.n_builds () < c.steps);
+  }
+
+  /// A fast gas (steps of up to a sixth of the skin): every list lives a
+  /// few updates, fewer than 3 / fraction = 12, so only the first has a
+  /// sub-list, and the contact set stays that of brute force.
+  template <int dim>
+  void
+  check_fast_flow (testing::Checker &check)
+  {
+    std::mt19937                           rng (11);
+    std::uniform_real_distribution<double> unit (-1., 1.);
+    double                                 side = 0.;
+    Particles<dim> p    = random_particles<dim> ({1500, 1., 0., 1}, rng, side);
+    const double   skin = 0.5e-3;
+    for (unsigned int i = 0; i < p.size (); ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        p.velocity[i][d] = 0.1 * skin * unit (rng);
+    NeighbourList<dim> list (skin, 0.25);
+    unsigned int       mismatched               = 0;
+    std::size_t        filters_at_first_rebuild = 0;
+    bool               well_formed              = true;
+    for (unsigned int step = 0; step < 100; ++step)
+    {
+      if (list.update (p, {}) && step > 0 && filters_at_first_rebuild == 0)
+        filters_at_first_rebuild = list.n_filters ();
+      mismatched +=
+        listed_contacts (p, list, well_formed) != brute_force_contacts (p);
+      for (unsigned int i = 0; i < p.size (); ++i)
+        p.position[i] += p.velocity[i];
+    }
+    const std::string name =
+      std::to_string (dim) + "D fast gas, sub-list of a quarter of the skin";
+    std::cout << "  " << name << ": " << list.n_builds () << " builds, "
+              << list.n_filters () << " filters (" << filters_at_first_rebuild
+              << " by the first rebuild)" << std::endl;
+    check.absolute (name + ": steps whose contact set differs from brute "
+                           "force",
+                    mismatched,
+                    0.,
+                    0.);
+    check.is_true (name + ": rebuilt more than 20 times",
+                   list.n_builds () > 20);
+    check.absolute (name + ": filters after the first rebuild",
+                    list.n_filters () - filters_at_first_rebuild,
+                    0.,
+                    0.);
   }
 
   /// A periodic box only 2.2 cell edges across: two cells per axis, which
@@ -516,7 +626,7 @@ namespace
     input.choice.damping = NormalDampingModel::none;
     std::unique_ptr<ContactModel<dim>> model =
       make_contact_model<dim> (materials, input);
-    model->set_neighbour_skin (0.5e-3);
+    model->set_neighbour_skin (0.5e-3, 0.25);
     model->set_periodic (periodic);
     std::uniform_real_distribution<double> unit (-1., 1.);
     unsigned int                           mismatched = 0;
@@ -573,6 +683,8 @@ main ()
         check_worst_cases<2> (check, growing);
         check_worst_cases<3> (check, growing);
       }
+      check_fast_flow<2> (check);
+      check_fast_flow<3> (check);
       check_two_cells<2> (check);
       check_two_cells<3> (check);
       check_extra_pairs (check);

@@ -290,9 +290,9 @@ namespace demfe::dem
     }
 
     void
-    set_neighbour_skin (const double skin) override
+    set_neighbour_skin (const double skin, const double inner_fraction) override
     {
-      neighbours = NeighbourList<dim> (skin);
+      neighbours = NeighbourList<dim> (skin, inner_fraction);
       neighbours.set_periodic (periodic);
       neighbours.keep_first_rows (n_threads > 1);
     }
@@ -406,6 +406,12 @@ namespace demfe::dem
     n_spared_neighbour_checks () const override
     {
       return neighbours.n_spared_checks ();
+    }
+
+    std::size_t
+    n_neighbour_filters () const override
+    {
+      return neighbours.n_filters ();
     }
 
     std::size_t

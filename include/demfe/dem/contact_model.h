@@ -140,9 +140,10 @@ namespace demfe::dem
                   const std::vector<Wall<dim>> &walls) = 0;
 
     /// Verlet skin of the contact detection [m] (section 9); 0, the default,
-    /// rebuilds the neighbour list whenever a particle moved.
+    /// rebuilds the neighbour list whenever a particle moved. The contact
+    /// pass reads the pairs within @p inner_fraction of it (NeighbourList).
     virtual void
-    set_neighbour_skin (const double skin) = 0;
+    set_neighbour_skin (const double skin, const double inner_fraction) = 0;
 
     /// Every centre moved by at most @p distance since the last compute()
     /// and no radius changed: the neighbour list may skip its check
@@ -180,6 +181,10 @@ namespace demfe::dem
     /// Steps whose neighbour-list check the motion bound spared so far.
     virtual std::size_t
     n_spared_neighbour_checks () const = 0;
+
+    /// Sub-lists the neighbour list filtered for the contact pass so far.
+    virtual std::size_t
+    n_neighbour_filters () const = 0;
 
     /// Bonds created, and bonds broken so far.
     virtual std::size_t

@@ -30,6 +30,16 @@ namespace demfe::dem
    * particles on the threads, each block into its own list, and joined in
    * block order: the list does not depend on the thread count.
    *
+   * With an inner skin fraction f < 1 the rows hold a sub-list: the pairs of
+   * the list above within f times the skin at the last filtering, taken
+   * from that list without a cell search and renewed when a pair may have
+   * closed f times the skin, by the same test. A bed that barely moves then
+   * reads about one candidate per contact instead of two (d = 2 mm, skin
+   * 0.5 mm: (2.5 / 2)^3 = 1.95, f = 1/4: 1.2), while the cells are searched
+   * as rarely as the skin allows. A list that follows one that lived fewer
+   * than 3 / f updates (a fast flow, where the sub-list would be renewed
+   * every step or two) and a list with extra pairs have no sub-list.
+   *
    * With periodic boundaries the cells tile the periodic extent and wrap
    * around it, and distances and displacements are minimum images
    * (periodic.h); an axis of fewer than three cells is searched whole, so
@@ -43,7 +53,10 @@ namespace demfe::dem
   template <int dim> class NeighbourList
   {
   public:
-    explicit NeighbourList (const double skin = 0.);
+    /// @p inner_fraction in (0, 1]: the sub-list's skin over @p skin; 1:
+    /// no sub-list.
+    explicit NeighbourList (const double skin           = 0.,
+                            const double inner_fraction = 1.);
 
     double
     skin () const;
@@ -52,10 +65,12 @@ namespace demfe::dem
     void
     set_periodic (const PeriodicBoundaries<dim> &b);
 
-    /// Rebuild if a pair may have come into reach since the last build.
-    /// @p extra_pairs, (i, j)-sorted with i < j, are added to the list on a
-    /// rebuild whatever their distance (bonds that act beyond contact).
-    /// Returns true when it rebuilt.
+    /// Rebuild if a pair may have come into reach since the last build;
+    /// else renew the sub-list if a pair may have come into its reach since
+    /// it was filtered. @p extra_pairs, (i, j)-sorted with i < j, are added to
+    /// the list on a rebuild whatever their distance (bonds that act beyond
+    /// contact). Returns true when it rebuilt (not when it renewed the
+    /// sub-list).
     bool
     update (
       const Particles<dim>                                     &p,
@@ -117,11 +132,20 @@ namespace demfe::dem
       return builds;
     }
 
-    /// Updates that the motion bound spared the check of every particle.
+    /// Updates that the motion bound spared the check of every particle
+    /// against the last build.
     std::size_t
     n_spared_checks () const
     {
-      return spared_checks;
+      return built.spared_checks;
+    }
+
+    /// Sub-lists filtered from the list, one per build that has one and one
+    /// per renewal.
+    std::size_t
+    n_filters () const
+    {
+      return filters;
     }
 
     /// Keep first_row () from the next build on.
@@ -143,29 +167,71 @@ namespace demfe::dem
     }
 
   private:
-    /// Whether a pair of a current list may have come into reach;
-    /// @p largest_share: the largest displacement plus radius growth.
-    bool
-    needs_rebuild (const Particles<dim> &p, double &largest_share) const;
+    /// The state a list was made from (the build, or the sub-list's
+    /// filtering) and a bound of every centre's displacement since: the
+    /// largest share at the last check plus the bounds given since, and
+    /// their number; valid while every update() since had one (bounded).
+    struct Reference
+    {
+      double                          skin = 0.;
+      std::vector<dealii::Point<dim>> position;
+      std::vector<double>             radius;
+      double                          motion_bound  = 0.;
+      unsigned int                    bounded_steps = 0;
+      bool                            bounded       = false;
+      /// Checks that the bound spared.
+      std::size_t spared_checks = 0;
 
-    /// Whether motion_bound keeps every pair's closing below the skin,
-    /// round-off included.
+      void
+      take (const Particles<dim> &p);
+    };
+
+    /// Whether no pair can have closed the skin of @p r since it was taken:
+    /// by its motion bound, else by a check of every particle, which then
+    /// sets the bound.
     bool
-    within_motion_bound () const;
+    still_in_reach (const Particles<dim> &p, Reference &r) const;
+
+    /// Whether a pair may have closed the skin of @p r; @p largest_share:
+    /// the largest displacement plus radius growth since it was taken.
+    bool
+    needs_rebuild (const Particles<dim> &p,
+                   const Reference      &r,
+                   double               &largest_share) const;
+
+    /// Whether the motion bound of @p r keeps every pair's closing below
+    /// its skin, round-off included.
+    bool
+    within_motion_bound (const Reference &r) const;
+
+    /// The sub-list of the built rows into the rows, from the current
+    /// positions.
+    void
+    filter (const Particles<dim> &p);
 
     void
     build_first_rows ();
 
     double                  skin_distance;
+    double                  inner_fraction;
     PeriodicBoundaries<dim> periodic;
 
-    /// State at the last build.
-    std::vector<dealii::Point<dim>> built_position;
-    std::vector<double>             built_radius;
+    Reference built;
+    Reference filtered;
 
-    /// CSR rows of the list.
+    /// CSR rows of the list that the accessors give: the sub-list when the
+    /// list has one, else the built list itself.
     std::vector<std::size_t>  offsets;
     std::vector<unsigned int> list;
+    /// The built rows while there is a sub-list (else swapped into
+    /// offsets and list, and only their storage is reused).
+    std::vector<std::size_t>  built_offsets;
+    std::vector<unsigned int> built_list;
+    bool                      with_inner = false;
+    /// Whether the next build that follows from motion has a sub-list: the
+    /// list before it lived long enough. Updates since the last build.
+    bool         inner_wanted = true;
+    unsigned int updates      = 0;
 
     /// Linked cells, reused between builds: particles sorted by cell, and
     /// where each cell starts in that order.
@@ -176,17 +242,11 @@ namespace demfe::dem
     bool                      with_first_rows = false;
     std::vector<unsigned int> first_rows;
 
-    std::size_t builds = 0;
-    bool        stale  = false;
+    std::size_t builds  = 0;
+    std::size_t filters = 0;
+    bool        stale   = false;
 
-    /// A bound of every centre's displacement since the build: the largest
-    /// share at the last check plus the bounds given since, and their
-    /// number; valid while every update() since had one (bounded).
-    double       motion_bound  = 0.;
-    unsigned int bounded_steps = 0;
-    bool         bounded       = false;
-    bool         bound_given   = false;
-    std::size_t  spared_checks = 0;
+    bool bound_given = false;
     /// The largest coordinate magnitude at the build, which sets the
     /// round-off of a drift.
     double coordinate_scale = 0.;

@@ -181,6 +181,8 @@ namespace demfe::dem
 
     /// Verlet skin of the neighbour list [m] (section 9).
     double neighbour_skin;
+    /// The skin of the contact pass's sub-list over neighbour_skin; 1: none.
+    double inner_skin_fraction;
     /// Reorder the particles present at t = 0 by cells (spatial_order()).
     bool sort_particles;
     /// Threads of the pair loop; 0: one per core.
