@@ -377,26 +377,16 @@ namespace
               << inner_list.n_filters () << " filters, "
               << double (inner_candidates) / candidates << " of the candidates"
               << std::endl;
-    check.absolute (name.str () + ", sub-list: steps whose contact set "
-                                  "differs from brute force",
-                    inner_mismatched,
-                    0.,
-                    0.);
-    check.absolute (name.str () + ", sub-list: steps with a row not within "
-                                  "the one-level list's row",
-                    inner_not_within,
-                    0.,
-                    0.);
-    check.absolute (name.str () + ", sub-list: steps whose first rows are "
-                                  "not the lowest rows listing the particle",
-                    inner_wrong_first_rows,
-                    0.,
-                    0.);
-    check.absolute (name.str () + ", sub-list: steps where it rebuilt "
-                                  "differently from the one-level list",
-                    inner_different_builds,
-                    0.,
-                    0.);
+    const std::pair<const char *, unsigned int> sub_list_failures[] = {
+      {"steps whose contact set differs from brute force", inner_mismatched},
+      {"steps with a row not within the one-level list's row",
+       inner_not_within},
+      {"steps whose first rows are not the lowest rows listing the particle",
+       inner_wrong_first_rows},
+      {"steps where it rebuilt differently from the one-level list",
+       inner_different_builds}};
+    for (const auto &[what, count] : sub_list_failures)
+      check.absolute (name.str () + ", sub-list: " + what, count, 0., 0.);
     // Reused between builds, yet rebuilt often enough to test rebuilds.
     check.is_true (name.str () + ": rebuilt more than 5 times, fewer than "
                                  "half the steps",
