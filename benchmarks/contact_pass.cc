@@ -64,24 +64,13 @@ namespace
           NormalDampingModel::linear,
           TangentialForceModel::coulomb,
           RollingResistanceModel::none});
-    add ("hertz + hunt_crossley + mindlin (packing bench)",
-         {NormalForceModel::hertz,
-          NormalDampingModel::hunt_crossley,
-          TangentialForceModel::mindlin,
-          RollingResistanceModel::none});
-    add ("hertz + hunt_crossley + mindlin, one-level list",
-         {NormalForceModel::hertz,
-          NormalDampingModel::hunt_crossley,
-          TangentialForceModel::mindlin,
-          RollingResistanceModel::none},
-         1,
-         1.);
-    add ("hertz + hunt_crossley + mindlin, two materials",
-         {NormalForceModel::hertz,
-          NormalDampingModel::hunt_crossley,
-          TangentialForceModel::mindlin,
-          RollingResistanceModel::none},
-         2);
+    const ContactLawChoice packing = {NormalForceModel::hertz,
+                                      NormalDampingModel::hunt_crossley,
+                                      TangentialForceModel::mindlin,
+                                      RollingResistanceModel::none};
+    add ("hertz + hunt_crossley + mindlin (packing bench)", packing);
+    add ("hertz + hunt_crossley + mindlin, one-level list", packing, 1, 1.);
+    add ("hertz + hunt_crossley + mindlin, two materials", packing, 2);
     add ("hertz + hunt_crossley + mindlin + rolling",
          {NormalForceModel::hertz,
           NormalDampingModel::hunt_crossley,
