@@ -960,6 +960,9 @@ namespace demfe::dem
     /// vector loop, few enough that the batch stays in the L1 cache.
     static constexpr std::size_t batch_size = 128;
 
+    /// How many candidates (or last contacts) ahead stage_rows() fetches.
+    static constexpr std::size_t prefetch_distance = 16;
+
     /// The touching candidates of a batch's rows before their histories are
     /// merged: rows, partners and squared centre distances (eq. 18).
     struct Staging
@@ -1001,6 +1004,7 @@ namespace demfe::dem
     {
       const unsigned int *__restrict candidates =
         neighbours.neighbours ().data ();
+      const std::size_t n_candidates         = neighbours.neighbours ().size ();
       const dealii::Point<dim> *__restrict x = p.position.data ();
       const double *__restrict r             = p.radius.data ();
       unsigned int n                         = 0;
@@ -1017,20 +1021,33 @@ namespace demfe::dem
         const double             r_i      = r[i];
         for (std::size_t c = begin; c < stop; ++c)
         {
-          const unsigned int j     = candidates[c];
-          const double       d2    = (x[j] - x_i).norm_square ();
-          const double       reach = r_i + r[j];
-          staged_i[n]              = i;
-          staged_j[n]              = j;
-          staged_d2[n]             = d2;
+          const unsigned int j = candidates[c];
+          // In a bed beyond the L2 cache the partners' rows miss it
+          // (doc/benchmarks.md): fetch the position of a later candidate,
+          // and what the batch's law and scatter read of this one.
+          if (c + prefetch_distance < n_candidates)
+            __builtin_prefetch (&x[candidates[c + prefetch_distance]]);
+          __builtin_prefetch (&p.velocity[j], 0, 2);
+          __builtin_prefetch (&p.angular_velocity[j], 0, 2);
+          __builtin_prefetch (&p.force[j], 1, 2);
+          __builtin_prefetch (&p.torque[j], 1, 2);
+          const double d2    = (x[j] - x_i).norm_square ();
+          const double reach = r_i + r[j];
+          staged_i[n]        = i;
+          staged_j[n]        = j;
+          staged_d2[n]       = d2;
           n += d2 < reach * reach;
         }
       }
       for (unsigned int s = 0; s < n; ++s)
+      {
+        if (old + prefetch_distance < last.size ())
+          __builtin_prefetch (&last[old + prefetch_distance]);
         contacts.push_back (
           {staging.i[s],
            staging.j[s],
            carried_history (last, old, staging.i[s], staging.j[s])});
+      }
       return i;
     }
 
