@@ -75,6 +75,18 @@ namespace demfe::dem
   }
 
   template <int dim>
+  bool
+  NeighbourList<dim>::within_gap (const Particles<dim> &p,
+                                  const unsigned int    i,
+                                  const unsigned int    j,
+                                  const double          gap) const
+  {
+    const double reach = p.radius[i] + p.radius[j] + gap;
+    return periodic.minimum_image (p.position[j] - p.position[i])
+             .norm_square () < reach * reach;
+  }
+
+  template <int dim>
   double
   NeighbourList<dim>::skin () const
   {
@@ -423,9 +435,7 @@ namespace demfe::dem
                 const unsigned int j = by_cell[k];
                 if (j <= i)
                   continue;
-                const double reach = p.radius[i] + p.radius[j] + skin_distance;
-                if (periodic.minimum_image (p.position[j] - p.position[i])
-                      .norm_square () < reach * reach)
+                if (within_gap (p, i, j, skin_distance))
                   rows.push_back (j);
               }
           }
@@ -476,10 +486,8 @@ namespace demfe::dem
       {
         for (std::size_t c = built_offsets[i]; c < built_offsets[i + 1]; ++c)
         {
-          const unsigned int j     = built_list[c];
-          const double       reach = p.radius[i] + p.radius[j] + filtered.skin;
-          if (periodic.minimum_image (p.position[j] - p.position[i])
-                .norm_square () < reach * reach)
+          const unsigned int j = built_list[c];
+          if (within_gap (p, i, j, filtered.skin))
             rows.push_back (j);
         }
         offsets[i + 1] = rows.size ();

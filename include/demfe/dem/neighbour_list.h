@@ -204,6 +204,14 @@ namespace demfe::dem
     bool
     within_motion_bound (const Reference &r) const;
 
+    /// Whether the surfaces of particles i and j are closer than @p gap (a
+    /// list's test of a pair: the build's and the sub-list's).
+    bool
+    within_gap (const Particles<dim> &p,
+                const unsigned int    i,
+                const unsigned int    j,
+                const double          gap) const;
+
     /// The sub-list of the built rows into the rows, from the current
     /// positions.
     void
