@@ -6,6 +6,9 @@
 # per particle for both, and one line `speedup_vs_liggghts N=<N> <ratio>`
 # per N; demfe also runs on
 # DEMFE_BENCH_THREADS threads (default 2), reported as `thread_speedup`.
+# DEMFE_BENCH_ROUNDS (default 1) repeats the three runs of each N in turn
+# and reports each code's median rate (a noisy host moves one run by
+# 15-30 %), printing every round's rates too.
 # N = 4 M for a shipped bed of M (200000) tiles that bed 2 x 2. First it
 # prints `library_floor peak_rss_MB=<MB>`: the peak of <library floor>, a
 # program that links libdeal.ii and reads one parameter, and nothing else.
@@ -24,12 +27,21 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 die() { printf 'bench: error: %s\n' "$*" >&2; exit 1; }
 command -v liggghts >/dev/null || die "liggghts is not installed"
+ROUNDS=${DEMFE_BENCH_ROUNDS:-1}
+[[ "$ROUNDS" =~ ^[1-9][0-9]*$ ]] ||
+  die "DEMFE_BENCH_ROUNDS = '$ROUNDS'; allowed: a whole number >= 1"
 
 # Peak RSS [MB] from the output of /usr/bin/time -v.
 peak_mb() { awk -F': ' '/Maximum resident set size/ {printf "%.1f", $2 / 1024}' "$1"; }
 # Peak anonymous RSS [MB] (heap and stacks, without the pages of shared
 # libraries) from scripts/peak_anonymous_memory.py, sampled every 20 ms.
 anon_mb() { awk '{printf "%.1f", $1 / 1024}' "$1"; }
+larger() { awk -v a="$1" -v b="$2" 'BEGIN {print (b > a ? b : a)}'; }
+# The median of the arguments (the mean of the middle two for an even count).
+median() {
+  printf '%s\n' "$@" | sort -g | awk '{v[NR] = $1}
+    END {printf "%.6g", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'
+}
 
 # A bed of N = 4 M particles that the scene does not ship: the shipped bed
 # of M tiled 2 x 2 in x and y (box side 2 L), written to $OUT/beds. Spheres
@@ -130,23 +142,6 @@ subsection Walls
 end
 PRM
 
-  echo "bench: N = $N, $STEPS steps: demfe"
-  /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" "$DIR/demfe.anon" \
-    /usr/bin/time -v "$DEMFE" "$DIR/bed_$N.prm" >"$DIR/demfe.log" 2>"$DIR/demfe.time" ||
-    { cat "$DIR/demfe.log" "$DIR/demfe.time" >&2; die "demfe failed for N = $N"; }
-  read -r D_RATE D_CONTACTS D_ZMAX D_BUILDS D_FILTERS < <(/usr/bin/python3 - "$DIR/demfe/summary.json" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-n = s["number_of_particles"]
-print(s["particle_steps_per_second"],
-      2.0 * s["final_contacts"]["particle_particle"] / n,
-      s["centre_extent"]["upper"][2], s["neighbour_list"]["builds"],
-      s["neighbour_list"]["filters"])
-PY
-)
-  D_RSS=$(peak_mb "$DIR/demfe.time")
-  D_ANON=$(anon_mb "$DIR/demfe.anon")
-
   # The same run on THREADS threads (Parallel/Threads; default 2).
   THREADS=${DEMFE_BENCH_THREADS:-2}
   mkdir -p "$DIR/demfe_threads"
@@ -159,31 +154,62 @@ subsection Parallel
   set Threads = $THREADS
 end
 PRM
-  echo "bench: N = $N, $STEPS steps: demfe on $THREADS threads"
-  /usr/bin/time -v "$DEMFE" "$DIR/bed_${N}_threads.prm" >"$DIR/demfe_threads.log" 2>"$DIR/demfe_threads.time" ||
-    { cat "$DIR/demfe_threads.log" "$DIR/demfe_threads.time" >&2; die "demfe on $THREADS threads failed for N = $N"; }
-  T_RATE=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$DIR/demfe_threads/summary.json")
-  THREAD_RESULT[$N]=$(awk -v a="$T_RATE" -v b="$D_RATE" 'BEGIN {printf "%.3f", a / b}')
 
-  echo "bench: N = $N, $STEPS steps: LIGGGHTS"
-  (cd "$DIR/liggghts" && /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" ../liggghts.anon \
-     /usr/bin/time -v liggghts -in "$BENCH/liggghts/in.packing" \
-     -log log.liggghts -var data "$DATA" -var L "$L" -var nsteps "$STEPS" \
-     -var tag "bed_$N" -var dumpout 0 >stdout.txt 2>"../liggghts.time") ||
-    { tail -20 "$DIR/liggghts/stdout.txt" >&2; die "LIGGGHTS failed for N = $N"; }
-  LOOP=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .* for \([0-9]*\) steps with \([0-9]*\) atoms.*/\1 \2 \3/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
-  [[ -n "$LOOP" ]] || die "no 'Loop time' in $DIR/liggghts/log.liggghts"
-  L_RATE=$(echo "$LOOP" | awk '{printf "%.6g", $3 * $2 / $1}')
-  L_CONTACTS=$(sed -n 's/.*FINAL_STEP_STATS avg_contacts_per_particle \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
-  L_ZMAX=$(sed -n 's/.*FINAL_STEP_STATS.* zmax \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
-  L_RSS=$(peak_mb "$DIR/liggghts.time")
-  L_ANON=$(anon_mb "$DIR/liggghts.anon")
+  # ROUNDS rounds of the three runs, one after the other: a rate is the
+  # median over the rounds, a peak the largest.
+  D_RATES=() T_RATES=() L_RATES=() D_RSS=0 D_ANON=0 L_RSS=0 L_ANON=0
+  for ((round = 1; round <= ROUNDS; ++round)); do
+    echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: demfe"
+    /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" "$DIR/demfe.anon" \
+      /usr/bin/time -v "$DEMFE" "$DIR/bed_$N.prm" >"$DIR/demfe.log" 2>"$DIR/demfe.time" ||
+      { cat "$DIR/demfe.log" "$DIR/demfe.time" >&2; die "demfe failed for N = $N"; }
+    read -r D_RATE D_CONTACTS D_ZMAX D_BUILDS D_FILTERS < <(/usr/bin/python3 - "$DIR/demfe/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+n = s["number_of_particles"]
+print(s["particle_steps_per_second"],
+      2.0 * s["final_contacts"]["particle_particle"] / n,
+      s["centre_extent"]["upper"][2], s["neighbour_list"]["builds"],
+      s["neighbour_list"]["filters"])
+PY
+)
+    D_RATES+=("$D_RATE")
+    D_RSS=$(larger "$D_RSS" "$(peak_mb "$DIR/demfe.time")")
+    D_ANON=$(larger "$D_ANON" "$(anon_mb "$DIR/demfe.anon")")
+
+    echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: demfe on $THREADS threads"
+    /usr/bin/time -v "$DEMFE" "$DIR/bed_${N}_threads.prm" >"$DIR/demfe_threads.log" 2>"$DIR/demfe_threads.time" ||
+      { cat "$DIR/demfe_threads.log" "$DIR/demfe_threads.time" >&2; die "demfe on $THREADS threads failed for N = $N"; }
+    T_RATES+=("$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$DIR/demfe_threads/summary.json")")
+
+    echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: LIGGGHTS"
+    (cd "$DIR/liggghts" && /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" ../liggghts.anon \
+       /usr/bin/time -v liggghts -in "$BENCH/liggghts/in.packing" \
+       -log log.liggghts -var data "$DATA" -var L "$L" -var nsteps "$STEPS" \
+       -var tag "bed_$N" -var dumpout 0 >stdout.txt 2>"../liggghts.time") ||
+      { tail -20 "$DIR/liggghts/stdout.txt" >&2; die "LIGGGHTS failed for N = $N"; }
+    LOOP=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .* for \([0-9]*\) steps with \([0-9]*\) atoms.*/\1 \2 \3/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
+    [[ -n "$LOOP" ]] || die "no 'Loop time' in $DIR/liggghts/log.liggghts"
+    L_RATES+=("$(echo "$LOOP" | awk '{printf "%.6g", $3 * $2 / $1}')")
+    L_CONTACTS=$(sed -n 's/.*FINAL_STEP_STATS avg_contacts_per_particle \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
+    L_ZMAX=$(sed -n 's/.*FINAL_STEP_STATS.* zmax \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
+    L_RSS=$(larger "$L_RSS" "$(peak_mb "$DIR/liggghts.time")")
+    L_ANON=$(larger "$L_ANON" "$(anon_mb "$DIR/liggghts.anon")")
+    if ((ROUNDS > 1)); then
+      printf 'round %s N=%s demfe=%.4g threads=%.4g liggghts=%.4g\n' "$round" "$N" \
+        "${D_RATES[-1]}" "${T_RATES[-1]}" "${L_RATES[-1]}"
+    fi
+  done
+  D_RATE=$(median "${D_RATES[@]}")
+  T_RATE=$(median "${T_RATES[@]}")
+  L_RATE=$(median "${L_RATES[@]}")
 
   printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s list_filters=%s\n' \
     "$N" "$STEPS" "$D_RATE" "$D_RSS" "$D_ANON" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS" "$D_FILTERS"
   printf 'demfe    N=%s threads=%s particle_steps_per_second=%.4g\n' "$N" "$THREADS" "$T_RATE"
   printf 'liggghts N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f\n' \
     "$N" "$STEPS" "$L_RATE" "$L_RSS" "$L_ANON" "$L_CONTACTS" "$L_ZMAX"
+  THREAD_RESULT[$N]=$(awk -v a="$T_RATE" -v b="$D_RATE" 'BEGIN {printf "%.3f", a / b}')
   RESULT[$N]=$(awk -v a="$D_RATE" -v b="$L_RATE" 'BEGIN {printf "%.3f", a / b}')
 done
 for N in "${SIZES[@]}"; do
