@@ -12,15 +12,20 @@
 # N = 4 M for a shipped bed of M (200000) tiles that bed 2 x 2. First it
 # prints `library_floor peak_rss_MB=<MB>`: the peak of <library floor>, a
 # program that links libdeal.ii and reads one parameter, and nothing else.
+# Before the first run and after the last it prints what <memory probe>
+# measures of this machine's caches and memory (`start` and `end` lines:
+# load latency against working-set size, stream bandwidth), since a guest's
+# share of the host's caches moves the rates of the beds that fit them.
 #
-#   scripts/bench_packing.sh <demfe-dem> <library floor> <bench dir> <output dir> [N ...]
+#   scripts/bench_packing.sh <demfe-dem> <library floor> <memory probe> <bench dir> <output dir> [N ...]
 set -euo pipefail
 
 DEMFE="$1"
 FLOOR="$2"
-BENCH="$3"
-OUT="$4"
-shift 4
+PROBE="$3"
+BENCH="$4"
+OUT="$5"
+shift 5
 SIZES=("$@")
 [[ ${#SIZES[@]} -gt 0 ]] || SIZES=(10000 50000)
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -80,11 +85,19 @@ mkdir -p "$OUT"
 /usr/bin/time -v "$FLOOR" >"$OUT/library_floor.log" 2>"$OUT/library_floor.time" ||
   die "the library floor program failed (see $OUT/library_floor.time)"
 echo "library_floor peak_rss_MB=$(peak_mb "$OUT/library_floor.time")"
+# The caches and memory as this invocation finds them, prefixed by @p 1.
+memory_probe() {
+  "$PROBE" >"$OUT/memory_$1.log" || die "the memory probe failed (see $OUT/memory_$1.log)"
+  sed "s/^/$1 /" "$OUT/memory_$1.log"
+}
+memory_probe start
 
-declare -A RESULT THREAD_RESULT
-for N in "${SIZES[@]}"; do
-  XYZ="$BENCH/data/bed_$N.xyz"
-  DATA="$BENCH/data/bed_$N.data"
+# Each N's inputs, once: the bed (tiled when not shipped), its CSV and the
+# two prm files.
+declare -A STEPS_OF L_OF DATA_OF
+prepare() {
+  local N="$1" XYZ="$BENCH/data/bed_$1.xyz" DATA="$BENCH/data/bed_$1.data" STEPS L R
+  local END_TIME THREADS=${DEMFE_BENCH_THREADS:-2}
   if [[ ! -f "$XYZ" || ! -f "$DATA" ]]; then
     tile_bed "$N"
     XYZ="$OUT/beds/bed_$N.xyz"
@@ -99,8 +112,9 @@ for N in "${SIZES[@]}"; do
   L=$(head -n 1 "$XYZ" | sed -n 's/.*L=\([0-9.eE+-]*\).*/\1/p')
   R=$(head -n 1 "$XYZ" | sed -n 's/.*R=\([0-9.eE+-]*\).*/\1/p')
   [[ -n "$L" && -n "$R" ]] || die "cannot read L and R from the header of $XYZ"
-  DIR="$OUT/N_$N"
+  local DIR="$OUT/N_$N"
   mkdir -p "$DIR/demfe" "$DIR/liggghts"
+  STEPS_OF[$N]=$STEPS L_OF[$N]=$L DATA_OF[$N]=$DATA
 
   # demfe input: the bed as CSV and a prm around parameter_files/bench_packing.prm.
   awk -v r="$R" 'NR > 1 && NF >= 3 {print $1 ", " $2 ", " $3 ", " r}' "$XYZ" >"$DIR/bed_$N.csv"
@@ -143,7 +157,6 @@ end
 PRM
 
   # The same run on THREADS threads (Parallel/Threads; default 2).
-  THREADS=${DEMFE_BENCH_THREADS:-2}
   mkdir -p "$DIR/demfe_threads"
   cat >"$DIR/bed_${N}_threads.prm" <<PRM
 include $DIR/bed_$N.prm
@@ -154,67 +167,104 @@ subsection Parallel
   set Threads = $THREADS
 end
 PRM
+}
 
-  # ROUNDS rounds of the three runs, one after the other: a rate is the
-  # median over the rounds, a peak the largest.
-  D_RATES=() T_RATES=() L_RATES=() D_RSS=0 D_ANON=0 L_RSS=0 L_ANON=0
-  for ((round = 1; round <= ROUNDS; ++round)); do
-    echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: demfe"
-    /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" "$DIR/demfe.anon" \
-      /usr/bin/time -v "$DEMFE" "$DIR/bed_$N.prm" >"$DIR/demfe.log" 2>"$DIR/demfe.time" ||
-      { cat "$DIR/demfe.log" "$DIR/demfe.time" >&2; die "demfe failed for N = $N"; }
-    read -r D_RATE D_CONTACTS D_ZMAX D_BUILDS D_FILTERS < <(/usr/bin/python3 - "$DIR/demfe/summary.json" <<'PY'
+# One round of the three runs of N: the rates are appended to the lists
+# of N, a peak kept when larger.
+declare -A D_RATES T_RATES L_RATES D_RSS D_ANON L_RSS L_ANON D_STATS L_STATS
+run_round() {
+  local N="$1" round="$2" STEPS=${STEPS_OF[$1]} L=${L_OF[$1]} DATA=${DATA_OF[$1]}
+  local DIR="$OUT/N_$N" THREADS=${DEMFE_BENCH_THREADS:-2}
+  local D_RATE D_CONTACTS D_ZMAX D_BUILDS D_FILTERS T_RATE L_RATE L_CONTACTS L_ZMAX LOOP
+  echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: demfe"
+  /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" "$DIR/demfe.anon" \
+    /usr/bin/time -v "$DEMFE" "$DIR/bed_$N.prm" >"$DIR/demfe.log" 2>"$DIR/demfe.time" ||
+    { cat "$DIR/demfe.log" "$DIR/demfe.time" >&2; die "demfe failed for N = $N"; }
+  read -r D_RATE D_CONTACTS D_ZMAX D_BUILDS D_FILTERS < <(/usr/bin/python3 - "$DIR/demfe/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 n = s["number_of_particles"]
 print(s["particle_steps_per_second"],
-      2.0 * s["final_contacts"]["particle_particle"] / n,
-      s["centre_extent"]["upper"][2], s["neighbour_list"]["builds"],
-      s["neighbour_list"]["filters"])
+    2.0 * s["final_contacts"]["particle_particle"] / n,
+    s["centre_extent"]["upper"][2], s["neighbour_list"]["builds"],
+    s["neighbour_list"]["filters"])
 PY
 )
-    D_RATES+=("$D_RATE")
-    D_RSS=$(larger "$D_RSS" "$(peak_mb "$DIR/demfe.time")")
-    D_ANON=$(larger "$D_ANON" "$(anon_mb "$DIR/demfe.anon")")
+  D_RATES[$N]+=" $D_RATE"
+  D_STATS[$N]="$D_CONTACTS $D_ZMAX $D_BUILDS $D_FILTERS"
+  D_RSS[$N]=$(larger "${D_RSS[$N]:-0}" "$(peak_mb "$DIR/demfe.time")")
+  D_ANON[$N]=$(larger "${D_ANON[$N]:-0}" "$(anon_mb "$DIR/demfe.anon")")
 
-    echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: demfe on $THREADS threads"
-    /usr/bin/time -v "$DEMFE" "$DIR/bed_${N}_threads.prm" >"$DIR/demfe_threads.log" 2>"$DIR/demfe_threads.time" ||
-      { cat "$DIR/demfe_threads.log" "$DIR/demfe_threads.time" >&2; die "demfe on $THREADS threads failed for N = $N"; }
-    T_RATES+=("$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$DIR/demfe_threads/summary.json")")
+  echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: demfe on $THREADS threads"
+  /usr/bin/time -v "$DEMFE" "$DIR/bed_${N}_threads.prm" >"$DIR/demfe_threads.log" 2>"$DIR/demfe_threads.time" ||
+    { cat "$DIR/demfe_threads.log" "$DIR/demfe_threads.time" >&2; die "demfe on $THREADS threads failed for N = $N"; }
+  T_RATE=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$DIR/demfe_threads/summary.json")
+  T_RATES[$N]+=" $T_RATE"
 
-    echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: LIGGGHTS"
-    (cd "$DIR/liggghts" && /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" ../liggghts.anon \
-       /usr/bin/time -v liggghts -in "$BENCH/liggghts/in.packing" \
-       -log log.liggghts -var data "$DATA" -var L "$L" -var nsteps "$STEPS" \
-       -var tag "bed_$N" -var dumpout 0 >stdout.txt 2>"../liggghts.time") ||
-      { tail -20 "$DIR/liggghts/stdout.txt" >&2; die "LIGGGHTS failed for N = $N"; }
-    LOOP=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .* for \([0-9]*\) steps with \([0-9]*\) atoms.*/\1 \2 \3/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
-    [[ -n "$LOOP" ]] || die "no 'Loop time' in $DIR/liggghts/log.liggghts"
-    L_RATES+=("$(echo "$LOOP" | awk '{printf "%.6g", $3 * $2 / $1}')")
-    L_CONTACTS=$(sed -n 's/.*FINAL_STEP_STATS avg_contacts_per_particle \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
-    L_ZMAX=$(sed -n 's/.*FINAL_STEP_STATS.* zmax \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
-    L_RSS=$(larger "$L_RSS" "$(peak_mb "$DIR/liggghts.time")")
-    L_ANON=$(larger "$L_ANON" "$(anon_mb "$DIR/liggghts.anon")")
-    if ((ROUNDS > 1)); then
-      printf 'round %s N=%s demfe=%.4g threads=%.4g liggghts=%.4g\n' "$round" "$N" \
-        "${D_RATES[-1]}" "${T_RATES[-1]}" "${L_RATES[-1]}"
-    fi
+  echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: LIGGGHTS"
+  (cd "$DIR/liggghts" && /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" ../liggghts.anon \
+     /usr/bin/time -v liggghts -in "$BENCH/liggghts/in.packing" \
+     -log log.liggghts -var data "$DATA" -var L "$L" -var nsteps "$STEPS" \
+     -var tag "bed_$N" -var dumpout 0 >stdout.txt 2>"../liggghts.time") ||
+    { tail -20 "$DIR/liggghts/stdout.txt" >&2; die "LIGGGHTS failed for N = $N"; }
+  LOOP=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .* for \([0-9]*\) steps with \([0-9]*\) atoms.*/\1 \2 \3/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
+  [[ -n "$LOOP" ]] || die "no 'Loop time' in $DIR/liggghts/log.liggghts"
+  L_RATE=$(echo "$LOOP" | awk '{printf "%.6g", $3 * $2 / $1}')
+  L_RATES[$N]+=" $L_RATE"
+  L_CONTACTS=$(sed -n 's/.*FINAL_STEP_STATS avg_contacts_per_particle \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
+  L_ZMAX=$(sed -n 's/.*FINAL_STEP_STATS.* zmax \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
+  L_STATS[$N]="$L_CONTACTS $L_ZMAX"
+  L_RSS[$N]=$(larger "${L_RSS[$N]:-0}" "$(peak_mb "$DIR/liggghts.time")")
+  L_ANON[$N]=$(larger "${L_ANON[$N]:-0}" "$(anon_mb "$DIR/liggghts.anon")")
+  if ((ROUNDS > 1)); then
+    printf 'round %s N=%s demfe=%.4g threads=%.4g liggghts=%.4g\n' "$round" "$N" \
+      "$D_RATE" "$T_RATE" "$L_RATE"
+  fi
+}
+
+for N in "${SIZES[@]}"; do
+  prepare "$N"
+done
+# A round runs every N in turn, so that the rates of all N in a round meet
+# the host in the same minutes: its share of the cores and caches moves on
+# that scale, and the growth of the cost with N compares the N.
+for ((round = 1; round <= ROUNDS; ++round)); do
+  for N in "${SIZES[@]}"; do
+    run_round "$N" "$round"
   done
-  D_RATE=$(median "${D_RATES[@]}")
-  T_RATE=$(median "${T_RATES[@]}")
-  L_RATE=$(median "${L_RATES[@]}")
+done
 
+declare -A D_MEDIAN L_MEDIAN RESULT THREAD_RESULT
+for N in "${SIZES[@]}"; do
+  # shellcheck disable=SC2086 # the lists split into their rates
+  D_RATE=$(median ${D_RATES[$N]})
+  # shellcheck disable=SC2086
+  T_RATE=$(median ${T_RATES[$N]})
+  # shellcheck disable=SC2086
+  L_RATE=$(median ${L_RATES[$N]})
+  D_MEDIAN[$N]=$D_RATE L_MEDIAN[$N]=$L_RATE
+  read -r D_CONTACTS D_ZMAX D_BUILDS D_FILTERS <<<"${D_STATS[$N]}"
+  read -r L_CONTACTS L_ZMAX <<<"${L_STATS[$N]}"
   printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s list_filters=%s\n' \
-    "$N" "$STEPS" "$D_RATE" "$D_RSS" "$D_ANON" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS" "$D_FILTERS"
-  printf 'demfe    N=%s threads=%s particle_steps_per_second=%.4g\n' "$N" "$THREADS" "$T_RATE"
+    "$N" "${STEPS_OF[$N]}" "$D_RATE" "${D_RSS[$N]}" "${D_ANON[$N]}" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS" "$D_FILTERS"
+  printf 'demfe    N=%s threads=%s particle_steps_per_second=%.4g\n' "$N" "${DEMFE_BENCH_THREADS:-2}" "$T_RATE"
   printf 'liggghts N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f\n' \
-    "$N" "$STEPS" "$L_RATE" "$L_RSS" "$L_ANON" "$L_CONTACTS" "$L_ZMAX"
+    "$N" "${STEPS_OF[$N]}" "$L_RATE" "${L_RSS[$N]}" "${L_ANON[$N]}" "$L_CONTACTS" "$L_ZMAX"
   THREAD_RESULT[$N]=$(awk -v a="$T_RATE" -v b="$D_RATE" 'BEGIN {printf "%.3f", a / b}')
   RESULT[$N]=$(awk -v a="$D_RATE" -v b="$L_RATE" 'BEGIN {printf "%.3f", a / b}')
 done
 for N in "${SIZES[@]}"; do
   echo "thread_speedup N=$N threads=${DEMFE_BENCH_THREADS:-2} ${THREAD_RESULT[$N]}"
 done
+# The cost of a particle-step (the inverse rate) at each N against the
+# first N, in percent.
+FIRST=${SIZES[0]}
+for N in "${SIZES[@]:1}"; do
+  awk -v n="$N" -v f="$FIRST" -v d0="${D_MEDIAN[$FIRST]}" -v d="${D_MEDIAN[$N]}" \
+    -v l0="${L_MEDIAN[$FIRST]}" -v l="${L_MEDIAN[$N]}" \
+    'BEGIN {printf "cost_growth N=%s vs_N=%s demfe=%+.1f%% liggghts=%+.1f%%\n", n, f, 100 * (d0 / d - 1), 100 * (l0 / l - 1)}'
+done
 for N in "${SIZES[@]}"; do
   echo "speedup_vs_liggghts N=$N ${RESULT[$N]}"
 done
+memory_probe end
