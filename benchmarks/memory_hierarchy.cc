@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
-#include <cstdint>
 #include <iomanip>
 #include <iostream>
 #include <numeric>
@@ -31,19 +30,17 @@ namespace
     char        padding[64 - sizeof (std::size_t)];
   };
 
-  /// Nanoseconds per load of a chase through @p bytes of lines linked in
-  /// one random cycle (Sattolo's shuffle): each load waits for the one
-  /// before, so neither the prefetchers nor the out-of-order core hide it.
+  /// Nanoseconds per load of a chase through @p bytes of lines, each
+  /// linked to the next of a shuffled order (one cycle through all): each
+  /// load waits for the one before, so neither the prefetchers nor the
+  /// out-of-order core hide it.
   double
   load_latency (const std::size_t bytes, std::mt19937_64 &random)
   {
     const std::size_t        n = bytes / sizeof (Line);
     std::vector<std::size_t> order (n);
     std::iota (order.begin (), order.end (), std::size_t (0));
-    for (std::size_t k = n - 1; k > 0; --k)
-      std::swap (order[k],
-                 order[std::uniform_int_distribution<std::size_t> (
-                   0, k - 1) (random)]);
+    std::shuffle (order.begin (), order.end (), random);
     std::vector<Line> lines (n);
     for (std::size_t k = 0; k < n; ++k)
       lines[order[k]].next = order[(k + 1) % n];
@@ -91,7 +88,8 @@ namespace
       best_read = std::max (best_read, bytes / seconds_since (start) / 1e9);
       start     = Clock::now ();
       std::copy (a.begin (), a.end (), b.begin ());
-      best_copy = std::max (best_copy, 2. * bytes / seconds_since (start) / 1e9);
+      best_copy =
+        std::max (best_copy, 2. * bytes / seconds_since (start) / 1e9);
       sink += b[round];
     }
     if (sink < 0.)
@@ -106,8 +104,8 @@ main ()
   std::mt19937_64 random (2026);
   std::cout << std::fixed << std::setprecision (1) << "memory_latency_ns";
   for (const double megabytes : {0.25, 1., 2., 4., 8., 32., 128.})
-    std::cout << ' ' << std::setprecision (megabytes < 1. ? 2 : 0)
-              << megabytes << "MB=" << std::setprecision (1)
+    std::cout << ' ' << std::setprecision (megabytes < 1. ? 2 : 0) << megabytes
+              << "MB=" << std::setprecision (1)
               << load_latency (static_cast<std::size_t> (megabytes * 1048576.),
                                random);
   const Bandwidth bandwidth = stream_bandwidth (std::size_t (128) << 20);

@@ -85,7 +85,8 @@ mkdir -p "$OUT"
 /usr/bin/time -v "$FLOOR" >"$OUT/library_floor.log" 2>"$OUT/library_floor.time" ||
   die "the library floor program failed (see $OUT/library_floor.time)"
 echo "library_floor peak_rss_MB=$(peak_mb "$OUT/library_floor.time")"
-# The caches and memory as this invocation finds them, prefixed by @p 1.
+# The caches and memory as this invocation finds them, each line prefixed
+# by the argument (start, end).
 memory_probe() {
   "$PROBE" >"$OUT/memory_$1.log" || die "the memory probe failed (see $OUT/memory_$1.log)"
   sed "s/^/$1 /" "$OUT/memory_$1.log"
