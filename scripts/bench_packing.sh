@@ -6,9 +6,11 @@
 # per particle for both, and one line `speedup_vs_liggghts N=<N> <ratio>`
 # per N; demfe also runs on
 # DEMFE_BENCH_THREADS threads (default 2), reported as `thread_speedup`.
-# DEMFE_BENCH_ROUNDS (default 1) repeats the three runs of each N in turn
-# and reports each code's median rate (a noisy host moves one run by
-# 15-30 %), printing every round's rates too.
+# DEMFE_BENCH_ROUNDS (default 1) repeats the three runs of each N, a round
+# running every N in turn, and reports each code's median rate (a noisy
+# host moves one run by 15-30 %), printing every round's rates too; then
+# `cost_growth` compares the cost of a particle-step at each N with the
+# first N's.
 # N = 4 M for a shipped bed of M (200000) tiles that bed 2 x 2. First it
 # prints `library_floor peak_rss_MB=<MB>`: the peak of <library floor>, a
 # program that links libdeal.ii and reads one parameter, and nothing else.
@@ -35,6 +37,7 @@ command -v liggghts >/dev/null || die "liggghts is not installed"
 ROUNDS=${DEMFE_BENCH_ROUNDS:-1}
 [[ "$ROUNDS" =~ ^[1-9][0-9]*$ ]] ||
   die "DEMFE_BENCH_ROUNDS = '$ROUNDS'; allowed: a whole number >= 1"
+THREADS=${DEMFE_BENCH_THREADS:-2}
 
 # Peak RSS [MB] from the output of /usr/bin/time -v.
 peak_mb() { awk -F': ' '/Maximum resident set size/ {printf "%.1f", $2 / 1024}' "$1"; }
@@ -98,7 +101,7 @@ memory_probe start
 declare -A STEPS_OF L_OF DATA_OF
 prepare() {
   local N="$1" XYZ="$BENCH/data/bed_$1.xyz" DATA="$BENCH/data/bed_$1.data" STEPS L R
-  local END_TIME THREADS=${DEMFE_BENCH_THREADS:-2}
+  local END_TIME
   if [[ ! -f "$XYZ" || ! -f "$DATA" ]]; then
     tile_bed "$N"
     XYZ="$OUT/beds/bed_$N.xyz"
@@ -175,7 +178,7 @@ PRM
 declare -A D_RATES T_RATES L_RATES D_RSS D_ANON L_RSS L_ANON D_STATS L_STATS
 run_round() {
   local N="$1" round="$2" STEPS=${STEPS_OF[$1]} L=${L_OF[$1]} DATA=${DATA_OF[$1]}
-  local DIR="$OUT/N_$N" THREADS=${DEMFE_BENCH_THREADS:-2}
+  local DIR="$OUT/N_$N"
   local D_RATE D_CONTACTS D_ZMAX D_BUILDS D_FILTERS T_RATE L_RATE L_CONTACTS L_ZMAX LOOP
   echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: demfe"
   /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" "$DIR/demfe.anon" \
@@ -248,14 +251,14 @@ for N in "${SIZES[@]}"; do
   read -r L_CONTACTS L_ZMAX <<<"${L_STATS[$N]}"
   printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s list_filters=%s\n' \
     "$N" "${STEPS_OF[$N]}" "$D_RATE" "${D_RSS[$N]}" "${D_ANON[$N]}" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS" "$D_FILTERS"
-  printf 'demfe    N=%s threads=%s particle_steps_per_second=%.4g\n' "$N" "${DEMFE_BENCH_THREADS:-2}" "$T_RATE"
+  printf 'demfe    N=%s threads=%s particle_steps_per_second=%.4g\n' "$N" "$THREADS" "$T_RATE"
   printf 'liggghts N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f\n' \
     "$N" "${STEPS_OF[$N]}" "$L_RATE" "${L_RSS[$N]}" "${L_ANON[$N]}" "$L_CONTACTS" "$L_ZMAX"
   THREAD_RESULT[$N]=$(awk -v a="$T_RATE" -v b="$D_RATE" 'BEGIN {printf "%.3f", a / b}')
   RESULT[$N]=$(awk -v a="$D_RATE" -v b="$L_RATE" 'BEGIN {printf "%.3f", a / b}')
 done
 for N in "${SIZES[@]}"; do
-  echo "thread_speedup N=$N threads=${DEMFE_BENCH_THREADS:-2} ${THREAD_RESULT[$N]}"
+  echo "thread_speedup N=$N threads=$THREADS ${THREAD_RESULT[$N]}"
 done
 # The cost of a particle-step (the inverse rate) at each N against the
 # first N, in percent.
