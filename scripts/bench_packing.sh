@@ -11,7 +11,8 @@
 # host moves one run by 15-30 %), printing every round's rates too; then
 # `cost_growth` compares the cost of a particle-step at each N with the
 # first N's.
-# N = 4 M for a shipped bed of M (200000) tiles that bed 2 x 2. First it
+# N = 4 M for a shipped bed of M (40000, 200000) is a bed settled here
+# from a lattice as M's was (settle_bed below, ~5 min at 200k). First it
 # prints `library_floor peak_rss_MB=<MB>`: the peak of <library floor>, a
 # program that links libdeal.ii and reads one parameter, and nothing else.
 # Before the first run and after the last it prints what <memory probe>
@@ -51,35 +52,122 @@ median() {
     END {printf "%.6g", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'
 }
 
-# A bed of N = 4 M particles that the scene does not ship: the shipped bed
-# of M tiled 2 x 2 in x and y (box side 2 L), written to $OUT/beds. Spheres
-# that touched the inner walls now touch their copies at the same overlap.
-tile_bed() {
-  local n="$1" m=$(($1 / 4))
-  [[ $((4 * m)) -eq "$n" && -f "$BENCH/data/bed_$m.xyz" && -f "$BENCH/data/bed_$m.data" ]] ||
-    die "no bed for N = $n in $BENCH/data, and none of N / 4 to tile"
-  mkdir -p "$OUT/beds"
-  /usr/bin/python3 - "$BENCH/data/bed_$m.xyz" "$OUT/beds/bed_$n" <<'PY'
-import re, sys
-src, dst = sys.argv[1], sys.argv[2]
-lines = open(src).read().splitlines()
-header = lines[0]
-L = float(re.search(r"L=([0-9.eE+-]+)", header).group(1))
-H = float(re.search(r"H=([0-9.eE+-]+)", header).group(1))
-R = float(re.search(r"R=([0-9.eE+-]+)", header).group(1))
-rho = float(re.search(r"RHO=([0-9.eE+-]+)", header).group(1))
-xyz = [tuple(map(float, l.split()[:3])) for l in lines[1:] if l.strip()]
-tiled = [(x + a * L, y + b * L, z) for a in (0, 1) for b in (0, 1) for x, y, z in xyz]
-with open(dst + ".xyz", "w") as f:
-    f.write("# L=%.9f H=%.6f R=%g RHO=%.1f (bed_%d tiled 2 x 2)\n" % (2 * L, H, R, rho, len(xyz)))
-    f.writelines("%.9f %.9f %.9f\n" % p for p in tiled)
-with open(dst + ".data", "w") as f:
-    f.write("bed N=%d d=%g rho=%.1f (bed_%d tiled 2 x 2)\n\n%d atoms\n1 atom types\n\n"
-            % (len(tiled), 2 * R, rho, len(xyz), len(tiled)))
-    f.write("-0.0005 %.6f xlo xhi\n-0.0005 %.6f ylo yhi\n-0.0005 %.6f zlo zhi\n\nAtoms\n\n"
-            % (2 * L + 0.0005, 2 * L + 0.0005, H))
-    f.writelines("%d 1 %g %.1f %.9f %.9f %.9f\n" % ((k + 1, 2 * R, rho) + p) for k, p in enumerate(tiled))
+# A bed of N = 4 M particles that the scene does not ship, made as the
+# shipped bed of M was (genB.py in the scene): a jittered simple-cubic lattice
+# (spacing 1.1 d, +-0.05 d in x and y, seed 12345) of twice M's columns in x
+# and y and M's layers, settled by demfe ($THREADS threads) for as many steps
+# as M's bed was (README: 30,000 for 10k, 20,000 for 50k), written with zero
+# velocities to $OUT/beds for both codes. A settled bed, not four copies of
+# M's: the copies' seams, walls before, slump at up to 0.1 m/s and the bulk
+# creeps five times faster than in a shipped bed (doc/benchmarks.md). Kept
+# for the next invocation while its recipe (the stamp file) is the same.
+settle_bed() {
+  local n="$1" m=$(($1 / 4)) grid settle_steps
+  case "$m" in
+    10000) grid="40 40 25" settle_steps=30000 ;;
+    50000) grid="100 100 20" settle_steps=20000 ;;
+    *) die "no bed for N = $n in $BENCH/data; allowed: 10000, 50000 (shipped), 40000, 200000 (settled here)" ;;
+  esac
+  [[ $((4 * m)) -eq "$n" ]] ||
+    die "no bed for N = $n in $BENCH/data; allowed: 10000, 50000 (shipped), 40000, 200000 (settled here)"
+  local dir="$OUT/beds" recipe
+  recipe="lattice ${grid// /x} seed 12345, $settle_steps steps of parameter_files/bench_packing.prm"
+  if [[ -f "$dir/bed_$n.xyz" && -f "$dir/bed_$n.data" && "$(cat "$dir/bed_$n.recipe" 2>/dev/null)" == "$recipe" ]]; then
+    echo "bed N=$n settled before ($recipe): $dir/bed_$n.xyz"
+    return
+  fi
+  mkdir -p "$dir/settle_$n"
+  rm -f "$dir/bed_$n.recipe"
+  local L
+  # shellcheck disable=SC2086 # the grid is three numbers
+  L=$(/usr/bin/python3 - "$dir/lattice_$n.csv" $grid <<'PY'
+import random, sys
+dst, nx, ny, nz = sys.argv[1], *map(int, sys.argv[2:])
+D = 0.002; R = D / 2; S = 1.1 * D; J = 0.05 * D
+random.seed(12345)
+with open(dst, "w") as f:
+    for k in range(nz):
+        for jy in range(ny):
+            for ix in range(nx):
+                x = (ix + 0.5) * S + random.uniform(-J, J)
+                y = (jy + 0.5) * S + random.uniform(-J, J)
+                f.write("%.9f, %.9f, %.9f, %g\n" % (x, y, R + 0.0001 + k * S, R))
+print("%.9f" % (nx * S))
 PY
+)
+  walls_prm "$L" >"$dir/settle_$n.prm"
+  cat >>"$dir/settle_$n.prm" <<PRM
+subsection Time
+  set End time = $(awk -v s="$settle_steps" 'BEGIN {printf "%.10g", s * 1e-5}')
+end
+subsection Output
+  set Directory           = $dir/settle_$n
+  set Final particle file = settled.csv
+end
+subsection Particles
+  set Particle file = lattice_$n.csv
+end
+subsection Parallel
+  set Threads = $THREADS
+end
+PRM
+  echo "bench: settling the bed of N = $n ($recipe, $THREADS threads)"
+  "$DEMFE" "$dir/settle_$n.prm" >"$dir/settle_$n.log" 2>&1 ||
+    { cat "$dir/settle_$n.log" >&2; die "demfe failed to settle the bed of N = $n"; }
+  local nz=${grid##* }
+  /usr/bin/python3 - "$dir/settle_$n/settled.csv" "$dir/bed_$n" "$L" "$nz" \
+    "$dir/settle_$n/summary.json" <<'PY'
+import json, sys
+src, dst, L, nz, summary = sys.argv[1], sys.argv[2], float(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+D = 0.002; R = D / 2; RHO = 2500.0
+H = 0.01 + nz * 1.1 * D + 0.01  # genB.py's box top
+rows = open(src).read().splitlines()[1:]
+xyz = [tuple(map(float, r.split(",")[:3])) for r in rows if r.strip()]
+with open(dst + ".xyz", "w") as f:
+    f.write("# L=%.9f H=%.6f R=%g RHO=%.1f (settled by demfe)\n" % (L, H, R, RHO))
+    f.writelines("%.9f %.9f %.9f\n" % p for p in xyz)
+with open(dst + ".data", "w") as f:
+    f.write("bed N=%d d=%g rho=%.1f (settled by demfe)\n\n%d atoms\n1 atom types\n\n"
+            % (len(xyz), D, RHO, len(xyz)))
+    f.write("-0.0005 %.6f xlo xhi\n-0.0005 %.6f ylo yhi\n-0.0005 %.6f zlo zhi\n\nAtoms\n\n"
+            % (L + 0.0005, L + 0.0005, H))
+    f.writelines("%d 1 %g %.1f %.9f %.9f %.9f\n" % ((k + 1, D, RHO) + p) for k, p in enumerate(xyz))
+s = json.load(open(summary))
+print("bed N=%d settled: %d steps in %.1f s, contacts per particle %.4f, zmax %.6f m"
+      % (len(xyz), s["steps"], s["stepping_wall_time"],
+         2.0 * s["final_contacts"]["particle_particle"] / len(xyz), s["centre_extent"]["upper"][2]))
+PY
+  echo "$recipe" >"$dir/bed_$n.recipe"
+}
+
+# The walls of the box of side $1 and the common scene, as prm lines.
+walls_prm() {
+  cat <<PRM
+include $ROOT/parameter_files/bench_packing.prm
+subsection Walls
+  set Number of walls = 5
+  subsection Wall 0
+    set Point  = 0, 0, 0
+    set Normal = 0, 0, 1
+  end
+  subsection Wall 1
+    set Point  = 0, 0, 0
+    set Normal = 1, 0, 0
+  end
+  subsection Wall 2
+    set Point  = $1, 0, 0
+    set Normal = -1, 0, 0
+  end
+  subsection Wall 3
+    set Point  = 0, 0, 0
+    set Normal = 0, 1, 0
+  end
+  subsection Wall 4
+    set Point  = 0, $1, 0
+    set Normal = 0, -1, 0
+  end
+end
+PRM
 }
 
 # The part of demfe's peak that is libdeal.ii's: its pages touched while
@@ -96,14 +184,14 @@ memory_probe() {
 }
 memory_probe start
 
-# Each N's inputs, once: the bed (tiled when not shipped), its CSV and the
+# Each N's inputs, once: the bed (settled here when not shipped), its CSV and the
 # two prm files.
 declare -A STEPS_OF L_OF DATA_OF
 prepare() {
   local N="$1" XYZ="$BENCH/data/bed_$1.xyz" DATA="$BENCH/data/bed_$1.data" STEPS L R
   local END_TIME
   if [[ ! -f "$XYZ" || ! -f "$DATA" ]]; then
-    tile_bed "$N"
+    settle_bed "$N"
     XYZ="$OUT/beds/bed_$N.xyz"
     DATA="$OUT/beds/bed_$N.data"
   fi
@@ -123,9 +211,10 @@ prepare() {
   # demfe input: the bed as CSV and a prm around parameter_files/bench_packing.prm.
   awk -v r="$R" 'NR > 1 && NF >= 3 {print $1 ", " $2 ", " $3 ", " r}' "$XYZ" >"$DIR/bed_$N.csv"
   END_TIME=$(awk -v s="$STEPS" 'BEGIN {printf "%.10g", s * 1e-5}')
-  cat >"$DIR/bed_$N.prm" <<PRM
-# Generated by scripts/bench_packing.sh for N = $N, L = $L m, $STEPS steps.
-include $ROOT/parameter_files/bench_packing.prm
+  {
+    echo "# Generated by scripts/bench_packing.sh for N = $N, L = $L m, $STEPS steps."
+    walls_prm "$L"
+    cat <<PRM
 subsection Time
   set End time = $END_TIME
 end
@@ -135,30 +224,8 @@ end
 subsection Particles
   set Particle file = bed_$N.csv
 end
-subsection Walls
-  set Number of walls = 5
-  subsection Wall 0
-    set Point  = 0, 0, 0
-    set Normal = 0, 0, 1
-  end
-  subsection Wall 1
-    set Point  = 0, 0, 0
-    set Normal = 1, 0, 0
-  end
-  subsection Wall 2
-    set Point  = $L, 0, 0
-    set Normal = -1, 0, 0
-  end
-  subsection Wall 3
-    set Point  = 0, 0, 0
-    set Normal = 0, 1, 0
-  end
-  subsection Wall 4
-    set Point  = 0, $L, 0
-    set Normal = 0, -1, 0
-  end
-end
 PRM
+  } >"$DIR/bed_$N.prm"
 
   # The same run on THREADS threads (Parallel/Threads; default 2).
   mkdir -p "$DIR/demfe_threads"

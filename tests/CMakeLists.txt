@@ -78,6 +78,7 @@ demfe_bad_prm(restitution_above_one "Coefficient of restitution' = 1.5" "\\(0, 1
 demfe_bad_prm(negative_friction "Friction coefficient' = -0.1" "\\[0, inf\\)")
 demfe_bad_prm(time_step_above_critical "Time step' = 0.0001" "critical" "\\(0, 1.86")
 demfe_bad_prm(bad_function "Particle 0/Force' = 'sin\\(t; 0; 0'" "function of t")
+demfe_bad_prm(final_particle_file "Output/Final particle file' = 'beds/settled.csv'" "a file name without a directory")
 demfe_bad_prm(wrong_components "Particle 0/Position' = '0, 0'" "exactly 3")
 demfe_bad_prm(material_index "Particle 0/Material' = 3" "\\[0, 0\\]")
 demfe_bad_prm(negative_skin "Contact detection/Skin' = -0.001" "\\[0, inf\\)")

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <numeric>
 #include <sstream>
 
 namespace demfe::dem
@@ -262,6 +264,56 @@ namespace demfe::dem
     return particles;
   }
 
+  template <int dim>
+  void
+  write_particle_file (const std::string                         &file,
+                       const Particles<dim>                      &p,
+                       const std::vector<dealii::Tensor<1, dim>> &velocity,
+                       const std::vector<AngularVector<dim>> &angular_velocity)
+  {
+    AssertThrow (velocity.size () == p.size () &&
+                   angular_velocity.size () == p.size (),
+                 dealii::ExcMessage ("write_particle_file: one velocity and "
+                                     "one angular velocity per particle"));
+    const std::string temporary = file + ".tmp";
+    {
+      std::ofstream out (temporary);
+      AssertThrow (
+        out,
+        dealii::ExcMessage ("cannot open '" + temporary + "' for writing"));
+      out << joined (column_names<dim> ()) << '\n';
+      std::vector<unsigned int> order (p.size ());
+      std::iota (order.begin (), order.end (), 0u);
+      std::sort (order.begin (),
+                 order.end (),
+                 [&] (const unsigned int a, const unsigned int b)
+                 { return p.id[a] < p.id[b]; });
+      // %.17g: the shortest form that every double survives unchanged.
+      char       number[32];
+      const auto put = [&] (const double value, const char separator)
+      {
+        std::snprintf (number, sizeof (number), "%.17g", value);
+        out << number << separator;
+      };
+      for (const unsigned int i : order)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          put (p.position[i][d], ',');
+        put (p.radius[i], ',');
+        for (unsigned int d = 0; d < dim; ++d)
+          put (velocity[i][d], ',');
+        for (unsigned int d = 0; d < rotation_dim<dim>; ++d)
+          put (angular_velocity[i][d], ',');
+        out << p.material[i] << '\n';
+      }
+      AssertThrow (out,
+                   dealii::ExcMessage ("cannot write '" + temporary + "'"));
+    }
+    AssertThrow (std::rename (temporary.c_str (), file.c_str ()) == 0,
+                 dealii::ExcMessage ("cannot rename '" + temporary + "' to '" +
+                                     file + "'"));
+  }
+
   template std::vector<ParticleInput<2>>
   read_particle_file<2> (const std::string &,
                          const std::string &,
@@ -272,4 +324,14 @@ namespace demfe::dem
                          const std::string &,
                          unsigned int,
                          double);
+  template void
+  write_particle_file<2> (const std::string &,
+                          const Particles<2> &,
+                          const std::vector<dealii::Tensor<1, 2>> &,
+                          const std::vector<AngularVector<2>> &);
+  template void
+  write_particle_file<3> (const std::string &,
+                          const Particles<3> &,
+                          const std::vector<dealii::Tensor<1, 3>> &,
+                          const std::vector<AngularVector<3>> &);
 } // namespace demfe::dem

@@ -741,6 +741,17 @@ namespace demfe::dem
       "Write the full state to <Directory>/checkpoint.bin every this many "
       "steps and at the end (atomically: a temporary file, fsync, rename); "
       "0: never.");
+    prm.declare_entry (
+      "Final particle file",
+      "",
+      Anything (),
+      "After the last step write the particles to this file in <Directory>, "
+      "a CSV that Particles/Particle file reads (x, y[, z], r, velocity, "
+      "angular velocity at the end time, material; 17 digits, in the order "
+      "of the particles' ids), e.g. to start another scene from a settled "
+      "bed; a file name without a directory; empty: none. Temperatures, "
+      "loads, contact histories and bonds are not in it (a checkpoint holds "
+      "the full state).");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Restart");
@@ -1388,6 +1399,15 @@ namespace demfe::dem
       s.progress_interval   = o.get_double ("Progress interval");
       s.energy_balance      = o.get_bool ("Energy balance");
       s.checkpoint_interval = o.get_integer ("Checkpoint interval");
+      s.final_particle_file = o.get ("Final particle file");
+      const std::filesystem::path name (s.final_particle_file);
+      AssertThrow (s.final_particle_file.empty () ||
+                     (name == name.filename () && name != "." && name != ".."),
+                   dealii::ExcMessage (
+                     "parameter 'Output/Final particle file' = '" +
+                     s.final_particle_file +
+                     "': allowed: a file name without a directory (it is "
+                     "written in Output/Directory), or empty for none"));
     }
     {
       PrmScope r (prm, "Restart");

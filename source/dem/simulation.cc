@@ -21,6 +21,7 @@
 #include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/energy_balance.h>
 #include <demfe/dem/insertion.h>
+#include <demfe/dem/particle_file.h>
 #include <demfe/dem/particle_label.h>
 #include <demfe/dem/simulation.h>
 #include <demfe/dem/spatial_order.h>
@@ -1469,6 +1470,19 @@ namespace demfe::dem
     stepping.stop ();
     if (thermal)
       thermal->flush_friction ();
+    if (!s.final_particle_file.empty ())
+    {
+      std::vector<dealii::Tensor<1, dim>> v (particles.size ());
+      std::vector<AngularVector<dim>>     omega (particles.size ());
+      for (unsigned int i = 0; i < particles.size (); ++i)
+      {
+        v[i]     = synchronized_velocity (i);
+        omega[i] = synchronized_angular_velocity (i);
+      }
+      const std::string file = s.output_directory + "/" + s.final_particle_file;
+      write_particle_file (file, particles, v, omega);
+      summary["final_particle_file"] = file;
+    }
 
     summary["number_of_particles"] = particles.size ();
     if (pouring)

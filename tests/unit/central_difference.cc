@@ -6,8 +6,11 @@
 // damping decays the velocity as exp(-c t) (first order in dt). A driven
 // sphere striking a free one at rest elastically sends it off at 2 V: the
 // step's bound of the motion, which spares the neighbour list its check, must
-// include the driven velocity.
+// include the driven velocity. The final particle file of the free flight
+// holds the same synchronized state, bit for bit once read back.
 #include "../test_tools.h"
+
+#include <demfe/dem/particle_file.h>
 
 using namespace demfe;
 
@@ -22,8 +25,9 @@ main (int argc, char **argv)
                                        "prm> <drivers prm> <driven sweep prm> "
                                        "<output dir>"));
       testing::Checker     check;
-      const nlohmann::json s =
-        testing::run_scene<3> (argv[1], std::string (argv[4]) + "/free_flight");
+      const std::string    flight = std::string (argv[4]) + "/free_flight";
+      const nlohmann::json s      = testing::run_scene<3> (
+        argv[1], flight, {{"Output/Final particle file", "final.csv"}});
       const double m = 8000. * 4. / 3. * M_PI * 1e-6, J = 0.4 * m * 1e-4,
                    t           = s["end_time"].get<double> ();
       const double          ax = 0.1 / m, az = -9.81;
@@ -47,6 +51,36 @@ main (int argc, char **argv)
                       p["angular_velocity"][2].get<double> (),
                       5. + 1e-6 * t / J,
                       1e-12);
+
+      // The final particle file holds the synchronized state of the end
+      // time, and reading it back gives the same doubles (17 digits).
+      const auto final_file =
+        dem::read_particle_file<3> (flight + "/final.csv", "test", 1, 293.15);
+      check.absolute (
+        "final particle file: particles", final_file.size (), 1., 0.);
+      if (final_file.size () == 1)
+      {
+        const dem::ParticleInput<3> &f = final_file[0];
+        check.relative ("final particle file: z = z0 - g t^2 / 2",
+                        f.position[2],
+                        1. + 0.5 * az * t * t,
+                        1e-12);
+        check.relative (
+          "final particle file: v_z = -g t", f.velocity[2], az * t, 1e-12);
+        check.relative ("final particle file: omega_z = omega0 + T t / J",
+                        f.angular_velocity[2],
+                        5. + 1e-6 * t / J,
+                        1e-12);
+        bool same = f.radius == p["radius"].get<double> () && f.material == 0;
+        for (unsigned int d = 0; d < 3; ++d)
+          same =
+            same && f.position[d] == p["position"][d].get<double> () &&
+            f.velocity[d] == p["velocity"][d].get<double> () &&
+            f.angular_velocity[d] == p["angular_velocity"][d].get<double> ();
+        check.is_true ("final particle file: position, velocity, angular "
+                       "velocity and radius read back bit for bit",
+                       same);
+      }
 
       const nlohmann::json d =
         testing::run_scene<3> (argv[2], std::string (argv[4]) + "/drivers");

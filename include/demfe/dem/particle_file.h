@@ -1,6 +1,7 @@
 #ifndef demfe_dem_particle_file_h
 #define demfe_dem_particle_file_h
 
+#include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
 
 #include <string>
@@ -33,6 +34,23 @@ namespace demfe::dem
                       const std::string &key,
                       const unsigned int n_materials,
                       const double       temperature);
+
+  /**
+   * @brief Write particles @p p to @p file in the form read_particle_file()
+   * reads: a header x, y[, z], r, vx, vy[, vz], wx, wy, wz (wz only in 2D),
+   * material, then one line per particle in the order of the global ids.
+   * The velocities are @p velocity and @p angular_velocity, one per index
+   * of @p p (a run passes the synchronized u'^n and omega^n, not the
+   * staggered half-step values it keeps). 17 significant digits, so reading
+   * the file back gives the same doubles. Written to "<file>.tmp" and
+   * renamed: a failed write leaves no partial file under the name.
+   */
+  template <int dim>
+  void
+  write_particle_file (const std::string                         &file,
+                       const Particles<dim>                      &p,
+                       const std::vector<dealii::Tensor<1, dim>> &velocity,
+                       const std::vector<AngularVector<dim>> &angular_velocity);
 } // namespace demfe::dem
 
 #endif

@@ -178,6 +178,9 @@ namespace demfe::dem
     unsigned int checkpoint_interval;
     /// Checkpoint to continue from; empty: start at t = 0.
     std::string restart_file;
+    /// Particle CSV written in the output directory after the last step;
+    /// empty: none.
+    std::string final_particle_file;
 
     /// Verlet skin of the neighbour list [m] (section 9).
     double neighbour_skin;
