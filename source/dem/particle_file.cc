@@ -288,7 +288,7 @@ namespace demfe::dem
                  order.end (),
                  [&] (const unsigned int a, const unsigned int b)
                  { return p.id[a] < p.id[b]; });
-      // %.17g: the shortest form that every double survives unchanged.
+      // 17 significant digits: every double survives the round trip.
       char       number[32];
       const auto put = [&] (const double value, const char separator)
       {
