@@ -10,7 +10,8 @@
 # running every N in turn, and reports each code's median rate (a noisy
 # host moves one run by 15-30 %), printing every round's rates too; then
 # `cost_growth` compares the cost of a particle-step at each N with the
-# first N's.
+# first N's, and `cost_growth_paired` the same from DEMFE_BENCH_PAIRS
+# (default 5; 0: none) short runs of each N between two of the first N.
 # N = 4 M for a shipped bed of M (40000, 200000) is a bed settled here
 # from a lattice as M's was (settle_bed below, ~5 min at 200k). First it
 # prints `library_floor peak_rss_MB=<MB>`: the peak of <library floor>, a
@@ -39,6 +40,9 @@ ROUNDS=${DEMFE_BENCH_ROUNDS:-1}
 [[ "$ROUNDS" =~ ^[1-9][0-9]*$ ]] ||
   die "DEMFE_BENCH_ROUNDS = '$ROUNDS'; allowed: a whole number >= 1"
 THREADS=${DEMFE_BENCH_THREADS:-2}
+PAIRS=${DEMFE_BENCH_PAIRS:-5}
+[[ "$PAIRS" =~ ^[0-9]+$ ]] ||
+  die "DEMFE_BENCH_PAIRS = '$PAIRS'; allowed: a whole number >= 0"
 
 # Peak RSS [MB] from the output of /usr/bin/time -v.
 peak_mb() { awk -F': ' '/Maximum resident set size/ {printf "%.1f", $2 / 1024}' "$1"; }
@@ -335,6 +339,49 @@ for N in "${SIZES[@]:1}"; do
     -v l0="${L_MEDIAN[$FIRST]}" -v l="${L_MEDIAN[$N]}" \
     'BEGIN {printf "cost_growth N=%s vs_N=%s demfe=%+.1f%% liggghts=%+.1f%%\n", n, f, 100 * (d0 / d - 1), 100 * (l0 / l - 1)}'
 done
+
+# The growth again from runs seconds apart: the host's share of a core
+# moves the rates of every N by 30-40 % from one minute to the next
+# (doc/benchmarks.md), more than the 20 % the growth is judged by, and a
+# round's runs of two N lie minutes apart. PAIRS times a short demfe run
+# (one thread, about 6e7 particle-steps) of the first N, one of N and one
+# of the first N again; a pair's growth is N's cost against the mean cost
+# of the two runs around it, and the median over the pairs is printed.
+short_rate() {
+  local N="$1" DIR="$OUT/N_$1"
+  "$DEMFE" "$DIR/bed_${N}_short.prm" >"$DIR/demfe_short.log" 2>&1 ||
+    { cat "$DIR/demfe_short.log" >&2; die "demfe failed for the short run of N = $N"; }
+  /usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$DIR/demfe_short/summary.json"
+}
+if ((PAIRS > 0 && ${#SIZES[@]} > 1)); then
+  for N in "${SIZES[@]}"; do
+    SHORT_STEPS=$(awk -v n="$N" 'BEGIN {s = int(6e7 / n + 0.5); print (s < 300 ? 300 : s)}')
+    mkdir -p "$OUT/N_$N/demfe_short"
+    cat >"$OUT/N_$N/bed_${N}_short.prm" <<PRM
+include $OUT/N_$N/bed_$N.prm
+subsection Time
+  set End time = $(awk -v s="$SHORT_STEPS" 'BEGIN {printf "%.10g", s * 1e-5}')
+end
+subsection Output
+  set Directory = $OUT/N_$N/demfe_short
+end
+PRM
+  done
+  for N in "${SIZES[@]:1}"; do
+    echo "bench: $PAIRS short runs of N = $N, each between two of N = $FIRST"
+    GROWTHS=""
+    BEFORE=$(short_rate "$FIRST")
+    for ((pair = 1; pair <= PAIRS; ++pair)); do
+      RATE=$(short_rate "$N")
+      AFTER=$(short_rate "$FIRST")
+      GROWTHS+=" $(awk -v b="$BEFORE" -v a="$AFTER" -v r="$RATE" 'BEGIN {printf "%.4f", 100 * ((1 / r) / ((1 / b + 1 / a) / 2) - 1)}')"
+      BEFORE=$AFTER
+    done
+    # shellcheck disable=SC2086 # the list splits into its values
+    printf 'cost_growth_paired N=%s vs_N=%s demfe=%+.1f%% pairs=%s\n' "$N" "$FIRST" \
+      "$(median $GROWTHS)" "$(printf '%+.1f%%,' $GROWTHS | sed 's/,$//')"
+  done
+fi
 for N in "${SIZES[@]}"; do
   echo "speedup_vs_liggghts N=$N ${RESULT[$N]}"
 done
