@@ -29,7 +29,7 @@ add_test(NAME unit.spatial_order
 set_tests_properties(unit.spatial_order PROPERTIES LABELS unit)
 
 demfe_add_test_program(insertion unit/insertion.cc)
-add_test(NAME unit.insertion COMMAND test_insertion ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+add_test(NAME unit.insertion COMMAND test_insertion ${CMAKE_CURRENT_SOURCE_DIR}/unit ${TEST_OUTPUT}/insertion)
 set_tests_properties(unit.insertion PROPERTIES LABELS unit)
 demfe_add_test_program(surface_detection unit/surface_detection.cc)
 add_test(NAME unit.surface_detection COMMAND test_surface_detection)

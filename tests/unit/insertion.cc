@@ -19,11 +19,15 @@
 //    any order, each positional form (4, 5, 10 and 11 values in 3D; 7 in
 //    2D), and one read through a prm after a 'Particle k': every field
 //    equals the value written in the file (the same decimal literal, so
-//    exactly); absent columns are zero.
+//    exactly); absent columns are zero. A 2D file written by
+//    write_particle_file() from particles whose indices are not in id
+//    order reads back in id order with every double unchanged.
 #include "../test_tools.h"
 
 #include <demfe/dem/insertion.h>
 #include <demfe/dem/particle_file.h>
+
+#include <filesystem>
 
 using namespace demfe;
 
@@ -231,7 +235,9 @@ namespace
   }
 
   void
-  check_particle_files (testing::Checker &check, const std::string &scenes)
+  check_particle_files (testing::Checker  &check,
+                        const std::string &scenes,
+                        const std::string &output)
   {
     const auto header = dem::read_particle_file<3> (
       scenes + "/particle_file_header.csv", "test", 2, 293.15);
@@ -280,6 +286,46 @@ namespace
                                  dem::AngularVector<2> ({7.}),
                                  1));
 
+    // The writer's 2D form read back: in the order of the ids, not of the
+    // indices, and every double as it was (17 digits).
+    dem::Particles<2> written;
+    written.add (dealii::Point<2> (0.1, 1. / 3.),
+                 0.01,
+                 2500.,
+                 0.01,
+                 1,
+                 dealii::Tensor<1, 2> ({M_PI, -2.5e-17}),
+                 dem::AngularVector<2> ({7.}));
+    written.add (dealii::Point<2> (-2e-7, 5.),
+                 std::sqrt (2.) * 1e-3,
+                 2500.,
+                 0.01,
+                 0,
+                 dealii::Tensor<1, 2> (),
+                 dem::AngularVector<2> ({-1e300}));
+    written.reorder ({1, 0});
+    std::filesystem::create_directories (output);
+    dem::write_particle_file<2> (output + "/written_2d.csv",
+                                 written,
+                                 written.velocity,
+                                 written.angular_velocity);
+    const auto again = dem::read_particle_file<2> (
+      output + "/written_2d.csv", "test", 2, 293.15);
+    check.is_true ("2D file written and read back: id order, the same doubles",
+                   again.size () == 2 &&
+                     read_as<2> (again[0],
+                                 dealii::Point<2> (0.1, 1. / 3.),
+                                 0.01,
+                                 dealii::Tensor<1, 2> ({M_PI, -2.5e-17}),
+                                 dem::AngularVector<2> ({7.}),
+                                 1) &&
+                     read_as<2> (again[1],
+                                 dealii::Point<2> (-2e-7, 5.),
+                                 std::sqrt (2.) * 1e-3,
+                                 dealii::Tensor<1, 2> (),
+                                 dem::AngularVector<2> ({-1e300}),
+                                 0));
+
     // Through a prm: after its 'Particle 0', the path relative to the prm.
     const auto scene =
       dem::read_scene_parameters<3> (scenes + "/particle_file.prm");
@@ -302,8 +348,9 @@ main (int argc, char **argv)
   return testing::guarded_main (
     [&] ()
     {
-      AssertThrow (argc == 2,
-                   dealii::ExcMessage ("usage: test_insertion <scene dir>"));
+      AssertThrow (
+        argc == 3,
+        dealii::ExcMessage ("usage: test_insertion <scene dir> <output dir>"));
       const std::string      scenes = argv[1];
       testing::Checker       check;
       constexpr unsigned int n = 10000;
@@ -491,7 +538,7 @@ main (int argc, char **argv)
                          std::to_string (box.walls.size ()) + " walls)",
                        same && box.walls.size () == 5);
       }
-      check_particle_files (check, scenes);
+      check_particle_files (check, scenes, argv[2]);
       return check.exit_code ();
     });
 }
