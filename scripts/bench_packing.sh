@@ -66,14 +66,12 @@ median() {
 # creeps five times faster than in a shipped bed (doc/benchmarks.md). Kept
 # for the next invocation while its recipe (the stamp file) is the same.
 settle_bed() {
-  local n="$1" m=$(($1 / 4)) grid settle_steps
-  case "$m" in
-    10000) grid="40 40 25" settle_steps=30000 ;;
-    50000) grid="100 100 20" settle_steps=20000 ;;
+  local n="$1" grid settle_steps
+  case "$n" in
+    40000) grid="40 40 25" settle_steps=30000 ;;
+    200000) grid="100 100 20" settle_steps=20000 ;;
     *) die "no bed for N = $n in $BENCH/data; allowed: 10000, 50000 (shipped), 40000, 200000 (settled here)" ;;
   esac
-  [[ $((4 * m)) -eq "$n" ]] ||
-    die "no bed for N = $n in $BENCH/data; allowed: 10000, 50000 (shipped), 40000, 200000 (settled here)"
   local dir="$OUT/beds" recipe
   recipe="lattice ${grid// /x} seed 12345, $settle_steps steps of parameter_files/bench_packing.prm"
   if [[ -f "$dir/bed_$n.xyz" && -f "$dir/bed_$n.data" && "$(cat "$dir/bed_$n.recipe" 2>/dev/null)" == "$recipe" ]]; then

@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <numeric>
+#include <optional>
 #include <sstream>
 
 namespace demfe::dem
@@ -282,12 +282,6 @@ namespace demfe::dem
         out,
         dealii::ExcMessage ("cannot open '" + temporary + "' for writing"));
       out << joined (column_names<dim> ()) << '\n';
-      std::vector<unsigned int> order (p.size ());
-      std::iota (order.begin (), order.end (), 0u);
-      std::sort (order.begin (),
-                 order.end (),
-                 [&] (const unsigned int a, const unsigned int b)
-                 { return p.id[a] < p.id[b]; });
       // 17 significant digits: every double survives the round trip.
       char       number[32];
       const auto put = [&] (const double value, const char separator)
@@ -295,8 +289,12 @@ namespace demfe::dem
         std::snprintf (number, sizeof (number), "%.17g", value);
         out << number << separator;
       };
-      for (const unsigned int i : order)
+      for (std::uint64_t global_id = 0; global_id < p.next_id; ++global_id)
       {
+        const std::optional<unsigned int> index = p.index_of (global_id);
+        if (!index)
+          continue; // removed
+        const unsigned int i = *index;
         for (unsigned int d = 0; d < dim; ++d)
           put (p.position[i][d], ',');
         put (p.radius[i], ',');
