@@ -148,7 +148,7 @@ foreach(name linear_collision linear_static_loads sliding_friction linear_time_s
              storakers_compression rolling_resistance bond_breakage
              law_time_step_sweeps energy_balance law_walls_and_2d thermal
              energy_conservation restart pouring pour_hopper cylinders periodic
-             threads removal moving_planes)
+             threads removal moving_planes fused_step)
   demfe_add_test_program(${name} verification/${name}.cc)
   add_test(NAME verification.${name} COMMAND test_${name} ${PRM_DIR} ${TEST_OUTPUT}/${name})
   set_tests_properties(verification.${name} PROPERTIES LABELS verification)
@@ -185,7 +185,8 @@ add_test(NAME stability.step_above_critical
           ${CMAKE_CURRENT_SOURCE_DIR}/stability/step_above_critical.prm
           "at t = .* (the contact of particle 0 with particle 1 overlaps by|the energy created)")
 set_tests_properties(stability.step_above_critical PROPERTIES LABELS stability)
-foreach(name law_walls_and_2d cylinders periodic removal moving_planes threads)
+foreach(name law_walls_and_2d cylinders periodic removal moving_planes threads
+             fused_step)
   target_compile_definitions(test_${name} PRIVATE
     DEMFE_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes")
 endforeach()

@@ -97,7 +97,7 @@ namespace demfe::dem
   void
   ExternalLoads<dim>::apply (const double time, Particles<dim> &p) const
   {
-    // One pass on the threads; 0 + m g, the bits of a reset and an add.
+    // One pass on the threads.
     const bool weighed = gravity.norm_square () > 0.;
     dealii::parallel::apply_to_subranges (
       0u,
@@ -105,12 +105,7 @@ namespace demfe::dem
       [&] (const unsigned int begin, const unsigned int end)
       {
         for (unsigned int i = begin; i < end; ++i)
-        {
-          p.force[i]  = 0;
-          p.torque[i] = 0;
-          if (weighed)
-            p.force[i] += p.mass[i] * gravity;
-        }
+          start_resultants (p, i, gravity, weighed);
       },
       4096);
     for (const Load &l : loads)
@@ -297,35 +292,23 @@ namespace demfe::dem
                                  squares[b] = sum;
                                });
     };
-    const auto kick_particle = [&] (const unsigned int i)
-    {
-      p.velocity[i] += kick * p.inverse_mass[i] * p.force[i]; // eqs. 8-9
-      p.angular_velocity[i] +=
-        kick * p.inverse_inertia[i] * p.torque[i]; // eqs. 11-12
-    };
-    const auto drift_particle =
-      [&] (const unsigned int i, double &v2, double &sum)
-    {
-      p.position[i] += dt * p.velocity[i]; // eq. 10
-      const double speed2 = p.velocity[i].norm_square ();
-      v2                  = std::max (v2, speed2);
-      sum += speed2 + p.position[i].norm_square ();
-    };
+    const auto drift = [&] (const unsigned int i, double &v2, double &sum)
+    { drift_particle (p, i, dt, v2, sum); };
     // Driven velocities replace the kicked ones before the drift; without
     // them both halves go in one pass over the particles.
     if (prescribed.any ())
     {
       each_particle ([&] (const unsigned int i, double &, double &)
-                     { kick_particle (i); });
+                     { kick_particle (p, i, kick); });
       prescribed.set_velocities (time, dt, p);
-      each_particle (drift_particle);
+      each_particle (drift);
     }
     else
       each_particle (
         [&] (const unsigned int i, double &v2, double &sum)
         {
-          kick_particle (i);
-          drift_particle (i, v2, sum);
+          kick_particle (p, i, kick);
+          drift_particle (p, i, dt, v2, sum);
         });
     double sum = 0.;
     for (const double s : squares)

@@ -172,14 +172,57 @@ namespace demfe::dem
   bool
   NeighbourList<dim>::within_motion_bound (const Reference &r) const
   {
+    return within_motion_bound (r.motion_bound, r.bounded_steps, r.skin);
+  }
+
+  template <int dim>
+  bool
+  NeighbourList<dim>::within_motion_bound (const double       motion_bound,
+                                           const unsigned int bounded_steps,
+                                           const double       skin) const
+  {
     // A drift rounds each coordinate by up to half an ulp of its value,
     // which the bound of the speeds does not see; the sum of the bounds
     // rounds too.
     const double eps = std::numeric_limits<double>::epsilon ();
     const double round_off =
-      4. * eps * r.bounded_steps * (coordinate_scale + r.motion_bound) +
-      1e-9 * r.motion_bound;
-    return 2. * (r.motion_bound + round_off) < r.skin * (1. - 1e-10);
+      4. * eps * bounded_steps * (coordinate_scale + motion_bound) +
+      1e-9 * motion_bound;
+    return 2. * (motion_bound + round_off) < skin * (1. - 1e-10);
+  }
+
+  template <int dim>
+  double
+  NeighbourList<dim>::spared_motion (const Reference &r) const
+  {
+    if (!r.bounded)
+      return -1.;
+    // within_motion_bound() is linear in the bound: solve it, then step
+    // back until the rounded test agrees.
+    const double       eps   = std::numeric_limits<double>::epsilon ();
+    const unsigned int steps = r.bounded_steps + 1;
+    const double       slope = 1. + 4. * eps * steps + 1e-9;
+    double             d =
+      (0.5 * r.skin * (1. - 1e-10) - 4. * eps * steps * coordinate_scale) /
+        slope -
+      r.motion_bound;
+    for (int k = 0; d > 0. && k < 64 &&
+                    !within_motion_bound (r.motion_bound + d, steps, r.skin);
+         ++k)
+      d -= (1e-12 + 1e-12 * k * k) * r.skin;
+    return d > 0. && within_motion_bound (r.motion_bound + d, steps, r.skin)
+             ? d
+             : -1.;
+  }
+
+  template <int dim>
+  double
+  NeighbourList<dim>::spared_motion (const unsigned int n) const
+  {
+    if (stale || builds == 0 || n != built.position.size ())
+      return -1.;
+    const double d = spared_motion (built);
+    return with_inner ? std::min (d, spared_motion (filtered)) : d;
   }
 
   template <int dim>

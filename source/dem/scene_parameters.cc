@@ -809,6 +809,20 @@ namespace demfe::dem
       "prescribed motions and temperatures follow; snapshots and checkpoints "
       "list them in the new order. Results agree with the unsorted run to "
       "round-off, not bitwise.");
+    prm.declare_entry (
+      "Fused step",
+      "true",
+      Bool (),
+      "Move each particle (kick, drift, the start of its resultants at m g) "
+      "within the contact pass, just before the first contact that reads "
+      "it, in the steps after the first whose particles are free under "
+      "gravity alone and whose neighbour list holds for their motion: the "
+      "state then streams through memory once a step instead of three times "
+      "(large beds). Not for scenes with point loads, prescribed motions, "
+      "periodic boundaries, insertion, removal, bonds, thermal physics, the "
+      "energy balance or probed contacts, nor at steps that record the "
+      "contact network; those take separate passes. The results are bitwise "
+      "those of the separate passes; false: always separate passes.");
     prm.leave_subsection ();
 
     prm.enter_subsection ("Parallel");
@@ -1383,6 +1397,7 @@ namespace demfe::dem
       s.inner_skin_fraction =
         d.get_double ("Inner skin fraction", Range::left_open (0., 1.));
       s.sort_particles = d.get_bool ("Sort particles");
+      s.fused_step     = d.get_bool ("Fused step");
     }
     {
       PrmScope parallel (prm, "Parallel");

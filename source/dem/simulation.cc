@@ -855,24 +855,48 @@ namespace demfe::dem
     ForceSplit<dim>    split;
     if (s.energy_balance)
       contacts.track_energy (s.removal);
-    const auto compute_forces = [&] (const unsigned long step, const double t)
+    // A step of free particles under gravity alone can move them in the
+    // contact pass (ContactModel::integrate_and_compute()); thermal
+    // expansion, insertion, removal and periodic wrapping come between the
+    // drift and the forces.
+    const bool fusable = s.fused_step && !prescribed.any () &&
+                         !s.periodic.any () && !loads.has_point_loads () &&
+                         !thermal && !s.energy_balance && !before_forces &&
+                         !pouring && !s.removal;
+    // @p motion: the step's drift is still to come, in the contact pass if
+    // it can, and its motion goes there.
+    const auto compute_forces =
+      [&] (const unsigned long step, const double t, StepMotion *motion)
     {
       surface_motions.set_state (t, surfaces);
       wall_motions.set_state (t, walls);
       if (before_forces)
         before_forces (step, t);
-      loads.apply (t, particles);
-      if (s.energy_balance)
-      {
-        split.load_force  = particles.force;
-        split.load_torque = particles.torque;
-      }
       // Force chains are recorded for the steps that write a snapshot (a
       // coupling may end the run at any step).
       if (network_snapshots)
         contacts.record_contacts (step % s.snapshot_interval == 0 ||
                                   step >= steps || after_forces);
-      contacts.compute (particles, walls, dt);
+      bool computed = false;
+      if (motion != nullptr)
+      {
+        const FusedStep fused = contacts.integrate_and_compute (
+          particles, walls, dt, loads.scaled_gravity ());
+        *motion  = fused.motion;
+        computed = fused.computed;
+        if (!computed)
+          contacts.bound_motion (dt * motion->fastest_speed);
+      }
+      if (!computed)
+      {
+        loads.apply (t, particles);
+        if (s.energy_balance)
+        {
+          split.load_force  = particles.force;
+          split.load_torque = particles.torque;
+        }
+        contacts.compute (particles, walls, dt);
+      }
       if (thermal)
         thermal->collect_friction (contacts.heat_records (),
                                    contacts.surface_contacts ());
@@ -1396,7 +1420,7 @@ namespace demfe::dem
       {
         insert_due (t);
         remove_escaped ();
-        compute_forces (step, t);
+        compute_forces (step, t, nullptr);
         check_state (t, true);
         open_output ();
         observe (step, t);
@@ -1407,20 +1431,27 @@ namespace demfe::dem
       for (++step; step <= steps; ++step)
       {
         particle_steps += particles.size ();
-        const StepMotion motion =
-          central_difference_step (particles, prescribed, t, dt, step == 1);
-        moved_finite = motion.finite;
-        if (fixed_radii)
-          contacts.bound_motion (dt * motion.fastest_speed);
-        if (s.periodic.any ())
-          for (dealii::Point<dim> &x : particles.position)
-            s.periodic.wrap (x);
+        const bool fused = fusable && step > 1;
+        StepMotion motion{0., true};
+        if (!fused)
+        {
+          motion =
+            central_difference_step (particles, prescribed, t, dt, step == 1);
+          moved_finite = motion.finite;
+          if (fixed_radii)
+            contacts.bound_motion (dt * motion.fastest_speed);
+          if (s.periodic.any ())
+            for (dealii::Point<dim> &x : particles.position)
+              s.periodic.wrap (x);
+        }
         surface_motions.advance (t, dt, surfaces);
         wall_motions.advance (t, dt, walls);
         t = t_base + (step - step_base) * dt;
         insert_due (t);
         remove_escaped ();
-        compute_forces (step, t);
+        compute_forces (step, t, fused ? &motion : nullptr);
+        if (fused)
+          moved_finite = motion.finite;
         // A stop request (SIGTERM, SIGINT) makes this step the last one,
         // with its row, snapshot and a checkpoint.
         if (const int signal =
@@ -1523,15 +1554,19 @@ namespace demfe::dem
       summary["centre_extent"] = {{"lower", to_json<dim> (lower)},
                                   {"upper", to_json<dim> (upper)}};
     }
-    summary["threads"]                = threads;
-    summary["threaded_pair_steps"]    = contacts.n_threaded_steps ();
-    summary["threaded_surface_steps"] = contacts.n_threaded_surface_steps ();
-    summary["neighbour_list"]         = {
-              {"skin", s.neighbour_skin},
-              {"inner_skin_fraction", s.inner_skin_fraction},
-              {"builds", contacts.n_neighbour_builds ()},
-              {"filters", contacts.n_neighbour_filters ()},
-              {"checks_spared_by_motion_bound", contacts.n_spared_neighbour_checks ()}};
+    summary["threads"]                 = threads;
+    summary["threaded_pair_steps"]     = contacts.n_threaded_steps ();
+    summary["threaded_surface_steps"]  = contacts.n_threaded_surface_steps ();
+    const FusedStepCounts fused_counts = contacts.fused_step_counts ();
+    summary["fused_steps"]             = {{"fused", fused_counts.fused},
+                                          {"given_up", fused_counts.given_up},
+                                          {"separate", fused_counts.separate}};
+    summary["neighbour_list"]          = {
+               {"skin", s.neighbour_skin},
+               {"inner_skin_fraction", s.inner_skin_fraction},
+               {"builds", contacts.n_neighbour_builds ()},
+               {"filters", contacts.n_neighbour_filters ()},
+               {"checks_spared_by_motion_bound", contacts.n_spared_neighbour_checks ()}};
     summary["final_contacts"] = {
       {"particle_particle", contacts.n_pair_contacts ()},
       {"particle_wall", contacts.n_wall_contacts ()},

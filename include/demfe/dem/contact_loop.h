@@ -4,6 +4,7 @@
 #include <deal.II/base/parallel.h>
 
 #include <demfe/core/time_function.h>
+#include <demfe/dem/central_difference.h>
 #include <demfe/dem/contact_kinematics.h>
 #include <demfe/dem/contact_law.h>
 #include <demfe/dem/contact_model.h>
@@ -163,22 +164,7 @@ namespace demfe::dem
              const std::vector<Wall<dim>> &walls,
              const double                  dt) override
     {
-      for (Probe &pr : probes)
-        pr.in_contact = false;
-      largest_relative_overlap  = 0.;
-      worst_contact             = {0, 0, Partner::particle};
-      largest_squared_frequency = 0.;
-      if (tracking_heat)
-        heat.clear ();
-      records.clear ();
-      if (tracking_energy)
-      {
-        energy_records.clear ();
-        contact_energy.clear ();
-        stored         = StoredEnergy ();
-        slip_work_step = 0.;
-      }
-
+      start_step ();
       const bool rebuilt = update_neighbours (p);
       wall_reach.update (
         p, walls, neighbours.skin (), rebuilt, periodic, !wall_bonds.empty ());
@@ -213,13 +199,64 @@ namespace demfe::dem
           compute_walls<false> (p, walls, dt);
         }
       }
-      if (surfaces != nullptr && !surfaces->empty ())
-        compute_surfaces (p, dt);
-      else if (!surface_states.empty ())
+      finish_step (p, dt);
+    }
+
+    FusedStep
+    integrate_and_compute (Particles<dim>               &p,
+                           const std::vector<Wall<dim>> &walls,
+                           const double                  dt,
+                           const dealii::Tensor<1, dim> &gravity) override
+    {
+      Drift drift;
+      drift.dt      = dt;
+      drift.gravity = gravity;
+      drift.weighed = gravity.norm_square () > 0.;
+      // 0.999: room for the rounding of dt |u'| against the bound.
+      const double spared = neighbours.spared_motion (p.size ());
+      drift.allowed_v2 = spared > 0. ? std::pow (0.999 * spared / dt, 2) : -1.;
+      const bool plain = Law::batched && bonds.empty () &&
+                         wall_bonds.empty () && !observing () &&
+                         temperature == nullptr && !periodic_any;
+      // A step after one that moved nearly as far as the list now allows
+      // would most likely be given up half done: not started.
+      if (!plain || !(spared > 1.1 * last_motion))
       {
-        surface_out.clear ();
-        surface_states.clear ();
+        drift.front = 0;
+        move_until (p, drift, p.size ());
+        ++fused_steps.separate;
+        return {drift.motion (), false};
       }
+      start_step ();
+      wall_reach.update (p, walls, neighbours.skin (), false, periodic, false);
+      wall_force.assign (walls.size (), dealii::Tensor<1, dim> ());
+      const std::size_t filters_before = neighbours.n_filters ();
+      bool              done           = false;
+      if constexpr (Law::batched)
+      {
+        if (n_threads > 1)
+          done = compute_threaded (p, walls, dt, &drift);
+        else
+        {
+          join_chunk_contacts ();
+          done = compute_batched_pairs (p, walls, dt, &drift);
+        }
+      }
+      if (!done)
+      {
+        ++fused_steps.given_up;
+        return {drift.motion (), false};
+      }
+      bound_motion (dt * drift.motion ().fastest_speed);
+      const bool rebuilt = update_neighbours (p);
+      AssertThrow (!rebuilt && neighbours.n_filters () == filters_before,
+                   dealii::ExcMessage ("internal: a fused step's motion "
+                                       "left the neighbour list's reach"));
+      if (n_threads > 1)
+        ++threaded_steps;
+      ++fused_steps.fused;
+      finish_step (p, dt);
+      return {drift.motion (), true};
     }
 
     void
@@ -378,6 +415,12 @@ namespace demfe::dem
       neighbours.keep_first_rows (n_threads > 1);
     }
 
+    FusedStepCounts
+    fused_step_counts () const override
+    {
+      return fused_steps;
+    }
+
     std::size_t
     n_threaded_steps () const override
     {
@@ -394,6 +437,7 @@ namespace demfe::dem
     bound_motion (const double distance) override
     {
       neighbours.bound_motion (distance);
+      last_motion = distance;
     }
 
     std::size_t
@@ -629,6 +673,40 @@ namespace demfe::dem
               const dealii::Point<dim> &x_j) const
     {
       return x_i + periodic.minimum_image (x_j - x_i);
+    }
+
+    /// Empty what a step's contacts fill.
+    void
+    start_step ()
+    {
+      for (Probe &pr : probes)
+        pr.in_contact = false;
+      largest_relative_overlap  = 0.;
+      worst_contact             = {0, 0, Partner::particle};
+      largest_squared_frequency = 0.;
+      if (tracking_heat)
+        heat.clear ();
+      records.clear ();
+      if (tracking_energy)
+      {
+        energy_records.clear ();
+        contact_energy.clear ();
+        stored         = StoredEnergy ();
+        slip_work_step = 0.;
+      }
+    }
+
+    /// The surface contacts, after the pairs and walls.
+    void
+    finish_step (Particles<dim> &p, const double dt)
+    {
+      if (surfaces != nullptr && !surfaces->empty ())
+        compute_surfaces (p, dt);
+      else if (!surface_states.empty ())
+      {
+        surface_out.clear ();
+        surface_states.clear ();
+      }
     }
 
     /// Rebuild the list if needed, with the intact bonds as extra pairs.
@@ -983,6 +1061,92 @@ namespace demfe::dem
       }
     };
 
+    /// The motion of a fused step (integrate_and_compute()) that a chunk's
+    /// rows run ahead of: the particles before front have moved.
+    struct Drift
+    {
+      double                 dt = 0.;
+      dealii::Tensor<1, dim> gravity;
+      bool                   weighed = false;
+      /// The largest squared speed for which the neighbour list holds.
+      double       allowed_v2 = 0.;
+      unsigned int front      = 0;
+      /// The largest squared speed and the sum of |x|^2 + |v|^2 of the
+      /// particles moved (drift_particle()).
+      double v2       = 0.;
+      double sum      = 0.;
+      bool   too_fast = false;
+
+      StepMotion
+      motion () const
+      {
+        return {std::sqrt (v2), std::isfinite (sum)};
+      }
+    };
+
+    /// How many particles a fused step moves at least at once: in longer
+    /// loops than a row's few, and a call less per row.
+    static constexpr unsigned int move_block = 64;
+
+    /// Kick, drift and start the resultants (what central_difference_step()
+    /// and ExternalLoads::apply() do) of the particles from drift.front to
+    /// @p end, except those that a row below @p first reads (moved before
+    /// the chunk's pass: move_shared()). The sums are locals: as members of
+    /// the drift they went to memory for every particle.
+    DEMFE_NOINLINE void
+    move_until (Particles<dim>    &p,
+                Drift             &drift,
+                const unsigned int end,
+                const unsigned int first = 0) const
+    {
+      const double                 dt      = drift.dt;
+      const dealii::Tensor<1, dim> gravity = drift.gravity;
+      const bool                   weighed = drift.weighed;
+      double                       v2 = drift.v2, sum = drift.sum;
+      const auto                   move = [&] (const unsigned int k)
+      {
+        kick_particle (p, k, dt);
+        drift_particle (p, k, dt, v2, sum);
+        start_resultants (p, k, gravity, weighed);
+      };
+      if (first == 0)
+        for (unsigned int k = drift.front; k < end; ++k)
+          move (k);
+      else
+        for (unsigned int k = drift.front; k < end; ++k)
+          if (neighbours.first_row (k) >= first)
+            move (k);
+      drift.front    = std::max (drift.front, end);
+      drift.v2       = v2;
+      drift.sum      = sum;
+      drift.too_fast = drift.too_fast || v2 > drift.allowed_v2;
+    }
+
+    /// Move the particles of rows @p first to @p end that a row below
+    /// @p first reads: two chunks read them.
+    void
+    move_shared (Particles<dim>    &p,
+                 Drift             &drift,
+                 const unsigned int first,
+                 const unsigned int end) const
+    {
+      // They come in runs (the first slabs of the rows).
+      const unsigned int front = drift.front;
+      for (unsigned int k = first; k < end;)
+        if (neighbours.first_row (k) < first)
+        {
+          unsigned int run_end = k + 1;
+          while (run_end < end && neighbours.first_row (run_end) < first)
+            ++run_end;
+          drift.front = k;
+          move_until (p, drift, run_end);
+          k = run_end;
+        }
+        else
+          ++k;
+      drift.front = front;
+    }
+
     /// Append the touching pairs of rows @p first on to @p contacts, with the
     /// history they carry from @p last (@p old walks it), until a batch is
     /// full or @p end is reached; their
@@ -993,14 +1157,20 @@ namespace demfe::dem
     /// touch (about half in a packed bed, so a branch would be a coin toss).
     /// The count is a local: as a member of the candidate block it aliased
     /// the stored indices and went to memory for every candidate.
+    ///
+    /// With @p drift (a fused step), the particles that a row reads are
+    /// moved before it (the chunk's from @p chunk_first on); stops at once
+    /// when one was too fast.
     unsigned int
-    stage_rows (const Particles<dim>       &p,
+    stage_rows (Particles<dim>             &p,
                 const unsigned int          first,
                 const unsigned int          end,
                 const std::vector<Contact> &last,
                 std::size_t                &old,
                 std::vector<Contact>       &contacts,
-                Staging                    &staging) const
+                Staging                    &staging,
+                Drift                      *drift,
+                const unsigned int          chunk_first) const
     {
       const unsigned int *__restrict candidates =
         neighbours.neighbours ().data ();
@@ -1013,6 +1183,23 @@ namespace demfe::dem
       {
         const std::size_t begin = neighbours.row_begin (i);
         const std::size_t stop  = neighbours.row_end (i);
+        if (drift != nullptr)
+        {
+          // A row's partners are sorted: the last is the farthest ahead.
+          // Those of later chunks were moved before the pass.
+          const unsigned int need =
+            std::min (stop > begin ? candidates[stop - 1] + 1 : i + 1, end);
+          if (need > drift->front)
+          {
+            move_until (
+              p,
+              *drift,
+              std::min (std::max (need, drift->front + move_block), end),
+              chunk_first);
+            if (drift->too_fast)
+              return i;
+          }
+        }
         staging.fit (n + (stop - begin));
         unsigned int *__restrict staged_i = staging.i.data ();
         unsigned int *__restrict staged_j = staging.j.data ();
@@ -1191,19 +1378,30 @@ namespace demfe::dem
     /// all in after its own row (its partners come later), so its forces are
     /// summed as in compute_pairs() and then compute_walls<true>(): the
     /// result is bitwise theirs.
-    void
+    ///
+    /// With @p drift (a fused step) the particles move ahead of the rows;
+    /// returns false when one was too fast, with every particle moved and
+    /// nothing else kept.
+    bool
     compute_batched_pairs (Particles<dim>               &p,
                            const std::vector<Wall<dim>> &walls,
-                           const double                  dt)
+                           const double                  dt,
+                           Drift                        *drift = nullptr)
     {
       serial_chunk.first_row = 0;
       serial_chunk.end_row   = p.size ();
       serial_chunk.start_walls ();
-      evaluate_batched_pairs (serial_chunk, p, dt, &walls);
+      evaluate_batched_pairs (serial_chunk, p, dt, &walls, drift);
+      if (drift != nullptr && drift->too_fast)
+      {
+        move_until (p, *drift, p.size ());
+        return false;
+      }
       take (serial_chunk.extremes);
       take_walls (serial_chunk);
       pairs.swap (serial_chunk.contacts);
       wall_contacts.swap (serial_chunk.wall_contacts);
+      return true;
     }
 
     /// The walls of a serial step, in (i, w) order, like compute_pairs().
@@ -1566,6 +1764,8 @@ namespace demfe::dem
       /// rows stay the same (contacts_in_chunks).
       std::vector<Contact> previous_pairs;
       std::vector<Contact> previous_walls;
+      /// The particles this chunk moves in a fused step.
+      Drift drift;
 
       /// Empty what the first pass fills.
       void
@@ -1594,10 +1794,16 @@ namespace demfe::dem
     /// A threaded step (see the class documentation) in two parallel
     /// passes over chunks of rows: the pair laws; the owed forces, then the
     /// walls.
-    void
+    ///
+    /// With @p drift (a fused step), each chunk first moves the particles of
+    /// its rows that a lower chunk reads, then the others ahead of its
+    /// rows; returns false when one was too fast, with every particle moved
+    /// and nothing else kept. The moves' motion is merged into @p drift.
+    bool
     compute_threaded (Particles<dim>               &p,
                       const std::vector<Wall<dim>> &walls,
-                      const double                  dt)
+                      const double                  dt,
+                      Drift                        *drift = nullptr)
     {
       // Chunks of about equal candidate counts, two per thread: more chunks
       // balance uneven rows, but each owes more forces to the next one's
@@ -1647,6 +1853,37 @@ namespace demfe::dem
       {
         if (periodic_any || tracking_energy)
           pairs_one_by_one ();
+        else if (drift != nullptr)
+        {
+          for (Chunk &chunk : chunks)
+          {
+            chunk.drift       = *drift;
+            chunk.drift.front = chunk.first_row;
+          }
+          // Every shared particle moves before any row reads it.
+          each_chunk (
+            [&] (Chunk &chunk)
+            { move_shared (p, chunk.drift, chunk.first_row, chunk.end_row); });
+          each_chunk (
+            [&] (Chunk &chunk)
+            { evaluate_batched_pairs (chunk, p, dt, nullptr, &chunk.drift); });
+          bool too_fast = false;
+          for (const Chunk &chunk : chunks)
+            too_fast = too_fast || chunk.drift.too_fast;
+          if (too_fast)
+            each_chunk (
+              [&] (Chunk &chunk)
+              { move_until (p, chunk.drift, chunk.end_row, chunk.first_row); });
+          drift->front = n_rows;
+          for (const Chunk &chunk : chunks)
+          {
+            drift->v2 = std::max (drift->v2, chunk.drift.v2);
+            drift->sum += chunk.drift.sum;
+          }
+          drift->too_fast = too_fast;
+          if (too_fast)
+            return false;
+        }
         else
           each_chunk ([&] (Chunk &chunk)
                       { evaluate_batched_pairs (chunk, p, dt); });
@@ -1678,6 +1915,7 @@ namespace demfe::dem
       }
       for (const Chunk &chunk : chunks)
         take_walls (chunk);
+      return true;
     }
 
     /// The pair contacts of the last step that @p chunk's rows carry on.
@@ -1800,15 +2038,20 @@ namespace demfe::dem
     /// records: evaluate_pairs() with the chunk's contacts staged and
     /// evaluated in batches, as compute_batched_pairs() does. With @p walls
     /// (a chunk that owes nothing), each batch's wall contacts follow it.
+    /// With @p drift, the particles move ahead of the rows (stage_rows());
+    /// returns at once when one was too fast.
     DEMFE_HOT_LOOP void
     evaluate_batched_pairs (Chunk                        &chunk,
                             Particles<dim>               &p,
                             const double                  dt,
-                            const std::vector<Wall<dim>> *walls = nullptr)
+                            const std::vector<Wall<dim>> *walls = nullptr,
+                            Drift                        *drift = nullptr)
     {
       Assert (walls == nullptr || chunk.first_row == 0,
               dealii::ExcMessage ("a chunk's walls wait for its owed forces"));
       chunk.start_pairs ();
+      if (drift != nullptr && drift->too_fast)
+        return;
       std::size_t old_wall = 0;
       // The first chunk owes nothing: no particle is first reached before
       // row 0. So the serial step, one chunk of all rows, needs no first
@@ -1821,8 +2064,17 @@ namespace demfe::dem
       {
         const std::size_t  start     = chunk.contacts.size ();
         const unsigned int batch_row = i;
-        const unsigned int end       = stage_rows (
-          p, i, chunk.end_row, last, old, chunk.contacts, chunk.staging);
+        const unsigned int end       = stage_rows (p,
+                                             i,
+                                             chunk.end_row,
+                                             last,
+                                             old,
+                                             chunk.contacts,
+                                             chunk.staging,
+                                             drift,
+                                             chunk.first_row);
+        if (drift != nullptr && drift->too_fast)
+          return;
         const std::size_t n = chunk.contacts.size () - start;
         BatchForces      &g = chunk.batch_forces;
         g.fit (n);
@@ -2305,7 +2557,10 @@ namespace demfe::dem
     unsigned int                               n_threads              = 1;
     std::size_t                                threaded_steps         = 0;
     std::size_t                                threaded_surface_steps = 0;
-    std::vector<Chunk>                         chunks;
+    FusedStepCounts                            fused_steps;
+    /// The motion bound of the last step (bound_motion()).
+    double             last_motion = 0.;
+    std::vector<Chunk> chunks;
     /// Whether the last step's contacts are in the chunks' previous lists
     /// (after a threaded step) rather than in pairs and wall_contacts.
     bool                    contacts_in_chunks = false;

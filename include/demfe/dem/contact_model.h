@@ -1,6 +1,7 @@
 #ifndef demfe_dem_contact_model_h
 #define demfe_dem_contact_model_h
 
+#include <demfe/dem/central_difference.h>
 #include <demfe/dem/checkpoint.h>
 #include <demfe/dem/contact_energy.h>
 #include <demfe/dem/contact_force.h>
@@ -12,6 +13,7 @@
 #include <demfe/dem/surface_mesh.h>
 #include <demfe/dem/walls.h>
 
+#include <cstddef>
 #include <memory>
 #include <tuple>
 #include <vector>
@@ -82,6 +84,30 @@ namespace demfe::dem
     double       critical_time_step;
   };
 
+  /// What ContactModel::integrate_and_compute() did.
+  struct FusedStep
+  {
+    /// The motion of the step's drift, which moved every particle.
+    StepMotion motion;
+    /// Whether it computed the forces too: if not, the step goes on as
+    /// after central_difference_step(), with ExternalLoads::apply() and
+    /// compute().
+    bool computed;
+  };
+
+  /// How the integrate_and_compute() calls so far went.
+  struct FusedStepCounts
+  {
+    /// Steps moved and computed in one sweep.
+    std::size_t fused = 0;
+    /// Steps that moved a particle faster than the neighbour list allowed
+    /// and went on in separate passes.
+    std::size_t given_up = 0;
+    /// Steps that the list's check or rebuild, or the scene, kept from
+    /// fusing.
+    std::size_t separate = 0;
+  };
+
   /**
    * @brief The contacts of a scene with the law it chose: detection, the
    * contact loop and what the engine asks of the law. The engine calls it
@@ -120,6 +146,25 @@ namespace demfe::dem
     compute (Particles<dim>               &p,
              const std::vector<Wall<dim>> &walls,
              const double                  dt) = 0;
+
+    /**
+     * A whole step of free particles under gravity alone, after the first:
+     * the kick and drift of central_difference_step() (with dt) and then
+     * ExternalLoads::apply() and compute(), bit for bit, in one sweep: a
+     * particle is moved and its resultants started at m @p gravity just
+     * before the first contact that reads it, so that at sizes beyond the
+     * caches the state streams from memory once a step rather than three
+     * times (doc/engine.md). Only a purely mechanical step of a law that
+     * vectorizes, without periodic images, whose neighbour list stays
+     * valid for every motion the step makes, is fused; otherwise (also
+     * when a particle turns out faster than the list allows) it moves
+     * every particle and leaves the forces to the caller (computed false).
+     */
+    virtual FusedStep
+    integrate_and_compute (Particles<dim>               &p,
+                           const std::vector<Wall<dim>> &walls,
+                           const double                  dt,
+                           const dealii::Tensor<1, dim> &gravity) = 0;
 
     /// Contact the particles with @p surfaces from now on (nullptr: none).
     /// The model keeps the pointer; the owner may change vertex data
@@ -164,6 +209,9 @@ namespace demfe::dem
     /// Steps whose pairs were evaluated by the threaded loop so far.
     virtual std::size_t
     n_threaded_steps () const = 0;
+
+    virtual FusedStepCounts
+    fused_step_counts () const = 0;
 
     /// Steps whose surface contacts were evaluated on threads so far.
     virtual std::size_t

@@ -2,6 +2,7 @@
 #define demfe_dem_external_loads_h
 
 #include <demfe/core/time_function.h>
+#include <demfe/dem/central_difference.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/scene_parameters.h>
 
@@ -41,6 +42,13 @@ namespace demfe::dem
     /// (load increments of a quasi-static run).
     void
     set_load_factor (const double factor);
+
+    /// g scaled by the load factor: the weight per mass of apply().
+    const dealii::Tensor<1, dim> &
+    scaled_gravity () const
+    {
+      return gravity;
+    }
 
     /// Whether any particle carries a point force or moment.
     bool
@@ -129,24 +137,8 @@ namespace demfe::dem
     std::vector<int>    motion_of_particle;
   };
 
-  /**
-   * One step of the central-difference scheme (eqs. 8-13) for free particles:
-   * u'^{n+1/2} = u'^{n-1/2} + dt F^n / m, omega likewise with T^n / J, then
-   * u^{n+1} = u^n + dt u'^{n+1/2}. On the first step the given initial
-   * velocities are u'^0 and only half a step of acceleration is added, which
-   * starts the staggered scheme at second order.
-   */
-  struct StepMotion
-  {
-    /// The largest speed |u'^{n+1/2}| of the drift, which bounds every
-    /// centre's displacement in the step.
-    double fastest_speed;
-    /// Every new position and velocity, and their squares, is finite: a
-    /// state check after the step then needs to look at the forces only.
-    /// False also when the sum of all the squares overflows.
-    bool finite;
-  };
-
+  /// One step of the central-difference scheme (StepMotion) for every
+  /// particle, the driven ones at their prescribed velocities.
   template <int dim>
   StepMotion
   central_difference_step (Particles<dim>               &p,

@@ -85,6 +85,15 @@ namespace demfe::dem
     void
     bound_motion (const double distance);
 
+    /// The largest distance d such that, with every centre of the @p n
+    /// particles moved by at most d and no radius changed since the last
+    /// update(), an update() after bound_motion (d) keeps the list (and the
+    /// sub-list) without a check, a rebuild or a filtering; negative when
+    /// none is (the next update() checks or builds). A step can then use
+    /// the list while it moves the particles, if none moves farther.
+    double
+    spared_motion (const unsigned int n) const;
+
     /// Rebuild now.
     void
     build (
@@ -203,6 +212,17 @@ namespace demfe::dem
     /// its skin, round-off included.
     bool
     within_motion_bound (const Reference &r) const;
+
+    /// Whether a bound of @p motion_bound over @p bounded_steps keeps every
+    /// pair's closing below @p skin, round-off included.
+    bool
+    within_motion_bound (const double       motion_bound,
+                         const unsigned int bounded_steps,
+                         const double       skin) const;
+
+    /// spared_motion() of @p r alone.
+    double
+    spared_motion (const Reference &r) const;
 
     /// Whether the surfaces of particles i and j are closer than @p gap (a
     /// list's test of a pair: the build's and the sub-list's).

@@ -188,6 +188,9 @@ namespace demfe::dem
     double inner_skin_fraction;
     /// Reorder the particles present at t = 0 by cells (spatial_order()).
     bool sort_particles;
+    /// Move free particles under gravity alone within the contact pass
+    /// (ContactModel::integrate_and_compute()).
+    bool fused_step;
     /// Threads of the pair loop; 0: one per core.
     unsigned int threads;
 
