@@ -11,6 +11,7 @@
 #include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/laws/brittle_bond.h>
 #include <demfe/dem/neighbour_list.h>
+#include <demfe/dem/particle_blocks.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/surface_detection.h>
 #include <demfe/dem/wall_reach.h>
@@ -222,10 +223,8 @@ namespace demfe::dem
       // would most likely be given up half done: not started.
       if (!plain || !(spared > 1.1 * last_motion))
       {
-        drift.front = 0;
-        move_until (p, drift, p.size ());
         ++fused_steps.separate;
-        return {drift.motion (), false};
+        return {move_all (p, drift), false};
       }
       start_step ();
       wall_reach.update (p, walls, neighbours.skin (), false, periodic, false);
@@ -1120,6 +1119,31 @@ namespace demfe::dem
       drift.v2       = v2;
       drift.sum      = sum;
       drift.too_fast = drift.too_fast || v2 > drift.allowed_v2;
+    }
+
+    /// Move every particle, in blocks on the threads as
+    /// central_difference_step() does (a step that is not fused).
+    StepMotion
+    move_all (Particles<dim> &p, const Drift &drift) const
+    {
+      constexpr unsigned int block = 1024;
+      std::vector<Drift> blocks (n_particle_blocks (p.size (), block), drift);
+      for_each_particle_block (p.size (),
+                               block,
+                               [&] (const unsigned int b,
+                                    const unsigned int begin,
+                                    const unsigned int end)
+                               {
+                                 blocks[b].front = begin;
+                                 move_until (p, blocks[b], end);
+                               });
+      Drift all = drift;
+      for (const Drift &d : blocks)
+      {
+        all.v2 = std::max (all.v2, d.v2);
+        all.sum += d.sum;
+      }
+      return all.motion ();
     }
 
     /// Move the particles of rows @p first to @p end that a row below
