@@ -197,19 +197,16 @@ namespace demfe::dem
   {
     if (!r.bounded)
       return -1.;
-    // within_motion_bound() is linear in the bound: solve it, then step
-    // back until the rounded test agrees.
+    // within_motion_bound() is linear in the bound: solve it, and keep a
+    // relative margin for the rounding of the solution, checked.
     const double       eps   = std::numeric_limits<double>::epsilon ();
     const unsigned int steps = r.bounded_steps + 1;
     const double       slope = 1. + 4. * eps * steps + 1e-9;
-    double             d =
-      (0.5 * r.skin * (1. - 1e-10) - 4. * eps * steps * coordinate_scale) /
-        slope -
-      r.motion_bound;
-    for (int k = 0; d > 0. && k < 64 &&
-                    !within_motion_bound (r.motion_bound + d, steps, r.skin);
-         ++k)
-      d -= (1e-12 + 1e-12 * k * k) * r.skin;
+    const double       d =
+      ((0.5 * r.skin * (1. - 1e-10) - 4. * eps * steps * coordinate_scale) /
+         slope -
+       r.motion_bound) *
+      (1. - 1e-9);
     return d > 0. && within_motion_bound (r.motion_bound + d, steps, r.skin)
              ? d
              : -1.;
