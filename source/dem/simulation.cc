@@ -863,8 +863,9 @@ namespace demfe::dem
                          !s.periodic.any () && !loads.has_point_loads () &&
                          !thermal && !s.energy_balance && !before_forces &&
                          !pouring && !s.removal;
-    // @p motion: the step's drift is still to come, in the contact pass if
-    // it can, and its motion goes there.
+    // @p motion: the step's drift is still to come, in the contact pass
+    // (ContactModel::fuses_next_step() accepted it), and its motion goes
+    // there.
     const auto compute_forces =
       [&] (const unsigned long step, const double t, StepMotion *motion)
     {
@@ -1431,7 +1432,8 @@ namespace demfe::dem
       for (++step; step <= steps; ++step)
       {
         particle_steps += particles.size ();
-        const bool fused = fusable && step > 1;
+        const bool fused =
+          fusable && step > 1 && contacts.fuses_next_step (particles);
         StepMotion motion{0., true};
         if (!fused)
         {

@@ -155,12 +155,15 @@ namespace
     fused->compute (p, {}, dt);
     start (q);
     separate->compute (q, {}, dt);
-    bool computed[4];
+    bool accepted[4] = {}, computed[4] = {};
     for (unsigned int step = 0; step < 4; ++step)
     {
       if (step == 3)
         for (Particles<3> *x : {&p, &q})
           x->velocity.back ()[0] = 10.; // 0.1 mm a step: twice the skin / 2
+      accepted[step] = fused->fuses_next_step (p);
+      if (!accepted[step])
+        break;
       const FusedStep f = fused->integrate_and_compute (p, {}, dt, g);
       computed[step]    = f.computed;
       if (!f.computed)
@@ -182,11 +185,12 @@ namespace
     const FusedStepCounts n = fused->fused_step_counts ();
     const std::string     what =
       "bed of 864 spheres, " + std::to_string (threads) + " thread(s): ";
-    check.is_true (what + "three steps fused (" + std::to_string (n.fused) +
-                     "), the fourth given up (" + std::to_string (n.given_up) +
-                     ")",
-                   computed[0] && computed[1] && computed[2] && !computed[3] &&
-                     n.fused == 3 && n.given_up == 1 && n.separate == 0);
+    check.is_true (
+      what + "four steps accepted, three fused (" + std::to_string (n.fused) +
+        "), the fourth given up (" + std::to_string (n.given_up) + ")",
+      accepted[0] && accepted[1] && accepted[2] && accepted[3] && computed[0] &&
+        computed[1] && computed[2] && !computed[3] && n.fused == 3 &&
+        n.given_up == 1 && n.separate == 0);
     check.is_true (what + std::to_string (fused->n_pair_contacts ()) +
                      " contacts (> 1000), as many as in separate passes",
                    fused->n_pair_contacts () > 1000 &&

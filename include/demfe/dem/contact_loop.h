@@ -203,6 +203,19 @@ namespace demfe::dem
       finish_step (p, dt);
     }
 
+    bool
+    fuses_next_step (const Particles<dim> &p) override
+    {
+      // A step after one that moved nearly as far as the list now allows
+      // would most likely be given up half done: not started.
+      if (Law::batched && bonds.empty () && wall_bonds.empty () &&
+          !observing () && temperature == nullptr && !periodic_any &&
+          neighbours.spared_motion (p.size ()) > 1.1 * last_motion)
+        return true;
+      ++fused_steps.separate;
+      return false;
+    }
+
     FusedStep
     integrate_and_compute (Particles<dim>               &p,
                            const std::vector<Wall<dim>> &walls,
@@ -215,17 +228,11 @@ namespace demfe::dem
       drift.weighed = gravity.norm_square () > 0.;
       // 0.999: room for the rounding of dt |u'| against the bound.
       const double spared = neighbours.spared_motion (p.size ());
-      drift.allowed_v2 = spared > 0. ? std::pow (0.999 * spared / dt, 2) : -1.;
-      const bool plain = Law::batched && bonds.empty () &&
-                         wall_bonds.empty () && !observing () &&
-                         temperature == nullptr && !periodic_any;
-      // A step after one that moved nearly as far as the list now allows
-      // would most likely be given up half done: not started.
-      if (!plain || !(spared > 1.1 * last_motion))
-      {
-        ++fused_steps.separate;
-        return {move_all (p, drift), false};
-      }
+      AssertThrow (Law::batched && spared > 1.1 * last_motion,
+                   dealii::ExcMessage ("internal: integrate_and_compute() "
+                                       "for a step that fuses_next_step() "
+                                       "refused"));
+      drift.allowed_v2 = std::pow (0.999 * spared / dt, 2);
       start_step ();
       wall_reach.update (p, walls, neighbours.skin (), false, periodic, false);
       wall_force.assign (walls.size (), dealii::Tensor<1, dim> ());
@@ -241,12 +248,13 @@ namespace demfe::dem
           done = compute_batched_pairs (p, walls, dt, &drift);
         }
       }
+      const StepMotion motion = drift.motion ();
       if (!done)
       {
         ++fused_steps.given_up;
-        return {drift.motion (), false};
+        return {motion, false};
       }
-      bound_motion (dt * drift.motion ().fastest_speed);
+      bound_motion (dt * motion.fastest_speed);
       const bool rebuilt = update_neighbours (p);
       AssertThrow (!rebuilt && neighbours.n_filters () == filters_before,
                    dealii::ExcMessage ("internal: a fused step's motion "
@@ -255,7 +263,7 @@ namespace demfe::dem
         ++threaded_steps;
       ++fused_steps.fused;
       finish_step (p, dt);
-      return {drift.motion (), true};
+      return {motion, true};
     }
 
     void
@@ -1119,31 +1127,6 @@ namespace demfe::dem
       drift.v2       = v2;
       drift.sum      = sum;
       drift.too_fast = drift.too_fast || v2 > drift.allowed_v2;
-    }
-
-    /// Move every particle, in blocks on the threads as
-    /// central_difference_step() does (a step that is not fused).
-    StepMotion
-    move_all (Particles<dim> &p, const Drift &drift) const
-    {
-      constexpr unsigned int block = 1024;
-      std::vector<Drift> blocks (n_particle_blocks (p.size (), block), drift);
-      for_each_particle_block (p.size (),
-                               block,
-                               [&] (const unsigned int b,
-                                    const unsigned int begin,
-                                    const unsigned int end)
-                               {
-                                 blocks[b].front = begin;
-                                 move_until (p, blocks[b], end);
-                               });
-      Drift all = drift;
-      for (const Drift &d : blocks)
-      {
-        all.v2 = std::max (all.v2, d.v2);
-        all.sum += d.sum;
-      }
-      return all.motion ();
     }
 
     /// Move the particles of rows @p first to @p end that a row below

@@ -89,9 +89,9 @@ namespace demfe::dem
   {
     /// The motion of the step's drift, which moved every particle.
     StepMotion motion;
-    /// Whether it computed the forces too: if not, the step goes on as
-    /// after central_difference_step(), with ExternalLoads::apply() and
-    /// compute().
+    /// Whether it computed the forces too: if not (a particle was faster
+    /// than the neighbour list allows), the step goes on as after
+    /// central_difference_step(), with ExternalLoads::apply() and compute().
     bool computed;
   };
 
@@ -103,8 +103,8 @@ namespace demfe::dem
     /// Steps that moved a particle faster than the neighbour list allowed
     /// and went on in separate passes.
     std::size_t given_up = 0;
-    /// Steps that the list's check or rebuild, or the scene, kept from
-    /// fusing.
+    /// Steps that fuses_next_step() refused: the list's check or rebuild,
+    /// or the contacts, kept them from fusing.
     std::size_t separate = 0;
   };
 
@@ -154,17 +154,24 @@ namespace demfe::dem
      * particle is moved and its resultants started at m @p gravity just
      * before the first contact that reads it, so that at sizes beyond the
      * caches the state streams from memory once a step rather than three
-     * times (doc/engine.md). Only a purely mechanical step of a law that
-     * vectorizes, without periodic images, whose neighbour list stays
-     * valid for every motion the step makes, is fused; otherwise (also
-     * when a particle turns out faster than the list allows) it moves
-     * every particle and leaves the forces to the caller (computed false).
+     * times (doc/engine.md). Only for a step that fuses_next_step()
+     * accepted. When a particle turns out faster than the list allows, it
+     * moves every particle and leaves the forces to the caller (computed
+     * false).
      */
     virtual FusedStep
     integrate_and_compute (Particles<dim>               &p,
                            const std::vector<Wall<dim>> &walls,
                            const double                  dt,
                            const dealii::Tensor<1, dim> &gravity) = 0;
+
+    /// Whether integrate_and_compute() may take the next step of @p p: a
+    /// purely mechanical step of a law that vectorizes, without periodic
+    /// images, whose neighbour list keeps room for more than the last
+    /// step's motion. A step it refuses counts as separate
+    /// (fused_step_counts()).
+    virtual bool
+    fuses_next_step (const Particles<dim> &p) = 0;
 
     /// Contact the particles with @p surfaces from now on (nullptr: none).
     /// The model keeps the pointer; the owner may change vertex data
