@@ -248,23 +248,23 @@ declare -A D_RATES T_RATES L_RATES D_RSS D_ANON L_RSS L_ANON D_STATS L_STATS
 run_round() {
   local N="$1" round="$2" STEPS=${STEPS_OF[$1]} L=${L_OF[$1]} DATA=${DATA_OF[$1]}
   local DIR="$OUT/N_$N"
-  local D_RATE D_CONTACTS D_ZMAX D_BUILDS D_FILTERS T_RATE L_RATE L_CONTACTS L_ZMAX LOOP
+  local D_RATE D_SETUP D_CONTACTS D_ZMAX D_BUILDS D_FILTERS T_RATE L_RATE L_CONTACTS L_ZMAX LOOP
   echo "bench: N = $N, $STEPS steps, round $round of $ROUNDS: demfe"
   /usr/bin/python3 "$ROOT/scripts/peak_anonymous_memory.py" "$DIR/demfe.anon" \
     /usr/bin/time -v "$DEMFE" "$DIR/bed_$N.prm" >"$DIR/demfe.log" 2>"$DIR/demfe.time" ||
     { cat "$DIR/demfe.log" "$DIR/demfe.time" >&2; die "demfe failed for N = $N"; }
-  read -r D_RATE D_CONTACTS D_ZMAX D_BUILDS D_FILTERS < <(/usr/bin/python3 - "$DIR/demfe/summary.json" <<'PY'
+  read -r D_RATE D_SETUP D_CONTACTS D_ZMAX D_BUILDS D_FILTERS < <(/usr/bin/python3 - "$DIR/demfe/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 n = s["number_of_particles"]
-print(s["particle_steps_per_second"],
+print(s["particle_steps_per_second"], s["setup_wall_time"],
     2.0 * s["final_contacts"]["particle_particle"] / n,
     s["centre_extent"]["upper"][2], s["neighbour_list"]["builds"],
     s["neighbour_list"]["filters"])
 PY
 )
   D_RATES[$N]+=" $D_RATE"
-  D_STATS[$N]="$D_CONTACTS $D_ZMAX $D_BUILDS $D_FILTERS"
+  D_STATS[$N]="$D_CONTACTS $D_ZMAX $D_BUILDS $D_FILTERS $D_SETUP"
   D_RSS[$N]=$(larger "${D_RSS[$N]:-0}" "$(peak_mb "$DIR/demfe.time")")
   D_ANON[$N]=$(larger "${D_ANON[$N]:-0}" "$(anon_mb "$DIR/demfe.anon")")
 
@@ -316,10 +316,10 @@ for N in "${SIZES[@]}"; do
   # shellcheck disable=SC2086
   L_RATE=$(median ${L_RATES[$N]})
   D_MEDIAN[$N]=$D_RATE L_MEDIAN[$N]=$L_RATE
-  read -r D_CONTACTS D_ZMAX D_BUILDS D_FILTERS <<<"${D_STATS[$N]}"
+  read -r D_CONTACTS D_ZMAX D_BUILDS D_FILTERS D_SETUP <<<"${D_STATS[$N]}"
   read -r L_CONTACTS L_ZMAX <<<"${L_STATS[$N]}"
-  printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s list_filters=%s\n' \
-    "$N" "${STEPS_OF[$N]}" "$D_RATE" "${D_RSS[$N]}" "${D_ANON[$N]}" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS" "$D_FILTERS"
+  printf 'demfe    N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f list_builds=%s list_filters=%s setup_s=%.3f\n' \
+    "$N" "${STEPS_OF[$N]}" "$D_RATE" "${D_RSS[$N]}" "${D_ANON[$N]}" "$D_CONTACTS" "$D_ZMAX" "$D_BUILDS" "$D_FILTERS" "$D_SETUP"
   printf 'demfe    N=%s threads=%s particle_steps_per_second=%.4g\n' "$N" "$THREADS" "$T_RATE"
   printf 'liggghts N=%s steps=%s particle_steps_per_second=%.4g peak_rss_MB=%s peak_anonymous_MB=%s contacts_per_particle=%.4f zmax=%.6f\n' \
     "$N" "${STEPS_OF[$N]}" "$L_RATE" "${L_RSS[$N]}" "${L_ANON[$N]}" "$L_CONTACTS" "$L_ZMAX"
@@ -345,11 +345,23 @@ done
 # (one thread, about 6e7 particle-steps) of the first N, one of N and one
 # of the first N again; a pair's growth is N's cost against the mean cost
 # of the two runs around it, and the median over the pairs is printed.
-short_rate() {
+# The rates time the steps, as LIGGGHTS's "Loop time" does; `with_setup`
+# is the same growth with each run's setup (the first contact detection
+# and forces, `setup_wall_time`) counted in, which weighs 20 times more in
+# the 300 steps of the 200k bed than in the 6000 of the 10k bed.
+short_rate() { # prints the rate and the rate with the setup counted in
   local N="$1" DIR="$OUT/N_$1"
   "$DEMFE" "$DIR/bed_${N}_short.prm" >"$DIR/demfe_short.log" 2>&1 ||
     { cat "$DIR/demfe_short.log" >&2; die "demfe failed for the short run of N = $N"; }
-  /usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["particle_steps_per_second"])' "$DIR/demfe_short/summary.json"
+  /usr/bin/python3 -c 'import json, sys
+s = json.load(open(sys.argv[1]))
+r, t = s["particle_steps_per_second"], s["stepping_wall_time"]
+print(r, r * t / (t + s["setup_wall_time"]))' "$DIR/demfe_short/summary.json"
+}
+# pair_growth BEFORE AFTER RATE: the cost at RATE against the mean cost at
+# the two rates of the first N around it, in percent.
+pair_growth() {
+  awk -v b="$1" -v a="$2" -v r="$3" 'BEGIN {printf "%.4f", 100 * ((1 / r) / ((1 / b + 1 / a) / 2) - 1)}'
 }
 if ((PAIRS > 0 && ${#SIZES[@]} > 1)); then
   for N in "${SIZES[@]}"; do
@@ -367,17 +379,19 @@ PRM
   done
   for N in "${SIZES[@]:1}"; do
     echo "bench: $PAIRS short runs of N = $N, each between two of N = $FIRST"
-    GROWTHS=""
-    BEFORE=$(short_rate "$FIRST")
+    GROWTHS="" SETUP_GROWTHS=""
+    read -r BEFORE BEFORE_SETUP < <(short_rate "$FIRST")
     for ((pair = 1; pair <= PAIRS; ++pair)); do
-      RATE=$(short_rate "$N")
-      AFTER=$(short_rate "$FIRST")
-      GROWTHS+=" $(awk -v b="$BEFORE" -v a="$AFTER" -v r="$RATE" 'BEGIN {printf "%.4f", 100 * ((1 / r) / ((1 / b + 1 / a) / 2) - 1)}')"
-      BEFORE=$AFTER
+      read -r RATE RATE_SETUP < <(short_rate "$N")
+      read -r AFTER AFTER_SETUP < <(short_rate "$FIRST")
+      GROWTHS+=" $(pair_growth "$BEFORE" "$AFTER" "$RATE")"
+      SETUP_GROWTHS+=" $(pair_growth "$BEFORE_SETUP" "$AFTER_SETUP" "$RATE_SETUP")"
+      BEFORE=$AFTER BEFORE_SETUP=$AFTER_SETUP
     done
-    # shellcheck disable=SC2086 # the list splits into its values
-    printf 'cost_growth_paired N=%s vs_N=%s demfe=%+.1f%% pairs=%s\n' "$N" "$FIRST" \
-      "$(median $GROWTHS)" "$(printf '%+.1f%%,' $GROWTHS | sed 's/,$//')"
+    # shellcheck disable=SC2086 # the lists split into their values
+    printf 'cost_growth_paired N=%s vs_N=%s demfe=%+.1f%% pairs=%s with_setup=%+.1f%% pairs=%s\n' \
+      "$N" "$FIRST" "$(median $GROWTHS)" "$(printf '%+.1f%%,' $GROWTHS | sed 's/,$//')" \
+      "$(median $SETUP_GROWTHS)" "$(printf '%+.1f%%,' $SETUP_GROWTHS | sed 's/,$//')"
   done
 fi
 for N in "${SIZES[@]}"; do

@@ -170,6 +170,10 @@ add_test(NAME unit.progress_format
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_progress_format.py $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/periodic_gas.prm ${TEST_OUTPUT}/progress_format)
 set_tests_properties(unit.progress_format PROPERTIES LABELS unit)
+add_test(NAME unit.run_timers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_run_timers.py $<TARGET_FILE:demfe-dem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/verification/scenes/fused_bed_2d.prm ${TEST_OUTPUT}/run_timers)
+set_tests_properties(unit.run_timers PROPERTIES LABELS unit)
 add_test(NAME unit.pour_truncated
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_pour_truncated.py $<TARGET_FILE:demfe-dem>
           ${PRM_DIR}/pour_box.prm ${TEST_OUTPUT}/pour_truncated)

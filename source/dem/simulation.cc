@@ -1382,8 +1382,12 @@ namespace demfe::dem
 
     // Thermal expansion changes radii, which a bound of the centres'
     // motion does not cover.
-    const bool    fixed_radii = !thermal || !s.thermal.thermal_expansion;
+    const bool fixed_radii = !thermal || !s.thermal.thermal_expansion;
+    // The steps are timed as LIGGGHTS's "Loop time" (LAMMPS's run command)
+    // times them: without the setup before the first step (the first
+    // contact detection and forces, or reading the restart file).
     dealii::Timer stepping;
+    double        setup_wall_time = 0.;
     // The particles each step of this run moved (pouring and removal
     // change their number; a restart starts counting at its step).
     std::uint64_t particle_steps = 0;
@@ -1428,7 +1432,9 @@ namespace demfe::dem
         update_temperatures (step, t);
         monitor_step ();
       }
-      first_step = false;
+      first_step      = false;
+      setup_wall_time = stepping.wall_time ();
+      stepping.restart ();
       for (++step; step <= steps; ++step)
       {
         particle_steps += particles.size ();
@@ -1534,6 +1540,7 @@ namespace demfe::dem
     summary["end_time"]               = t;
     summary["steps"]                  = steps;
     summary["wall_time"]              = timer.wall_time ();
+    summary["setup_wall_time"]        = setup_wall_time;
     summary["stepping_wall_time"]     = stepping.wall_time ();
     summary["particle_steps_per_second"] =
       stepping.wall_time () > 0. ? particle_steps / stepping.wall_time () : 0.;

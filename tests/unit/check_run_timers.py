@@ -1,0 +1,48 @@
+"""summary.json times the setup apart from the steps.
+
+  check_run_timers.py <demfe-dem> <scene prm> <work dir>
+
+The rate of a run (particle_steps_per_second) is its particle-steps over
+the wall time of the steps alone, as LIGGGHTS's "Loop time" is: the setup
+before the first step (the first contact detection and forces) is
+setup_wall_time, not part of stepping_wall_time. The scene keeps its
+number of particles, so the rate must be N x steps / stepping_wall_time
+(relative difference below 1e-9), both times positive, and the two
+together no longer than the run's wall_time. Before 2026-12-17 the
+stepping time included the setup.
+"""
+import json
+import os
+import subprocess
+import sys
+
+exe, scene, work = sys.argv[1], sys.argv[2], sys.argv[3]
+os.makedirs(work, exist_ok=True)
+prm = os.path.join(work, "timers.prm")
+with open(prm, "w") as f:
+    f.write("include %s\nsubsection Time\n  set End time = 0.01\nend\n"
+            "subsection Output\n  set Directory = %s/out\n"
+            "  set Progress interval = 0\nend\n" % (scene, work))
+result = subprocess.run([exe, prm], capture_output=True, text=True, timeout=300)
+print(result.stdout[-2000:], result.stderr[-2000:])
+if result.returncode != 0:
+    print("demfe-dem exited with %d: FAIL" % result.returncode)
+    sys.exit(1)
+s = json.load(open(os.path.join(work, "out", "summary.json")))
+n, steps = s["number_of_particles"], s["steps"]
+setup, stepping, wall = s["setup_wall_time"], s["stepping_wall_time"], s["wall_time"]
+rate = s["particle_steps_per_second"]
+expected = n * steps / stepping
+checks = [
+    ("run completed", s["status"] == "completed"),
+    ("setup_wall_time %r s > 0" % setup, setup > 0),
+    ("stepping_wall_time %r s > 0" % stepping, stepping > 0),
+    ("setup + stepping %r s <= wall_time %r s" % (setup + stepping, wall),
+     setup + stepping <= wall * (1 + 1e-12)),
+    ("rate %r = N x steps / stepping_wall_time = %d x %d / %r = %r"
+     % (rate, n, steps, stepping, expected),
+     abs(rate - expected) <= 1e-9 * expected),
+]
+for what, ok in checks:
+    print("%s: %s" % (what, "PASS" if ok else "FAIL"))
+sys.exit(0 if all(ok for _, ok in checks) else 1)
