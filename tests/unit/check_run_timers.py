@@ -9,7 +9,11 @@ setup_wall_time, not part of stepping_wall_time. The scene keeps its
 number of particles, so the rate must be N x steps / stepping_wall_time
 (relative difference below 1e-9), both times positive, and the two
 together no longer than the run's wall_time. Before 2026-12-17 the
-stepping time included the setup.
+stepping time included the setup (and summary.json had no
+setup_wall_time). A stepping time that counted the setup in again would
+exceed wall_time here, since this scene's setup (the insertion of 400
+discs and their first contacts: 4.7 ms measured) outlasts all that the run
+does before it (0.3 ms).
 """
 import json
 import os
