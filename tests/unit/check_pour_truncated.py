@@ -9,21 +9,14 @@ at t = 0.125 s, after the run, and pours at most 1000; summary.json must
 hold inserted_particles = 1000 and particles_to_insert = 3000. Before
 2026-12-15 the run poured 1000 and said nothing.
 """
-import json
-import os
-import subprocess
 import sys
 
-exe, scene, work = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3]
-os.makedirs(work, exist_ok=True)
-prm = os.path.join(work, "pour_truncated.prm")
-with open(prm, "w") as f:
-    f.write("include %s\nsubsection Time\n  set End time = 0.03\nend\n"
-            "subsection Output\n  set Directory = %s/out\n"
-            "  set Snapshot interval = 0\nend\n" % (scene, work))
-result = subprocess.run([exe, prm], capture_output=True, text=True, timeout=300)
-print(result.stdout[-2000:], result.stderr[-2000:])
-summary = json.load(open(os.path.join(work, "out", "summary.json")))
+from scene_run import run
+
+exe, scene, work = sys.argv[1], sys.argv[2], sys.argv[3]
+result, summary = run(exe, scene, work, "pour_truncated",
+                      {"Time": {"End time": "0.03"}, "Output": {"Snapshot interval": "0"}})
+summary = summary or {}
 interval, batch, total, end = 0.025, 500, 3000, 0.03
 expected = min(total, (int(end / interval) + 1) * batch)
 checks = [

@@ -8,21 +8,14 @@ summary.json with the default 6 significant digits (relative difference
 below 5e-6). Before 2026-12-15 the progress line left std::cout at one
 digit: "done in 2e+01 s".
 """
-import json
-import os
 import re
-import subprocess
 import sys
 
+from scene_run import run
+
 exe, scene, work = sys.argv[1], sys.argv[2], sys.argv[3]
-os.makedirs(work, exist_ok=True)
-prm = os.path.join(work, "progress.prm")
-with open(prm, "w") as f:
-    f.write("include %s\nsubsection Output\n  set Directory = %s/out\n"
-            "  set Progress interval = 1e-9\nend\n" % (scene, work))
-result = subprocess.run([exe, prm], capture_output=True, text=True, timeout=300)
-print(result.stdout[-2000:])
-summary = json.load(open(os.path.join(work, "out", "summary.json")))
+result, summary = run(exe, scene, work, "progress", {"Output": {"Progress interval": "1e-9"}})
+summary = summary or {"wall_time": float("nan")}
 progress = [line for line in result.stdout.splitlines() if line.startswith("  t = ")]
 done = re.search(r"done in (\S+) s", result.stdout)
 printed = float(done.group(1)) if done else float("nan")

@@ -15,24 +15,16 @@ exceed wall_time here, since this scene's setup (the insertion of 400
 discs and their first contacts: 4.7 ms measured) outlasts all that the run
 does before it (0.3 ms).
 """
-import json
-import os
-import subprocess
 import sys
 
+from scene_run import run
+
 exe, scene, work = sys.argv[1], sys.argv[2], sys.argv[3]
-os.makedirs(work, exist_ok=True)
-prm = os.path.join(work, "timers.prm")
-with open(prm, "w") as f:
-    f.write("include %s\nsubsection Time\n  set End time = 0.01\nend\n"
-            "subsection Output\n  set Directory = %s/out\n"
-            "  set Progress interval = 0\nend\n" % (scene, work))
-result = subprocess.run([exe, prm], capture_output=True, text=True, timeout=300)
-print(result.stdout[-2000:], result.stderr[-2000:])
-if result.returncode != 0:
+result, s = run(exe, scene, work, "timers",
+                {"Time": {"End time": "0.01"}, "Output": {"Progress interval": "0"}})
+if result.returncode != 0 or s is None:
     print("demfe-dem exited with %d: FAIL" % result.returncode)
     sys.exit(1)
-s = json.load(open(os.path.join(work, "out", "summary.json")))
 n, steps = s["number_of_particles"], s["steps"]
 setup, stepping, wall = s["setup_wall_time"], s["stepping_wall_time"], s["wall_time"]
 rate = s["particle_steps_per_second"]
