@@ -11,7 +11,6 @@
 #include <demfe/dem/critical_time_step.h>
 #include <demfe/dem/laws/brittle_bond.h>
 #include <demfe/dem/neighbour_list.h>
-#include <demfe/dem/particle_blocks.h>
 #include <demfe/dem/particles.h>
 #include <demfe/dem/surface_detection.h>
 #include <demfe/dem/wall_reach.h>
