@@ -197,12 +197,12 @@ main (int argc, char **argv)
       // Without the energy balance a drum's pairs are batched and its wall
       // contacts (the turning cylinder from inside, two planes) are
       // evaluated by add_walls: on one thread after each batch of pairs, on
-      // two in the second pass. With it, both go one by one in the general
-      // loop.
+      // two and three (four and six chunks) in the second pass. With it,
+      // both go one by one in the general loop.
       const std::vector<std::pair<std::string, const State *>> drums{
         {prm_dir + "/rotating_drum.prm", &drum}, {two, &general}};
       for (const auto &[scene, reference] : drums)
-        for (const unsigned int threads : {1u, 2u})
+        for (const unsigned int threads : {1u, 2u, 3u})
         {
           const State plain = run (scene, out, threads, false, drum_time);
           check.is_true (
