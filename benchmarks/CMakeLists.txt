@@ -10,3 +10,8 @@ add_executable(demfe-memory-hierarchy EXCLUDE_FROM_ALL memory_hierarchy.cc)
 # Optimized as the code it stands for (the project has no release flags of
 # its own; deal.II's come with deal_ii_setup_target).
 target_compile_options(demfe-memory-hierarchy PRIVATE -O2 -Wall -Wextra -pedantic)
+# Whether the two vCPUs are two cores of the host now (./demfe bench packing).
+add_executable(demfe-core-pair EXCLUDE_FROM_ALL core_pair.cc)
+find_package(Threads REQUIRED)
+target_link_libraries(demfe-core-pair Threads::Threads)
+target_compile_options(demfe-core-pair PRIVATE -O3 -march=native -mprefer-vector-width=256 -Wall -Wextra -pedantic)

@@ -11,7 +11,9 @@
 # host moves one run by 15-30 %), printing every round's rates too; then
 # `cost_growth` compares the cost of a particle-step at each N with the
 # first N's, and `cost_growth_paired` the same from DEMFE_BENCH_PAIRS
-# (default 5; 0: none) short runs of each N between two of the first N.
+# (default 5; 0: none) short runs of each N between two of the first N;
+# `thread_speedup_paired` is the thread speed-up from as many short runs of
+# each N on DEMFE_BENCH_THREADS threads, each between two on one thread.
 # N = 4 M for a shipped bed of M (40000, 200000) is a bed settled here
 # from a lattice as M's was (settle_bed below, ~5 min at 200k). First it
 # prints `library_floor peak_rss_MB=<MB>`: the peak of <library floor>, a
@@ -19,17 +21,21 @@
 # Before the first run and after the last it prints what <memory probe>
 # measures of this machine's caches and memory (`start` and `end` lines:
 # load latency against working-set size, stream bandwidth), since a guest's
-# share of the host's caches moves the rates of the beds that fit them.
+# share of the host's caches moves the rates of the beds that fit them, and
+# what <core probe> measures of its two vCPUs (a compute loop's speed-up on
+# two threads: near 2 on two cores of the host, near 1 on the two hardware
+# threads of one); the probe also runs before each threaded short run.
 #
-#   scripts/bench_packing.sh <demfe-dem> <library floor> <memory probe> <bench dir> <output dir> [N ...]
+#   scripts/bench_packing.sh <demfe-dem> <library floor> <memory probe> <core probe> <bench dir> <output dir> [N ...]
 set -euo pipefail
 
 DEMFE="$1"
 FLOOR="$2"
 PROBE="$3"
-BENCH="$4"
-OUT="$5"
-shift 5
+CORES="$4"
+BENCH="$5"
+OUT="$6"
+shift 6
 SIZES=("$@")
 [[ ${#SIZES[@]} -gt 0 ]] || SIZES=(10000 50000)
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -182,8 +188,11 @@ echo "library_floor peak_rss_MB=$(peak_mb "$OUT/library_floor.time")"
 # by the argument (start, end).
 memory_probe() {
   "$PROBE" >"$OUT/memory_$1.log" || die "the memory probe failed (see $OUT/memory_$1.log)"
+  "$CORES" >>"$OUT/memory_$1.log" || die "the core probe failed"
   sed "s/^/$1 /" "$OUT/memory_$1.log"
 }
+# The core probe's speed-up alone.
+core_pair() { "$CORES" | sed -n 's/^core_pair compute_speedup=//p'; }
 memory_probe start
 
 # Each N's inputs, once: the bed (settled here when not shipped), its CSV and the
@@ -349,24 +358,24 @@ done
 # is the same growth with each run's setup (the first contact detection
 # and forces, `setup_wall_time`) counted in, which weighs 20 times more in
 # the 300 steps of the 200k bed than in the 6000 of the 10k bed.
-short_rate() { # prints the rate and the rate with the setup counted in
-  local N="$1" DIR="$OUT/N_$1"
-  "$DEMFE" "$DIR/bed_${N}_short.prm" >"$DIR/demfe_short.log" 2>&1 ||
-    { cat "$DIR/demfe_short.log" >&2; die "demfe failed for the short run of N = $N"; }
+short_rate() { # N [_threads]: prints the rate and the rate with the setup counted in
+  local N="$1" RUN="short${2:-}" DIR="$OUT/N_$1"
+  "$DEMFE" "$DIR/bed_${N}_$RUN.prm" >"$DIR/demfe_$RUN.log" 2>&1 ||
+    { cat "$DIR/demfe_$RUN.log" >&2; die "demfe failed for the $RUN run of N = $N"; }
   /usr/bin/python3 -c 'import json, sys
 s = json.load(open(sys.argv[1]))
 r, t = s["particle_steps_per_second"], s["stepping_wall_time"]
-print(r, r * t / (t + s["setup_wall_time"]))' "$DIR/demfe_short/summary.json"
+print(r, r * t / (t + s["setup_wall_time"]))' "$DIR/demfe_$RUN/summary.json"
 }
 # pair_growth BEFORE AFTER RATE: the cost at RATE against the mean cost at
 # the two rates of the first N around it, in percent.
 pair_growth() {
   awk -v b="$1" -v a="$2" -v r="$3" 'BEGIN {printf "%.4f", 100 * ((1 / r) / ((1 / b + 1 / a) / 2) - 1)}'
 }
-if ((PAIRS > 0 && ${#SIZES[@]} > 1)); then
+if ((PAIRS > 0)); then
   for N in "${SIZES[@]}"; do
     SHORT_STEPS=$(awk -v n="$N" 'BEGIN {s = int(6e7 / n + 0.5); print (s < 300 ? 300 : s)}')
-    mkdir -p "$OUT/N_$N/demfe_short"
+    mkdir -p "$OUT/N_$N/demfe_short" "$OUT/N_$N/demfe_short_threads"
     cat >"$OUT/N_$N/bed_${N}_short.prm" <<PRM
 include $OUT/N_$N/bed_$N.prm
 subsection Time
@@ -376,7 +385,18 @@ subsection Output
   set Directory = $OUT/N_$N/demfe_short
 end
 PRM
+    cat >"$OUT/N_$N/bed_${N}_short_threads.prm" <<PRM
+include $OUT/N_$N/bed_${N}_short.prm
+subsection Output
+  set Directory = $OUT/N_$N/demfe_short_threads
+end
+subsection Parallel
+  set Threads = $THREADS
+end
+PRM
   done
+fi
+if ((PAIRS > 0 && ${#SIZES[@]} > 1)); then
   for N in "${SIZES[@]:1}"; do
     echo "bench: $PAIRS short runs of N = $N, each between two of N = $FIRST"
     GROWTHS="" SETUP_GROWTHS=""
@@ -392,6 +412,28 @@ PRM
     printf 'cost_growth_paired N=%s vs_N=%s demfe=%+.1f%% pairs=%s with_setup=%+.1f%% pairs=%s\n' \
       "$N" "$FIRST" "$(median $GROWTHS)" "$(printf '%+.1f%%,' $GROWTHS | sed 's/,$//')" \
       "$(median $SETUP_GROWTHS)" "$(printf '%+.1f%%,' $SETUP_GROWTHS | sed 's/,$//')"
+  done
+fi
+# The thread speed-up again from runs seconds apart, for the same reason:
+# PAIRS times a short run of N on THREADS threads between two on one; a
+# pair's speed-up is its rate against the rate of the mean cost of the two
+# runs around it, and the median over the pairs is printed.
+if ((PAIRS > 0)); then
+  for N in "${SIZES[@]}"; do
+    echo "bench: $PAIRS short runs of N = $N on $THREADS threads, each between two on one"
+    SPEEDUPS="" CORE_PAIRS=""
+    read -r BEFORE _ < <(short_rate "$N")
+    for ((pair = 1; pair <= PAIRS; ++pair)); do
+      CORE_PAIRS+="$(core_pair),"
+      read -r RATE _ < <(short_rate "$N" _threads)
+      read -r AFTER _ < <(short_rate "$N")
+      SPEEDUPS+=" $(awk -v b="$BEFORE" -v a="$AFTER" -v r="$RATE" 'BEGIN {printf "%.4f", r * (1 / b + 1 / a) / 2}')"
+      BEFORE=$AFTER
+    done
+    # shellcheck disable=SC2086 # the list splits into its values
+    printf 'thread_speedup_paired N=%s threads=%s %.3f pairs=%s core_pair=%s\n' \
+      "$N" "$THREADS" "$(median $SPEEDUPS)" "$(printf '%.3f,' $SPEEDUPS | sed 's/,$//')" \
+      "${CORE_PAIRS%,}"
   done
 fi
 for N in "${SIZES[@]}"; do
