@@ -1,10 +1,11 @@
 // Whether the guest's two vCPUs run on two cores of the host at the moment
-// or on the two hardware threads of one (doc/benchmarks.md, "Threads"): a
+// or on the two hardware threads of one (doc/benchmarks.md, "Thread
+// speed-up from runs seconds apart, and the core probe"): a
 // loop that keeps a core's floating-point units busy, timed on one thread
 // and on two at once. Two cores run the pair in the time of one loop (a
 // speed-up near 2); two hardware threads of one core share its units (near
 // 1). The guest's topology (lscpu) does not tell which the host gave it,
-// and the host may change it from one minute to the next.
+// and the host may move the vCPUs while the bench runs.
 
 #include <algorithm>
 #include <array>

@@ -13,7 +13,9 @@
 # first N's, and `cost_growth_paired` the same from DEMFE_BENCH_PAIRS
 # (default 5; 0: none) short runs of each N between two of the first N;
 # `thread_speedup_paired` is the thread speed-up from as many short runs of
-# each N on DEMFE_BENCH_THREADS threads, each between two on one thread.
+# each N on DEMFE_BENCH_THREADS threads, each between two on one thread,
+# and `speedup_vs_liggghts_paired` the speed-up from as many short LIGGGHTS
+# runs of each N, each between two short demfe runs.
 # N = 4 M for a shipped bed of M (40000, 200000) is a bed settled here
 # from a lattice as M's was (settle_bed below, ~5 min at 200k). First it
 # prints `library_floor peak_rss_MB=<MB>`: the peak of <library floor>, a
@@ -197,7 +199,15 @@ memory_probe start
 
 # Each N's inputs, once: the bed (settled here when not shipped), its CSV and the
 # two prm files.
-declare -A STEPS_OF L_OF DATA_OF
+declare -A STEPS_OF L_OF DATA_OF SHORT_OF
+# LIGGGHTS's particle-steps per second from its log: atoms x steps / "Loop
+# time" (which starts after its setup).
+loop_rate() {
+  local LOOP
+  LOOP=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .* for \([0-9]*\) steps with \([0-9]*\) atoms.*/\1 \2 \3/p' "$1" | tail -n 1)
+  [[ -n "$LOOP" ]] || die "no 'Loop time' in $1"
+  echo "$LOOP" | awk '{printf "%.6g", $3 * $2 / $1}'
+}
 prepare() {
   local N="$1" XYZ="$BENCH/data/bed_$1.xyz" DATA="$BENCH/data/bed_$1.data" STEPS L R
   local END_TIME
@@ -289,9 +299,7 @@ PY
      -log log.liggghts -var data "$DATA" -var L "$L" -var nsteps "$STEPS" \
      -var tag "bed_$N" -var dumpout 0 >stdout.txt 2>"../liggghts.time") ||
     { tail -20 "$DIR/liggghts/stdout.txt" >&2; die "LIGGGHTS failed for N = $N"; }
-  LOOP=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .* for \([0-9]*\) steps with \([0-9]*\) atoms.*/\1 \2 \3/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
-  [[ -n "$LOOP" ]] || die "no 'Loop time' in $DIR/liggghts/log.liggghts"
-  L_RATE=$(echo "$LOOP" | awk '{printf "%.6g", $3 * $2 / $1}')
+  L_RATE=$(loop_rate "$DIR/liggghts/log.liggghts")
   L_RATES[$N]+=" $L_RATE"
   L_CONTACTS=$(sed -n 's/.*FINAL_STEP_STATS avg_contacts_per_particle \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
   L_ZMAX=$(sed -n 's/.*FINAL_STEP_STATS.* zmax \([0-9.eE+-]*\).*/\1/p' "$DIR/liggghts/log.liggghts" | tail -n 1)
@@ -375,6 +383,7 @@ pair_growth() {
 if ((PAIRS > 0)); then
   for N in "${SIZES[@]}"; do
     SHORT_STEPS=$(awk -v n="$N" 'BEGIN {s = int(6e7 / n + 0.5); print (s < 300 ? 300 : s)}')
+    SHORT_OF[$N]=$SHORT_STEPS
     mkdir -p "$OUT/N_$N/demfe_short" "$OUT/N_$N/demfe_short_threads"
     cat >"$OUT/N_$N/bed_${N}_short.prm" <<PRM
 include $OUT/N_$N/bed_$N.prm
@@ -436,7 +445,36 @@ if ((PAIRS > 0)); then
       "${CORE_PAIRS%,}"
   done
 fi
+# The speed-up over LIGGGHTS again from runs seconds apart: PAIRS times a
+# short LIGGGHTS run of N (the short demfe run's steps) between two short
+# demfe runs of N on one thread; a pair's speed-up is demfe's rate of the
+# mean cost of the two runs around it against LIGGGHTS's.
+liggghts_short_rate() {
+  local N="$1" DIR="$OUT/N_$1/liggghts_short"
+  mkdir -p "$DIR"
+  (cd "$DIR" && liggghts -in "$BENCH/liggghts/in.packing" -log log.liggghts \
+     -var data "${DATA_OF[$N]}" -var L "${L_OF[$N]}" -var nsteps "${SHORT_OF[$N]}" \
+     -var tag "bed_$N" -var dumpout 0 >stdout.txt 2>&1) ||
+    { tail -20 "$DIR/stdout.txt" >&2; die "LIGGGHTS failed for the short run of N = $N"; }
+  loop_rate "$DIR/log.liggghts"
+}
+if ((PAIRS > 0)); then
+  for N in "${SIZES[@]}"; do
+    echo "bench: $PAIRS short LIGGGHTS runs of N = $N, each between two of demfe"
+    SPEEDUPS=""
+    read -r BEFORE _ < <(short_rate "$N")
+    for ((pair = 1; pair <= PAIRS; ++pair)); do
+      RATE=$(liggghts_short_rate "$N")
+      read -r AFTER _ < <(short_rate "$N")
+      SPEEDUPS+=" $(awk -v b="$BEFORE" -v a="$AFTER" -v r="$RATE" 'BEGIN {printf "%.4f", 2 / (1 / b + 1 / a) / r}')"
+      BEFORE=$AFTER
+    done
+    # shellcheck disable=SC2086 # the list splits into its values
+    printf 'speedup_vs_liggghts_paired N=%s %.3f pairs=%s\n' \
+      "$N" "$(median $SPEEDUPS)" "$(printf '%.3f,' $SPEEDUPS | sed 's/,$//')"
+  done
+fi
+memory_probe end
 for N in "${SIZES[@]}"; do
   echo "speedup_vs_liggghts N=$N ${RESULT[$N]}"
 done
-memory_probe end
