@@ -5,10 +5,14 @@
 // and on two at once. Two cores run the pair in the time of one loop (a
 // speed-up near 2); two hardware threads of one core share its units (near
 // 1). The guest's topology (lscpu) does not tell which the host gave it,
-// and the host may move the vCPUs while the bench runs.
+// and the host may move the vCPUs while the bench runs. It also times a
+// cache line handed back and forth between the two threads: a few tens of
+// nanoseconds between cores that share a cache, a few hundred between
+// cores that do not (what a chunk's rows cost when they change thread).
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -65,16 +69,50 @@ namespace
     }
     return best;
   }
+
+  /// Nanoseconds for one hand-over of a cache line between two threads:
+  /// each waits for the other's count and writes the next, so every write
+  /// moves the line to the other core. The best of three tries.
+  double
+  line_transfer_ns ()
+  {
+    constexpr long hand_overs = 200'000;
+    double         best       = 1e300;
+    for (int attempt = 0; attempt < 3; ++attempt)
+    {
+      alignas (64) std::atomic<long> count{0};
+      const auto                     pass = [&count] (const long parity)
+      {
+        for (long k = parity; k < hand_overs; k += 2)
+        {
+          while (count.load (std::memory_order_acquire) != k)
+          {
+          }
+          count.store (k + 1, std::memory_order_release);
+        }
+      };
+      const auto  start = Clock::now ();
+      std::thread other (pass, 1);
+      pass (0);
+      other.join ();
+      best = std::min (
+        best, std::chrono::duration<double> (Clock::now () - start).count ());
+    }
+    return best / hand_overs * 1e9;
+  }
 } // namespace
 
 int
 main ()
 {
   // About 0.1 s of one loop on a core of a few GHz.
-  constexpr long rounds = 100'000'000;
-  const double   one    = seconds_of (1, rounds);
-  const double   two    = seconds_of (2, rounds);
+  constexpr long rounds   = 100'000'000;
+  const double   one      = seconds_of (1, rounds);
+  const double   two      = seconds_of (2, rounds);
+  const double   transfer = line_transfer_ns ();
   std::cout << std::fixed << std::setprecision (2)
-            << "core_pair compute_speedup=" << 2. * one / two << '\n';
+            << "core_pair compute_speedup=" << 2. * one / two
+            << std::setprecision (0) << " line_transfer_ns=" << transfer
+            << '\n';
   return 0;
 }

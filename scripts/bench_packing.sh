@@ -26,7 +26,8 @@
 # share of the host's caches moves the rates of the beds that fit them, and
 # what <core probe> measures of its two vCPUs (a compute loop's speed-up on
 # two threads: near 2 on two cores of the host, near 1 on the two hardware
-# threads of one); the probe also runs before each threaded short run.
+# threads of one; and the time to hand a cache line from one to the
+# other); the probe also runs before each threaded short run.
 #
 #   scripts/bench_packing.sh <demfe-dem> <library floor> <memory probe> <core probe> <bench dir> <output dir> [N ...]
 set -euo pipefail
@@ -193,8 +194,8 @@ memory_probe() {
   "$CORES" >>"$OUT/memory_$1.log" || die "the core probe failed"
   sed "s/^/$1 /" "$OUT/memory_$1.log"
 }
-# The core probe's speed-up alone.
-core_pair() { "$CORES" | sed -n 's/^core_pair compute_speedup=//p'; }
+# The core probe's reading, as <compute speed-up>/<line transfer>ns.
+core_pair() { "$CORES" | sed -n 's/^core_pair compute_speedup=\([^ ]*\) line_transfer_ns=\([^ ]*\)$/\1\/\2ns/p'; }
 memory_probe start
 
 # Each N's inputs, once: the bed (settled here when not shipped), its CSV and the
