@@ -6,9 +6,9 @@
 // speed-up near 2); two hardware threads of one core share its units (near
 // 1). The guest's topology (lscpu) does not tell which the host gave it,
 // and the host may move the vCPUs while the bench runs. It also times a
-// cache line handed back and forth between the two threads: a few tens of
-// nanoseconds between cores that share a cache, a few hundred between
-// cores that do not (what a chunk's rows cost when they change thread).
+// cache line handed back and forth between the two threads: longer when
+// the two cores share no cache (another chiplet or socket), which is what
+// a chunk's rows cost when they change thread.
 
 #include <algorithm>
 #include <array>

@@ -27,7 +27,8 @@
 # what <core probe> measures of its two vCPUs (a compute loop's speed-up on
 # two threads: near 2 on two cores of the host, near 1 on the two hardware
 # threads of one; and the time to hand a cache line from one to the
-# other); the probe also runs before each threaded short run.
+# other, longer when they share no cache); the probe also runs before each
+# threaded short run.
 #
 #   scripts/bench_packing.sh <demfe-dem> <library floor> <memory probe> <core probe> <bench dir> <output dir> [N ...]
 set -euo pipefail
