@@ -188,16 +188,16 @@ mkdir -p "$OUT"
 /usr/bin/time -v "$FLOOR" >"$OUT/library_floor.log" 2>"$OUT/library_floor.time" ||
   die "the library floor program failed (see $OUT/library_floor.time)"
 echo "library_floor peak_rss_MB=$(peak_mb "$OUT/library_floor.time")"
-# The caches and memory as this invocation finds them, each line prefixed
+# The caches, memory and cores as this invocation finds them, each line prefixed
 # by the argument (start, end).
-memory_probe() {
+machine_probes() {
   "$PROBE" >"$OUT/memory_$1.log" || die "the memory probe failed (see $OUT/memory_$1.log)"
   "$CORES" >>"$OUT/memory_$1.log" || die "the core probe failed"
   sed "s/^/$1 /" "$OUT/memory_$1.log"
 }
 # The core probe's reading, as <compute speed-up>/<line transfer>ns.
 core_pair() { "$CORES" | sed -n 's/^core_pair compute_speedup=\([^ ]*\) line_transfer_ns=\([^ ]*\)$/\1\/\2ns/p'; }
-memory_probe start
+machine_probes start
 
 # Each N's inputs, once: the bed (settled here when not shipped), its CSV and the
 # two prm files.
@@ -425,58 +425,59 @@ if ((PAIRS > 0 && ${#SIZES[@]} > 1)); then
       "$(median $SETUP_GROWTHS)" "$(printf '%+.1f%%,' $SETUP_GROWTHS | sed 's/,$//')"
   done
 fi
-# The thread speed-up again from runs seconds apart, for the same reason:
-# PAIRS times a short run of N on THREADS threads between two on one; a
-# pair's speed-up is its rate against the rate of the mean cost of the two
-# runs around it, and the median over the pairs is printed.
-if ((PAIRS > 0)); then
-  for N in "${SIZES[@]}"; do
-    echo "bench: $PAIRS short runs of N = $N on $THREADS threads, each between two on one"
-    SPEEDUPS="" CORE_PAIRS=""
-    read -r BEFORE _ < <(short_rate "$N")
-    for ((pair = 1; pair <= PAIRS; ++pair)); do
-      CORE_PAIRS+="$(core_pair),"
-      read -r RATE _ < <(short_rate "$N" _threads)
-      read -r AFTER _ < <(short_rate "$N")
-      SPEEDUPS+=" $(awk -v b="$BEFORE" -v a="$AFTER" -v r="$RATE" 'BEGIN {printf "%.4f", r * (1 / b + 1 / a) / 2}')"
-      BEFORE=$AFTER
-    done
-    # shellcheck disable=SC2086 # the list splits into its values
-    printf 'thread_speedup_paired N=%s threads=%s %.3f pairs=%s core_pair=%s\n' \
-      "$N" "$THREADS" "$(median $SPEEDUPS)" "$(printf '%.3f,' $SPEEDUPS | sed 's/,$//')" \
-      "${CORE_PAIRS%,}"
+# pairs_around N MIDDLE RATIO: PAIRS times `MIDDLE N` (which sets
+# MIDDLE_RATE) between two short one-thread demfe runs of N; sets
+# PAIR_VALUES to each pair's RATIO, an awk expression of r (MIDDLE_RATE)
+# and m, the rate of the mean cost of the two demfe runs around it.
+pairs_around() {
+  local N="$1" BEFORE AFTER
+  PAIR_VALUES=""
+  read -r BEFORE _ < <(short_rate "$N")
+  for ((pair = 1; pair <= PAIRS; ++pair)); do
+    "$2" "$N"
+    read -r AFTER _ < <(short_rate "$N")
+    PAIR_VALUES+=" $(awk -v b="$BEFORE" -v a="$AFTER" -v r="$MIDDLE_RATE" \
+      "BEGIN {m = 2 / (1 / b + 1 / a); printf \"%.4f\", $3}")"
+    BEFORE=$AFTER
   done
-fi
-# The speed-up over LIGGGHTS again from runs seconds apart: PAIRS times a
-# short LIGGGHTS run of N (the short demfe run's steps) between two short
-# demfe runs of N on one thread; a pair's speed-up is demfe's rate of the
-# mean cost of the two runs around it against LIGGGHTS's.
-liggghts_short_rate() {
-  local N="$1" DIR="$OUT/N_$1/liggghts_short"
+}
+# The median and the list of PAIR_VALUES, as "<median> pairs=<v>,...".
+pair_summary() {
+  # shellcheck disable=SC2086 # the list splits into its values
+  printf '%.3f pairs=%s' "$(median $PAIR_VALUES)" "$(printf '%.3f,' $PAIR_VALUES | sed 's/,$//')"
+}
+# The thread speed-up again from runs seconds apart, for the same reason:
+# a short run of N on THREADS threads, the core probe read just before it.
+threaded_short() {
+  CORE_PAIRS+="$(core_pair),"
+  read -r MIDDLE_RATE _ < <(short_rate "$1" _threads)
+}
+# The speed-up over LIGGGHTS again from runs seconds apart: a short
+# LIGGGHTS run of N, of the short demfe run's steps.
+liggghts_short() {
+  local DIR="$OUT/N_$1/liggghts_short"
   mkdir -p "$DIR"
   (cd "$DIR" && liggghts -in "$BENCH/liggghts/in.packing" -log log.liggghts \
-     -var data "${DATA_OF[$N]}" -var L "${L_OF[$N]}" -var nsteps "${SHORT_OF[$N]}" \
-     -var tag "bed_$N" -var dumpout 0 >stdout.txt 2>&1) ||
-    { tail -20 "$DIR/stdout.txt" >&2; die "LIGGGHTS failed for the short run of N = $N"; }
-  loop_rate "$DIR/log.liggghts"
+     -var data "${DATA_OF[$1]}" -var L "${L_OF[$1]}" -var nsteps "${SHORT_OF[$1]}" \
+     -var tag "bed_$1" -var dumpout 0 >stdout.txt 2>&1) ||
+    { tail -20 "$DIR/stdout.txt" >&2; die "LIGGGHTS failed for the short run of N = $1"; }
+  MIDDLE_RATE=$(loop_rate "$DIR/log.liggghts")
 }
 if ((PAIRS > 0)); then
   for N in "${SIZES[@]}"; do
+    echo "bench: $PAIRS short runs of N = $N on $THREADS threads, each between two on one"
+    CORE_PAIRS=""
+    pairs_around "$N" threaded_short "r / m"
+    printf 'thread_speedup_paired N=%s threads=%s %s core_pair=%s\n' \
+      "$N" "$THREADS" "$(pair_summary)" "${CORE_PAIRS%,}"
+  done
+  for N in "${SIZES[@]}"; do
     echo "bench: $PAIRS short LIGGGHTS runs of N = $N, each between two of demfe"
-    SPEEDUPS=""
-    read -r BEFORE _ < <(short_rate "$N")
-    for ((pair = 1; pair <= PAIRS; ++pair)); do
-      RATE=$(liggghts_short_rate "$N")
-      read -r AFTER _ < <(short_rate "$N")
-      SPEEDUPS+=" $(awk -v b="$BEFORE" -v a="$AFTER" -v r="$RATE" 'BEGIN {printf "%.4f", 2 / (1 / b + 1 / a) / r}')"
-      BEFORE=$AFTER
-    done
-    # shellcheck disable=SC2086 # the list splits into its values
-    printf 'speedup_vs_liggghts_paired N=%s %.3f pairs=%s\n' \
-      "$N" "$(median $SPEEDUPS)" "$(printf '%.3f,' $SPEEDUPS | sed 's/,$//')"
+    pairs_around "$N" liggghts_short "m / r"
+    echo "speedup_vs_liggghts_paired N=$N $(pair_summary)"
   done
 fi
-memory_probe end
+machine_probes end
 for N in "${SIZES[@]}"; do
   echo "speedup_vs_liggghts N=$N ${RESULT[$N]}"
 done
