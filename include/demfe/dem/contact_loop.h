@@ -124,6 +124,15 @@ namespace demfe::dem
       return table[material_i * n_materials + material_j];
     }
 
+    /// Particle @p i's material, not loaded when there is one: the pair
+    /// pass does not read it, so in a bed beyond the caches a wall contact
+    /// waited for it from memory (doc/benchmarks.md).
+    unsigned int
+    material_of (const Particles<dim> &p, const unsigned int i) const
+    {
+      return n_materials == 1 ? 0u : p.material[i];
+    }
+
     /// Returns the index to pass to probe().
     unsigned int
     add_probe (const unsigned int first,
@@ -1094,6 +1103,9 @@ namespace demfe::dem
     /// loops than a row's few, and a call less per row.
     static constexpr unsigned int move_block = 64;
 
+    /// How many particles ahead move_until() fetches their state.
+    static constexpr unsigned int move_ahead = 32;
+
     /// Kick, drift and start the resultants (what central_difference_step()
     /// and ExternalLoads::apply() do) of the particles from drift.front to
     /// @p end, except those that a row below @p first reads (moved before
@@ -1111,6 +1123,20 @@ namespace demfe::dem
       double                       v2 = drift.v2, sum = drift.sum;
       const auto                   move = [&] (const unsigned int k)
       {
+        // In a bed beyond the caches the state comes from memory: fetch a
+        // later particle's (doc/benchmarks.md).
+        if (k + move_ahead < p.size ())
+        {
+          const unsigned int a = k + move_ahead;
+          __builtin_prefetch (&p.velocity[a], 1);
+          __builtin_prefetch (&p.angular_velocity[a], 1);
+          __builtin_prefetch (&p.position[a], 1);
+          __builtin_prefetch (&p.force[a], 1);
+          __builtin_prefetch (&p.torque[a], 1);
+          __builtin_prefetch (&p.inverse_mass[a]);
+          __builtin_prefetch (&p.inverse_inertia[a]);
+          __builtin_prefetch (&p.mass[a]);
+        }
         kick_particle (p, k, dt);
         drift_particle (p, k, dt, v2, sum);
         start_resultants (p, k, gravity, weighed);
@@ -1219,7 +1245,10 @@ namespace demfe::dem
           // (doc/benchmarks.md): fetch the position of a later candidate,
           // and what the batch's law and scatter read of this one.
           if (c + prefetch_distance < n_candidates)
+          {
             __builtin_prefetch (&x[candidates[c + prefetch_distance]]);
+            __builtin_prefetch (&r[candidates[c + prefetch_distance]]);
+          }
           __builtin_prefetch (&p.velocity[j], 0, 2);
           __builtin_prefetch (&p.angular_velocity[j], 0, 2);
           __builtin_prefetch (&p.force[j], 1, 2);
@@ -2198,8 +2227,9 @@ namespace demfe::dem
             continue;
           const ContactKinematics<dim> k =
             particle_wall_kinematics (p, i, walls[w], c);
-          History           h   = carried_history (last, old, i, w);
-          const Parameters &law = parameters (p.material[i], walls[w].material);
+          History           h = carried_history (last, old, i, w);
+          const Parameters &law =
+            parameters (material_of (p, i), walls[w].material);
           NormalElasticResult     elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           if (tracking_energy)
