@@ -124,9 +124,9 @@ namespace demfe::dem
       return table[material_i * n_materials + material_j];
     }
 
-    /// Particle @p i's material, not loaded when there is one: the pair
-    /// pass does not read it, so in a bed beyond the caches a wall contact
-    /// waited for it from memory (doc/benchmarks.md).
+    /// Particle @p i's material, not loaded when there is one: the batched
+    /// pair pass does not read it then, so in a bed beyond the caches a
+    /// wall contact waited for it from memory (doc/benchmarks.md).
     unsigned int
     material_of (const Particles<dim> &p, const unsigned int i) const
     {
@@ -999,7 +999,7 @@ namespace demfe::dem
                                   p.material[j],
                                   0.5 * ((*temperature)[i] + (*temperature)[j]),
                                   scaled)
-                : parameters (p.material[i], p.material[j]);
+                : parameters (material_of (p, i), material_of (p, j));
             NormalElasticResult     elastic;
             const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
             apply (p, k, j, f, row);
@@ -1500,7 +1500,7 @@ namespace demfe::dem
             thermal_law
               ? at_temperature (
                   p.material[i], walls[w].material, (*temperature)[i], scaled)
-              : parameters (p.material[i], walls[w].material);
+              : parameters (material_of (p, i), walls[w].material);
           NormalElasticResult     elastic;
           const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
           apply_to_wall (p, k, i, w, f);
@@ -2039,9 +2039,10 @@ namespace demfe::dem
               partner_position (p, i, j, periodic_any);
             const ContactKinematics<dim> k =
               pair_kinematics (p, i, x_j, touching, t);
-            History             h   = carried_history (last, old, i, j);
-            const Parameters   &law = parameters (p.material[i], p.material[j]);
-            NormalElasticResult elastic;
+            History           h = carried_history (last, old, i, j);
+            const Parameters &law =
+              parameters (material_of (p, i), material_of (p, j));
+            NormalElasticResult     elastic;
             const ContactForce<dim> f = Law::evaluate (k, law, h, dt, &elastic);
             const PairContribution  to_j = add_to_row (row, k, f);
             if (neighbours.first_row (j) >= chunk.first_row)
@@ -2461,7 +2462,7 @@ namespace demfe::dem
         const Parameters &law =
           temperature ? at_temperature (
                           p.material[i], material, (*temperature)[i], scaled)
-                      : parameters (p.material[i], material);
+                      : parameters (material_of (p, i), material);
         NormalElasticResult elastic;
         ContactForce<dim>   f = Law::evaluate (k, law, h, dt, &elastic);
         // The whole contact's overlap and stiffness: a facet's share of it
