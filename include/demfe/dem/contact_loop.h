@@ -1242,7 +1242,7 @@ namespace demfe::dem
         {
           const unsigned int j = candidates[c];
           // In a bed beyond the L2 cache the partners' rows miss it
-          // (doc/benchmarks.md): fetch the position of a later candidate,
+          // (doc/benchmarks.md): fetch a later candidate's position and radius,
           // and what the batch's law and scatter read of this one.
           if (c + prefetch_distance < n_candidates)
           {
