@@ -1,5 +1,5 @@
 // Whether the guest's two vCPUs run on two cores of the host at the moment
-// or on the two hardware threads of one (doc/benchmarks.md, "Thread
+// or on the two hardware threads of one (doc/benchmarks_log.md, "Thread
 // speed-up from runs seconds apart, and the core probe"): a
 // loop that keeps a core's floating-point units busy, timed on one thread
 // and on two at once. Two cores run the pair in the time of one loop (a

@@ -73,7 +73,7 @@ median() {
 # as M's bed was (README: 30,000 for 10k, 20,000 for 50k), written with zero
 # velocities to $OUT/beds for both codes. A settled bed, not four copies of
 # M's: the copies' seams, walls before, slump at up to 0.1 m/s and the bulk
-# creeps five times faster than in a shipped bed (doc/benchmarks.md). Kept
+# creeps five times faster than in a shipped bed (doc/benchmarks_log.md). Kept
 # for the next invocation while its recipe (the stamp file) is the same.
 settle_bed() {
   local n="$1" grid settle_steps
@@ -359,7 +359,7 @@ done
 
 # The growth again from runs seconds apart: the host's share of a core
 # moves the rates of every N by 30-40 % from one minute to the next
-# (doc/benchmarks.md), more than the 20 % the growth is judged by, and a
+# (doc/benchmarks_log.md), more than the 20 % the growth is judged by, and a
 # round's runs of two N lie minutes apart. PAIRS times a short demfe run
 # (one thread, about 6e7 particle-steps) of the first N, one of N and one
 # of the first N again; a pair's growth is N's cost against the mean cost

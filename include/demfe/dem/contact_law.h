@@ -61,7 +61,7 @@ namespace demfe::dem
     /// Whether the contact loop evaluates the law in vectorized batches:
     /// only when every slot vectorizes there. The others keep the
     /// contact-by-contact loop; Thornton's plastic branches in a batch cost
-    /// 104 against 83 ns per contact (doc/benchmarks.md).
+    /// 104 against 83 ns per contact (doc/benchmarks_log.md).
     static constexpr bool batched =
       is_batched<Normal>::value && is_batched<Damping>::value &&
       is_batched<Tangential>::value && is_batched<Rolling>::value;

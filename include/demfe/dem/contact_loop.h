@@ -126,7 +126,7 @@ namespace demfe::dem
 
     /// Particle @p i's material, not loaded when there is one: the batched
     /// pair pass does not read it then, so in a bed beyond the caches a
-    /// wall contact waited for it from memory (doc/benchmarks.md).
+    /// wall contact waited for it from memory (doc/benchmarks_log.md).
     unsigned int
     material_of (const Particles<dim> &p, const unsigned int i) const
     {
@@ -935,7 +935,7 @@ namespace demfe::dem
     /// A @p plain step, one with nothing but the law (no bonds, observers,
     /// temperature-dependent law or periodic images), is its own function
     /// without their branches and calls: with them compiled in but switched
-    /// off a plain step ran about 15 % slower (doc/benchmarks.md, item 7).
+    /// off a plain step ran about 15 % slower (doc/benchmarks_log.md, item 7).
     /// A plain step of a law that vectorizes is compute_batched_pairs().
     /// The calls are out of line and take their arguments by value, so that
     /// no address of the loop's locals escapes and GCC keeps the
@@ -1020,7 +1020,7 @@ namespace demfe::dem
     /// shares of the step's extremes, one array per component, so that the
     /// vector loop stores whole vectors (as an array of structures it stored
     /// lane by lane: about 20 against 13 ns per contact in a standalone
-    /// measurement, doc/benchmarks.md).
+    /// measurement, doc/engine.md).
     struct BatchForces
     {
       static constexpr int rd = rotation_dim<dim>;
@@ -1124,7 +1124,7 @@ namespace demfe::dem
       const auto                   move = [&] (const unsigned int k)
       {
         // In a bed beyond the caches the state comes from memory: fetch a
-        // later particle's (doc/benchmarks.md).
+        // later particle's (doc/benchmarks_log.md).
         if (k + move_ahead < p.size ())
         {
           const unsigned int a = k + move_ahead;
@@ -1242,8 +1242,8 @@ namespace demfe::dem
         {
           const unsigned int j = candidates[c];
           // In a bed beyond the L2 cache the partners' rows miss it
-          // (doc/benchmarks.md): fetch a later candidate's position and radius,
-          // and what the batch's law and scatter read of this one.
+          // (doc/benchmarks_log.md): fetch a later candidate's position and
+          // radius, and what the batch's law and scatter read of this one.
           if (c + prefetch_distance < n_candidates)
           {
             __builtin_prefetch (&x[candidates[c + prefetch_distance]]);
@@ -1634,7 +1634,7 @@ namespace demfe::dem
     /// The candidates of row i from @p begin on (at most a block) that
     /// overlap i, or all of them when @p all. Without a branch per
     /// candidate: about half the candidates of a packed bed touch, so the
-    /// branch was a coin toss (doc/benchmarks.md, "Contact arithmetic").
+    /// branch was a coin toss (doc/engine.md).
     /// Leaves d^2 in @p block.distance.
     void
     touching_candidates (const Particles<dim> &p,
@@ -1663,7 +1663,8 @@ namespace demfe::dem
     /// The candidates as touching_candidates(), with the centre distances
     /// and their inverses. The square roots and divisions of the block are
     /// independent of each other; taken one per contact they were a latency
-    /// chain of about 10 % of the pair pass (perf, doc/benchmarks.md).
+    /// chain of about 10 % of the pair pass (perf, doc/benchmarks.md, "What
+    /// limits it").
     void
     find_touching (const Particles<dim> &p,
                    const unsigned int    i,

@@ -28,7 +28,7 @@ namespace demfe::dem
    * shortest axis slowest instead (the layers of a settled bed) that share
    * is 3 / (cells along the shortest axis): for the 200,000-particle bed of
    * the packing bench 7 times larger, and more than the 2 MB L2 cache
-   * (doc/benchmarks.md).
+   * (doc/benchmarks_log.md).
    */
   template <int dim>
   std::vector<unsigned int>
